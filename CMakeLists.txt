@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.20)
+project(amrtwin VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Determinism: no fused multiply-add contraction, so the same inputs give the same bits.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                    -ffp-contract=off)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(urdfdom REQUIRED)   # no version argument: Debian's config rejects one
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+
+# Files the binary carries so that it runs from anywhere: the default robot, motor and scenarios.
+set(AMRTWIN_EMBED_FILES
+  urdf/amr_skid4.urdf
+  urdf/motors/pololu_37d_12v_50to1.yaml
+  worlds/square_sharp_corners.yaml
+  worlds/square_rounded_corners.yaml)
+set(EMBED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+string(REPLACE ";" "|" EMBED_LIST "${AMRTWIN_EMBED_FILES}")
+add_custom_command(
+  OUTPUT ${EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} -DROOT=${CMAKE_SOURCE_DIR}
+          "-DFILES=${EMBED_LIST}" -P ${CMAKE_SOURCE_DIR}/tools/embed_files.cmake
+  DEPENDS ${AMRTWIN_EMBED_FILES} tools/embed_files.cmake
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  VERBATIM)
+
+# The core: model, motor, analytic model, trajectories, control, ledger. No third-party adapters.
+add_library(amrtwin_core STATIC
+  src/common/input_error.cpp
+  src/model/robot_model.cpp
+  src/motor/datasheet.cpp
+  src/motor/dc_motor.cpp
+  src/analytic/dynamics.cpp
+  src/trajectory/profile.cpp
+  src/trajectory/trapezoid.cpp
+  src/trajectory/route.cpp
+  src/control/wheel_controller.cpp
+  src/sim/analytic_backend.cpp
+  src/sim/run_accumulator.cpp
+  src/sim/inverse_run.cpp)
+target_include_directories(amrtwin_core PUBLIC src)
+target_link_libraries(amrtwin_core PUBLIC Eigen3::Eigen)
+
+# Adapters: one per third-party library.
+add_library(amrtwin_urdf STATIC src/urdf/urdf_loader.cpp)
+target_link_libraries(amrtwin_urdf PUBLIC amrtwin_core PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML)
+
+add_library(amrtwin_io STATIC
+  src/scenario/scenario_loader.cpp
+  src/scenario/yaml_reader.cpp
+  src/motor/datasheet_loader.cpp
+  src/io/embedded.cpp
+  src/io/output_dir.cpp
+  src/io/profile_csv.cpp
+  src/io/summary_json.cpp
+  src/io/timeseries_csv.cpp
+  src/io/params_json.cpp
+  src/io/run_writer.cpp
+  ${EMBED_CPP})
+target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp)
+
+add_executable(amrtwin src/cli/main.cpp)
+target_link_libraries(amrtwin PRIVATE amrtwin_io CLI11::CLI11)
+
+add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)
+target_link_libraries(amrtwin_bench PRIVATE amrtwin_io)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,63 @@
+// The analytic robot dynamics: eqs (6)-(11) and (14)-(15) forward, (16)-(21) inverse.
+// Two variants read the same immutable parameters:
+//  - Paper: exactly as the paper writes them. Rolling resistance μr·m·g has no sign (8); the
+//    sliding moment uses the half-track L/2 as lever arm (7),(9); μv serves both (10) and (11);
+//    no wheel or rotor inertia.
+//  - Extended: what a four-wheel skid-steer adds. Sliding moment μs·m·g·a (lateral friction
+//    μs·N at the four wheels, lever arm a = half-wheelbase); rolling resistance opposes motion;
+//    wheel and rotor spin inertia J add m_eff = m + 4J/R² and Iz_eff = Iz + 4J·b²/R²; viscous
+//    drag μv per unit wheel-rim speed gives μv·b² for rotation.
+// Signs: τl, τr are side totals (two motors a side), positive driving forward. sgn(0) = 0 in the
+// inverse, as written; the forward step reads the Coulomb terms as stick-slip (zero speed holds
+// while the drive is below the friction bound).
+#pragma once
+
+namespace amr {
+
+enum class Variant { Paper, Extended };
+const char* variantName(Variant v);
+
+struct AnalyticParams {
+  Variant variant = Variant::Paper;
+  double m_kg = 0;          // m, total mass
+  double Iz_kgm2 = 0;       // Iz, yaw inertia about the CoM
+  double R_m = 0;           // R, wheel radius
+  double L_m = 0;           // L, left-right wheel distance (track) = 2b
+  double a_m = 0;           // a, half-wheelbase (Extended only)
+  double mu_r = 0;          // μr, rolling resistance coefficient [-]
+  double mu_s = 0;          // μs, lateral sliding friction coefficient [-]
+  double mu_v = 0;          // μv, viscous coefficient [N·s/m] (the paper reuses it in N·m·s (11))
+  double g_m_s2 = 9.81;     // g
+  double wheel_inertia_kgm2 = 0;  // J per wheel: spin + reflected rotor (Extended only)
+
+  double massEff() const;         // m (Paper) or m + 4J/R² (Extended)        [kg]
+  double yawInertiaEff() const;   // Iz (Paper) or Iz + 4J·b²/R² (Extended)   [kg·m²]
+  double rollingForce() const;    // μr·m·g, (8)                              [N]
+  double slideMoment() const;     // (L/2)·μs·m·g (7),(9) or μs·m·g·a         [N·m]
+  double viscousRot() const;      // μv (11) or μv·b²                         [N·m·s/rad]
+  bool rollingHasSign() const { return variant == Variant::Extended; }
+};
+
+struct InverseResult {
+  double F_total_N = 0;    // (16)
+  double tau_total_Nm = 0; // (17)
+  double F_left_N = 0, F_right_N = 0;      // (18)-(19)
+  double tau_left_Nm = 0, tau_right_Nm = 0;  // (20)-(21), side totals
+};
+
+double sgn(double x);  // −1, 0, +1
+
+// (16)-(21): the side torques that impose v(t), ω(t) with accelerations dv/dt, dω/dt.
+InverseResult inverseDynamics(const AnalyticParams& p, double v, double w, double dv_dt,
+                              double dw_dt);
+
+struct BodyVelocity {
+  double v_m_s = 0, w_rad_s = 0;
+};
+
+// One step of (14)-(15) under side torques τl, τr held over dt: semi-implicit, viscous implicit,
+// Coulomb terms stick-slip.
+BodyVelocity forwardStep(const AnalyticParams& p, const BodyVelocity& s, double tau_left,
+                         double tau_right, double dt);
+
+}  // namespace amr

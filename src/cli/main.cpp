@@ -1,0 +1,122 @@
+// amrtwin: the command line. Parses flags, calls the library, prints; nothing else lives here.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "common/input_error.h"
+#include "io/embedded.h"
+#include "io/output_dir.h"
+#include "io/profile_csv.h"
+#include "io/run_writer.h"
+#include "io/summary_json.h"
+#include "motor/datasheet_loader.h"
+#include "scenario/scenario.h"
+#include "sim/inverse_run.h"
+
+namespace {
+
+// The embedded default: the paper's experiments.
+const std::vector<std::string> kDefaultSuite = {
+    std::string(amr::kEmbeddedPrefix) + "worlds/square_sharp_corners.yaml",
+    std::string(amr::kEmbeddedPrefix) + "worlds/square_rounded_corners.yaml"};
+
+std::vector<amr::Variant> variantsFrom(const std::string& v) {
+  if (v == "paper") return {amr::Variant::Paper};
+  if (v == "extended") return {amr::Variant::Extended};
+  return {amr::Variant::Paper, amr::Variant::Extended};
+}
+
+int cmdRun(std::vector<std::string> scenarios, const std::string& variant, const std::string& out) {
+  if (scenarios.empty()) scenarios = kDefaultSuite;
+  std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
+  for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s));
+  amr::RunOptions opt;
+  opt.analytic_variants = variantsFrom(variant);
+  std::vector<amr::ScenarioRun> runs;
+  for (const auto& sc : loaded) runs.push_back(amr::runScenario(sc, opt));
+  amr::writeRuns(runs, out);
+  std::cout << amr::comparisonTable(runs) << "wrote " << out << "/\n";
+  return 0;
+}
+
+int cmdInverse(const std::string& profile_path, const std::string& scenario, const std::string& out,
+               const std::string& variant) {
+  const amr::Scenario sc = amr::loadScenario(scenario);
+  const amr::SampledProfile prof = amr::readProfileCsv(profile_path);
+  const amr::InverseOutput res =
+      amr::runInverse(prof, sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended),
+                      sc.run.motor, sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
+  const std::string tmp = out + ".partial";
+  amr::writeTextFile(tmp, amr::inverseCsv(res));
+  if (std::rename(tmp.c_str(), out.c_str()) != 0) throw std::runtime_error("cannot write '" + out + "'");
+  std::cout << amr::inverseTotalsJson(res.totals).dump(2) << "\n";
+  return 0;
+}
+
+int cmdMotor(const std::string& path) {
+  const amr::MotorDatasheet d = amr::loadMotorDatasheet(path);
+  const amr::MotorDerivation m = amr::deriveMotor(d);
+  const amr::MotorParams& p = m.params;
+  std::printf("%s (%s)\n", d.name.c_str(), path.c_str());
+  for (const auto& n : m.notes) std::printf("  %s\n", n.c_str());
+  std::printf("  Ra    = %.4f ohm\n  Ke    = %.4f V*s/rad\n  Kt    = %.4f N*m/A\n"
+              "  eta   = %.3f\n  tau_f = %.4f N*m\n  La    = %.3g H (assumed), La/Ra = %.3g s\n"
+              "  J_out = %.3g kg*m^2 (assumed)\n",
+              p.Ra_ohm, p.Ke_V_s_per_rad, p.Kt_Nm_per_A(), p.efficiency, p.friction_torque_Nm,
+              p.La_H, p.La_H / p.Ra_ohm, p.rotor_inertia_kgm2);
+  std::printf("checks (tolerance %.0f%%):\n", amr::kDatasheetConsistency * 100);
+  for (const auto& c : m.checks)
+    std::printf("  %-48s datasheet %8.4f  model %8.4f  (%+.1f%%)%s\n", c.quantity.c_str(),
+                c.datasheet, c.model, 100 * c.relative_error, c.contradicts ? "  CONTRADICTS" : "");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"amrtwin: a digital twin of a four-wheel skid-steer mobile robot"};
+  app.require_subcommand(0, 1);
+
+  std::vector<std::string> scenarios;
+  std::string out = "out", variant = "both";
+  CLI::App* run = app.add_subcommand("run", "run scenarios (default: the paper's experiments)");
+  run->add_option("scenarios", scenarios, "scenario files (worlds/*.yaml)");
+  run->add_option("--variant", variant, "analytic variant: paper, extended or both")
+      ->check(CLI::IsMember({"paper", "extended", "both"}));
+  run->add_option("--backend", "backend (only 'analytic' in this version)")
+      ->check(CLI::IsMember({"analytic"}));
+  run->add_option("--out", out, "output folder");
+
+  std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
+  CLI::App* inv = app.add_subcommand("inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");
+  inv->add_option("profile", profile, "profile CSV with header t,v,w")->required();
+  inv->add_option("--out", inv_out, "output CSV");
+  inv->add_option("--scenario", scenario, "scenario whose robot, motor and floor to use");
+  inv->add_option("--variant", inv_variant, "paper (eqs 16-21 as written) or extended")
+      ->check(CLI::IsMember({"paper", "extended"}));
+
+  std::string params_scenario = amr::kDefaultScenario;
+  CLI::App* params = app.add_subcommand("params", "print the resolved parameters as JSON");
+  params->add_option("--scenario", params_scenario, "scenario file");
+
+  std::string motor_file = std::string(amr::kEmbeddedPrefix) + "urdf/motors/pololu_37d_12v_50to1.yaml";
+  CLI::App* motor = app.add_subcommand("motor", "derive motor parameters from a datasheet file and check it");
+  motor->add_option("datasheet", motor_file, "motor datasheet YAML");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*inv) return cmdInverse(profile, scenario, inv_out, inv_variant);
+    if (*params) {
+      std::cout << amr::paramsJson(amr::loadScenario(params_scenario)).dump(2) << "\n";
+      return 0;
+    }
+    if (*motor) return cmdMotor(motor_file);
+    return cmdRun(scenarios, variant, out);  // `run`, or no subcommand at all
+  } catch (const amr::InputError& e) {
+    std::cerr << "amrtwin: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "amrtwin: failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,60 @@
+#include "io/summary_json.h"
+
+namespace amr {
+namespace {
+nlohmann::json q(double value, const char* unit, const char* what) {
+  return {{"value", value}, {"unit", unit}, {"what", what}};
+}
+}  // namespace
+
+nlohmann::json paramsJson(const Scenario& sc) {
+  const RunConfig& r = sc.run;
+  const AnalyticParams& a = r.analytic;
+  const MotorParams& m = r.motor;
+  nlohmann::json j;
+  j["scenario"] = sc.source;
+  j["urdf"] = sc.urdf_path;
+  j["motor_datasheet"] = sc.motor_path;
+  j["robot"] = {
+      {"m", q(a.m_kg, "kg", "total mass (all URDF links)")},
+      {"Iz", q(a.Iz_kgm2, "kg*m^2", "yaw inertia about the CoM (parallel-axis sum of the URDF inertials)")},
+      {"R", q(a.R_m, "m", "wheel radius")},
+      {"L", q(a.L_m, "m", "left-right wheel distance (track), eqs (5),(7); = 2b")},
+      {"a", q(a.a_m, "m", "half-wheelbase (front-rear axle distance / 2), extended variant")},
+      {"J_wheel", q(r.robot.wheel_spin_inertia_kgm2, "kg*m^2", "wheel spin inertia about its axle")},
+      {"J_rotor_out", q(m.rotor_inertia_kgm2, "kg*m^2", "motor rotor inertia reflected to the wheel (assumed)")},
+      {"mu_r", q(a.mu_r, "-", "rolling resistance coefficient, eq (8)")},
+      {"mu_s", q(a.mu_s, "-", "lateral sliding friction coefficient, eq (9)")},
+      {"mu_v", q(a.mu_v, "N*s/m", "viscous coefficient, eq (10); the paper reuses it in N*m*s/rad in eq (11)")},
+      {"g", q(a.g_m_s2, "m/s^2", "gravity")},
+  };
+  j["motor"] = {
+      {"name", sc.datasheet.name},
+      {"Ra", q(m.Ra_ohm, "ohm", "armature resistance, eq (13)")},
+      {"La", q(m.La_H, "H", "armature inductance, eq (13) (assumed)")},
+      {"Ke", q(m.Ke_V_s_per_rad, "V*s/rad", "back-EMF constant at the output shaft, eq (13)")},
+      {"Kt", q(m.Kt_Nm_per_A(), "N*m/A", "torque constant at the output shaft, eq (12) = eta*Ke")},
+      {"eta", q(m.efficiency, "-", "gearbox efficiency Kt/Ke")},
+      {"tau_f", q(m.friction_torque_Nm, "N*m", "no-load friction torque at the output shaft")},
+      {"Kt_paper", q(r.paper_torque_constant_Nm_per_A, "N*m/A", "torque constant the paper divides integrated torque by")},
+  };
+  j["driver"] = {{"V_supply", q(r.driver.supply_V, "V", "supply voltage bound")},
+                 {"I_limit", q(r.driver.current_limit_A, "A", "driver current limit (1e300 = none)")}};
+  j["floor"] = {{"lateral_friction", sc.floor.lateral_friction},
+                {"rolling_friction_m", sc.floor.rolling_friction_m}};
+  j["limits"] = {{"v_max", q(sc.limits.v_max_m_s, "m/s", "")},
+                 {"a_max", q(sc.limits.a_max_m_s2, "m/s^2", "")},
+                 {"w_max", q(sc.limits.w_max_rad_s, "rad/s", "")},
+                 {"alpha_max", q(sc.limits.alpha_max_rad_s2, "rad/s^2", "")}};
+  j["route"] = {{"strategy", strategyName(sc.route.strategy)},
+                {"corner_radius_m", sc.route.corner_radius_m}};
+  for (const auto& w : sc.route.waypoints_m) j["route"]["waypoints_m"].push_back({w.x(), w.y()});
+  j["controller"] = {{"Kp_V_per_rad_s", r.gains.Kp_V_per_rad_s},
+                     {"Ki_V_per_rad", r.gains.Ki_V_per_rad},
+                     {"feedforward", r.use_feedforward ? variantName(r.feedforward) : "none"}};
+  j["battery"] = {{"accepts_regeneration", r.battery.accepts_regeneration}};
+  j["sim"] = {{"dt_s", r.dt_s}, {"log_interval_s", r.log_interval_s}};
+  return j;
+}
+
+}  // namespace amr

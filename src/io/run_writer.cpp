@@ -1,0 +1,62 @@
+#include "io/run_writer.h"
+
+#include <cstdio>
+
+#include "io/output_dir.h"
+#include "io/summary_json.h"
+#include "io/timeseries_csv.h"
+#include "sim/analytic_backend.h"
+#include "sim/inverse_run.h"
+
+namespace amr {
+
+ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
+  ScenarioRun run{&sc, {}, {}};
+  for (Variant v : opt.analytic_variants) {
+    RunConfig cfg = sc.run;
+    cfg.analytic.variant = v;
+    run.results.push_back(runAnalytic(cfg));
+  }
+  const SampledProfile cmd = sampleProfile(sc.run.profile, sc.run.dt_s);
+  const InverseOutput block = runInverse(cmd, sc.run.analyticAs(Variant::Paper), sc.run.motor,
+                                         sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
+  run.summary = summaryJson(sc, run.results, block.totals);
+  return run;
+}
+
+void writeRuns(const std::vector<ScenarioRun>& runs, const std::string& out_dir) {
+  OutputDir out(out_dir);
+  if (runs.size() == 1) {
+    writeTextFile(out.path("summary.json"), runs[0].summary.dump(2) + "\n");
+    writeTextFile(out.path("timeseries.csv"), timeseriesCsv(runs[0].results));
+  } else {
+    nlohmann::json all;
+    for (const auto& r : runs) {
+      const std::string name = r.scenario->run.name;
+      writeTextFile(out.path(name + "/summary.json"), r.summary.dump(2) + "\n");
+      writeTextFile(out.path(name + "/timeseries.csv"), timeseriesCsv(r.results));
+      all["experiments"][name] = r.summary;
+    }
+    writeTextFile(out.path("summary.json"), all.dump(2) + "\n");
+  }
+  out.commit();
+}
+
+std::string comparisonTable(const std::vector<ScenarioRun>& runs) {
+  std::string s;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-24s %-18s %8s %8s %9s %9s %10s %9s\n", "scenario", "backend",
+                "time_s", "peak_A", "charge_Ah", "energy_Wh", "paper_Nms", "paper_As");
+  s += buf;
+  for (const auto& r : runs)
+    for (const auto& b : r.results) {
+      std::snprintf(buf, sizeof buf, "%-24s %-18s %8.2f %8.3f %9.5f %9.4f %10.3f %9.2f\n",
+                    r.scenario->run.name.c_str(), b.backend.c_str(), b.duration_s,
+                    b.peak_motor_current_A, b.charge_Ah, b.energy_Wh,
+                    b.paper_integrated_torque_Nms, b.paper_current_figure_As);
+      s += buf;
+    }
+  return s;
+}
+
+}  // namespace amr

@@ -1,0 +1,32 @@
+// Runs scenarios on the chosen backends and writes their run folders atomically.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "sim/run_result.h"
+
+namespace amr {
+
+struct RunOptions {
+  std::vector<Variant> analytic_variants = {Variant::Paper, Variant::Extended};
+};
+
+struct ScenarioRun {
+  const Scenario* scenario;
+  std::vector<BackendResult> results;
+  nlohmann::json summary;
+};
+
+ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt);
+
+// One scenario: DIR/summary.json and DIR/timeseries.csv. Several: DIR/<name>/... for each, and
+// DIR/summary.json comparing them. Nothing appears at DIR unless every run and write succeeded.
+void writeRuns(const std::vector<ScenarioRun>& runs, const std::string& out_dir);
+
+// A plain-text table of the headline figures, for the terminal.
+std::string comparisonTable(const std::vector<ScenarioRun>& runs);
+
+}  // namespace amr

@@ -1,0 +1,74 @@
+#include "io/summary_json.h"
+
+namespace amr {
+
+nlohmann::json ledgerJson(const EnergyLedger& L) {
+  return {{"electrical_input_J", L.electrical_input_J},
+          {"copper_loss_J", L.copper_loss_J},
+          {"magnetic_energy_change_J", L.magnetic_energy_change_J},
+          {"gear_friction_loss_J", L.gear_friction_loss_J},
+          {"wheel_work_J", L.wheel_work_J},
+          {"kinetic_energy_change_J", L.kinetic_energy_change_J},
+          {"rolling_resistance_J", L.rolling_resistance_J},
+          {"sliding_friction_J", L.sliding_friction_J},
+          {"viscous_J", L.viscous_J},
+          {"battery_drawn_J", L.battery_drawn_J},
+          {"regenerated_J", L.regenerated_J},
+          {"residual_J", L.residual_J()},
+          {"residual_fraction", L.residualFraction()}};
+}
+
+nlohmann::json backendJson(const BackendResult& r) {
+  nlohmann::json j = {
+      {"duration_s", r.duration_s},
+      {"distance_m", r.distance_m},
+      {"peak_motor_current_A", r.peak_motor_current_A},
+      {"peak_battery_current_A", r.peak_battery_current_A},
+      {"charge_Ah", r.charge_Ah},
+      {"regenerated_Ah", r.regenerated_Ah},
+      {"net_charge_Ah", r.net_charge_Ah},
+      {"energy_Wh", r.energy_Wh},
+      {"regenerated_Wh", r.regenerated_Wh},
+      {"paper_integrated_torque_Nms", r.paper_integrated_torque_Nms},
+      {"paper_current_figure_As", r.paper_current_figure_As},
+      {"final_pose", {{"x_m", r.final_pose.x_m}, {"y_m", r.final_pose.y_m}, {"theta_rad", r.final_pose.theta_rad}}},
+      {"final_pose_error_m", r.final_pose_error_m},
+      {"final_heading_error_rad", r.final_heading_error_rad},
+      {"path_deviation_rms_m", r.path_deviation_rms_m},
+      {"energy_ledger", ledgerJson(r.ledger)},
+  };
+  static const char* kWheelNames[kWheels] = {"front_left", "rear_left", "front_right", "rear_right"};
+  nlohmann::json sat = nlohmann::json::array();
+  for (const auto& s : r.saturation)
+    sat.push_back({{"wheel", kWheelNames[s.wheel]}, {"kind", s.kind}, {"t_start_s", s.t_start_s}, {"t_end_s", s.t_end_s}});
+  j["saturation"] = {{"intervals", sat}, {"any", !r.saturation.empty()}};
+  return j;
+}
+
+nlohmann::json inverseTotalsJson(const InverseTotals& t) {
+  return {{"duration_s", t.duration_s},
+          {"paper_integrated_torque_Nms", t.paper_integrated_torque_Nms},
+          {"paper_current_figure_As", t.paper_current_figure_As},
+          {"charge_Ah", t.charge_Ah},
+          {"energy_Wh", t.energy_Wh},
+          {"peak_motor_current_A", t.peak_motor_current_A},
+          {"peak_motor_voltage_V", t.peak_motor_voltage_V},
+          {"within_supply", t.within_supply}};
+}
+
+nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>& results,
+                           const InverseTotals& paper_block) {
+  nlohmann::json j;
+  j["scenario"] = sc.run.name;
+  j["parameters"] = paramsJson(sc);
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : sc.run.profile.events()) events.push_back({{"t_s", e.t_s}, {"label", e.label}});
+  j["profile"] = {{"duration_s", sc.run.profile.duration()}, {"events", events}};
+  j["paper_block"] = inverseTotalsJson(paper_block);
+  j["paper_block"]["what"] =
+      "the paper's Simulink block: eqs (16)-(21) on the commanded profile, integrated |torque|";
+  for (const auto& r : results) j["backends"][r.backend] = backendJson(r);
+  return j;
+}
+
+}  // namespace amr

@@ -1,0 +1,70 @@
+// A robot as its URDF describes it, in plain structs the rest of amrtwin reads without urdfdom.
+// Frames: the base link frame B has +x forward, +y left, +z up. All values SI (m, kg, kg·m², rad).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace amr {
+
+struct Pose {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();                 // [m] origin in the parent frame
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();      // rotation parent <- child
+};
+
+enum class ShapeType { Box, Cylinder, Sphere, Mesh };
+
+struct Shape {
+  ShapeType type = ShapeType::Box;
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  // full edge lengths (Box)
+  double radius_m = 0;                                   // Cylinder, Sphere
+  double length_m = 0;                                   // Cylinder, along its local z
+  std::string mesh_file;                                 // Mesh
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+  Pose origin;                                           // in the link frame
+  Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};              // visuals only
+};
+
+// Bullet's URDF <contact> convention. Coefficients combine with the floor's in the physics backend.
+struct ContactParams {
+  double lateral_friction = 0.5;     // [-] Coulomb coefficient
+  double rolling_friction_m = 0.0;   // [m] Bullet rolling friction is a length (torque = c·N)
+  double spinning_friction_m = 0.0;  // [m] likewise for spin about the contact normal
+};
+
+struct LinkDesc {
+  std::string name;
+  double mass_kg = 0;
+  Pose inertial_origin;                                    // CoM and inertia axes in the link frame
+  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();  // about the CoM, in inertial_origin axes
+  std::vector<Shape> visuals;
+  std::vector<Shape> collisions;
+  ContactParams contact;
+  bool has_contact = false;
+};
+
+enum class JointType { Fixed, Continuous, Revolute, Other };
+
+struct JointDesc {
+  std::string name;
+  JointType type = JointType::Fixed;
+  std::string parent, child;
+  Pose origin;                                       // child frame in the parent frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   // in the child frame
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string source;  // the file it came from
+  std::string root_link;
+  std::vector<LinkDesc> links;
+  std::vector<JointDesc> joints;
+
+  const LinkDesc* link(const std::string& name) const;
+  // The pose of a link frame in the root frame (composes the fixed chain of joint origins).
+  Pose linkPoseInRoot(const std::string& name) const;
+};
+
+}  // namespace amr

@@ -1,0 +1,62 @@
+#include "motor/dc_motor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace amr {
+
+double frictionSign(const MotorParams& p, double w) {
+  return std::clamp(w / p.friction_speed_eps_rad_s, -1.0, 1.0);
+}
+
+double motorTorque(const MotorParams& p, double i, double w) {
+  const double gain = (i * w >= 0) ? p.efficiency : 1.0 / p.efficiency;
+  return gain * p.Ke_V_s_per_rad * i - p.friction_torque_Nm * frictionSign(p, w);
+}
+
+double currentForTorque(const MotorParams& p, double torque, double w) {
+  const double electromagnetic = torque + p.friction_torque_Nm * frictionSign(p, w);
+  const double gain = (electromagnetic * w >= 0) ? p.efficiency : 1.0 / p.efficiency;
+  return electromagnetic / (gain * p.Ke_V_s_per_rad);
+}
+
+MotorIntegrator::MotorIntegrator(const MotorParams& p, double dt) : p_(p), dt_(dt) {
+  if (p.La_H > 0) {
+    const double tau_e = p.La_H / p.Ra_ohm;
+    decay_ = std::exp(-dt / tau_e);
+    f1_ = tau_e / dt * (1.0 - decay_);
+    f2_ = tau_e / (2.0 * dt) * (1.0 - decay_ * decay_);
+  } else {  // La = 0: the current follows the voltage at once
+    decay_ = f1_ = f2_ = 0.0;
+  }
+}
+
+MotorIntegrator::Step MotorIntegrator::step(double i0, double V, double w) const {
+  const double i_ss = (V - p_.Ke_V_s_per_rad * w) / p_.Ra_ohm;
+  const double d0 = i0 - i_ss;
+  Step s;
+  s.i_end_A = i_ss + d0 * decay_;
+  s.i_mean_A = i_ss + d0 * f1_;
+  s.i2_mean_A2 = i_ss * i_ss + 2.0 * i_ss * d0 * f1_ + d0 * d0 * f2_;
+  s.torque_Nm = motorTorque(p_, s.i_mean_A, w);
+  return s;
+}
+
+VoltageCommand limitVoltage(const MotorParams& p, const DriverLimits& d, double V_req, double w) {
+  VoltageCommand c;
+  const double emf = p.Ke_V_s_per_rad * w;
+  const double lo_i = emf - p.Ra_ohm * d.current_limit_A, hi_i = emf + p.Ra_ohm * d.current_limit_A;
+  double V = V_req;
+  if (V > hi_i || V < lo_i) {
+    V = std::clamp(V, lo_i, hi_i);
+    c.current_limited = true;
+  }
+  if (std::abs(V) > d.supply_V) {
+    V = std::clamp(V, -d.supply_V, d.supply_V);
+    c.voltage_saturated = true;
+  }
+  c.V = V;
+  return c;
+}
+
+}  // namespace amr

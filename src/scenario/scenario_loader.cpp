@@ -1,0 +1,114 @@
+#include "scenario/scenario.h"
+
+#include "io/embedded.h"
+#include "motor/datasheet_loader.h"
+#include "scenario/yaml_reader.h"
+#include "urdf/urdf_loader.h"
+
+namespace amr {
+
+namespace {
+
+Variant variantFrom(const std::string& s) { return s == "paper" ? Variant::Paper : Variant::Extended; }
+
+// The paper's lumped friction from the contact parameters both backends share. Bullet combines
+// friction as the product μ_wheel·μ_floor and rolling friction as rf_w·μ_f + rf_f·μ_w [m]; a
+// rolling-friction length c gives a resisting torque c·N, i.e. a force c·N/R: μr = c/R.
+void lumpFriction(AnalyticParams& a, const RobotModel& robot, const FloorParams& floor) {
+  const ContactParams& w = robot.wheel_contact;
+  a.mu_s = w.lateral_friction * floor.lateral_friction;
+  a.mu_r = (w.rolling_friction_m * floor.lateral_friction + floor.rolling_friction_m * w.lateral_friction) /
+           robot.wheel_radius_m;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  const TextFile f = readText(path);
+  const YamlMap y(parseYaml(f.text, f.name), f.name, "");
+  Scenario sc;
+  sc.source = f.name;
+  RunConfig& run = sc.run;
+  run.name = y.text("name");
+
+  const YamlMap robot = y.map("robot");
+  sc.urdf_path = resolveRelative(f.name, robot.text("urdf"));
+  sc.motor_path = resolveRelative(f.name, robot.text("motor"));
+  const double viscous = robot.nonNegative("viscous_N_s_per_m", 0.0);
+  robot.finish();
+
+  const YamlMap floor = y.map("floor");
+  sc.floor.lateral_friction = floor.positive("lateral_friction", 1.0);
+  sc.floor.rolling_friction_m = floor.nonNegative("rolling_friction_m", 0.0);
+  floor.finish();
+
+  const YamlMap route = y.map("route");
+  sc.route.strategy = route.choice("strategy", {"sharp", "smooth"}, "sharp") == "sharp" ? Strategy::Sharp : Strategy::Smooth;
+  sc.route.waypoints_m = route.points("waypoints_m");
+  sc.route.corner_radius_m = route.positive("corner_radius_m", 0.1);
+  route.finish();
+
+  const YamlMap lim = y.map("limits");
+  sc.limits.v_max_m_s = lim.positive("v_max_m_s", sc.limits.v_max_m_s);
+  sc.limits.a_max_m_s2 = lim.positive("a_max_m_s2", sc.limits.a_max_m_s2);
+  sc.limits.w_max_rad_s = lim.positive("w_max_rad_s", sc.limits.w_max_rad_s);
+  sc.limits.alpha_max_rad_s2 = lim.positive("alpha_max_rad_s2", sc.limits.alpha_max_rad_s2);
+  lim.finish();
+
+  const YamlMap drv = y.map("driver");
+  run.driver.supply_V = drv.positive("supply_V", 12.0);
+  run.driver.current_limit_A = drv.positive("current_limit_A", run.driver.current_limit_A);
+  drv.finish();
+
+  const YamlMap bat = y.map("battery");
+  run.battery.accepts_regeneration = bat.flag("accepts_regeneration", true);
+  bat.finish();
+
+  const YamlMap ctl = y.map("controller");
+  run.gains.Kp_V_per_rad_s = ctl.nonNegative("Kp_V_per_rad_s", run.gains.Kp_V_per_rad_s);
+  run.gains.Ki_V_per_rad = ctl.nonNegative("Ki_V_per_rad", run.gains.Ki_V_per_rad);
+  const std::string ff = ctl.choice("feedforward", {"paper", "extended", "none"}, "extended");
+  run.use_feedforward = ff != "none";
+  run.feedforward = variantFrom(ff == "none" ? "extended" : ff);
+  ctl.finish();
+
+  const YamlMap sim = y.map("sim");
+  run.dt_s = sim.positive("dt_s", 1e-3);
+  run.log_interval_s = sim.positive("log_interval_s", 0.01);
+  run.analytic.g_m_s2 = sim.positive("gravity_m_s2", 9.81);
+  if (run.log_interval_s < run.dt_s) throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
+  sim.finish();
+  y.finish();
+
+  // Everything is read: now the files it points to, then the derived model.
+  const TextFile urdf = readText(sc.urdf_path);
+  run.robot = buildRobotModel(loadUrdf(urdf.text, urdf.name));
+  sc.datasheet = loadMotorDatasheet(sc.motor_path);
+  sc.motor_derivation = deriveMotor(sc.datasheet);
+  run.motor = sc.motor_derivation.params;
+  if (sc.datasheet.quoted_torque_constant_Nm_per_A)
+    run.paper_torque_constant_Nm_per_A = *sc.datasheet.quoted_torque_constant_Nm_per_A;
+  else
+    run.paper_torque_constant_Nm_per_A = run.motor.Kt_Nm_per_A();
+
+  AnalyticParams& a = run.analytic;
+  a.m_kg = run.robot.mass_kg;
+  a.Iz_kgm2 = run.robot.Iz_kgm2;
+  a.R_m = run.robot.wheel_radius_m;
+  a.L_m = run.robot.track_m;
+  a.a_m = run.robot.halfWheelbase();
+  a.mu_v = viscous;
+  a.wheel_inertia_kgm2 = run.robot.wheel_spin_inertia_kgm2 + run.motor.rotor_inertia_kgm2;
+  lumpFriction(a, run.robot, sc.floor);
+
+  try {
+    run.profile = buildProfile(sc.route, sc.limits);
+  } catch (const RouteError& e) {
+    throw InputError(route.at("waypoints_m"), "a route the limits can drive", e.what());
+  }
+  const Eigen::Vector2d d = sc.route.waypoints_m[1] - sc.route.waypoints_m[0];
+  run.start = {sc.route.waypoints_m[0].x(), sc.route.waypoints_m[0].y(), std::atan2(d.y(), d.x())};
+  return sc;
+}
+
+}  // namespace amr

@@ -1,0 +1,131 @@
+#include "scenario/yaml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace amr {
+namespace {
+int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+double toNumber(const YAML::Node& n, const InputLocation& where) {
+  if (!n.IsScalar()) throw InputError(where, "a number");
+  double x = 0;
+  try {
+    x = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(where, "a number", "'" + n.Scalar() + "'");
+  }
+  return requireFinite(x, where, "a finite number");
+}
+}  // namespace
+
+YAML::Node parseYaml(const std::string& text, const std::string& file) {
+  try {
+    YAML::Node n = YAML::Load(text);
+    if (!n.IsMap()) throw InputError({file, lineOf(n), ""}, "a YAML mapping of keys to values");
+    return n;
+  } catch (const YAML::Exception& e) {
+    throw InputError({file, e.mark.line + 1, ""}, "valid YAML", e.msg);
+  }
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    throw InputError(here(), "a mapping of keys to values");
+}
+
+InputLocation YamlMap::here() const { return {file_, node_ ? lineOf(node_) : 0, path_}; }
+
+InputLocation YamlMap::at(const std::string& key) const {
+  if (node_ && node_.IsMap())
+    for (const auto& kv : node_)
+      if (kv.first.Scalar() == key) return {file_, lineOf(kv.second), dotted(key)};
+  return {file_, here().line, dotted(key)};
+}
+
+bool YamlMap::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YAML::Node YamlMap::get(const std::string& key) const {
+  used_.insert(key);
+  if (!has(key)) throw InputError(at(key), "this key (it is required)");
+  return node_[key];
+}
+
+double YamlMap::number(const std::string& key) const { return toNumber(get(key), at(key)); }
+double YamlMap::number(const std::string& key, double fallback) const {
+  used_.insert(key);
+  return has(key) ? number(key) : fallback;
+}
+double YamlMap::positive(const std::string& key, double fallback) const {
+  return requirePositive(number(key, fallback), at(key), "a positive value");
+}
+double YamlMap::nonNegative(const std::string& key, double fallback) const {
+  return requireNonNegative(number(key, fallback), at(key), "a value >= 0");
+}
+
+std::string YamlMap::text(const std::string& key) const {
+  const YAML::Node n = get(key);
+  if (!n.IsScalar()) throw InputError(at(key), "a text value");
+  return n.Scalar();
+}
+std::string YamlMap::text(const std::string& key, const std::string& fallback) const {
+  used_.insert(key);
+  return has(key) ? text(key) : fallback;
+}
+
+std::string YamlMap::choice(const std::string& key, const std::vector<std::string>& options,
+                            const std::string& fallback) const {
+  const std::string v = text(key, fallback);
+  if (std::find(options.begin(), options.end(), v) == options.end()) {
+    std::string list;
+    for (const auto& o : options) list += (list.empty() ? "" : " | ") + o;
+    throw InputError(at(key), "one of " + list, "'" + v + "'");
+  }
+  return v;
+}
+
+bool YamlMap::flag(const std::string& key, bool fallback) const {
+  used_.insert(key);
+  if (!has(key)) return fallback;
+  try {
+    return node_[key].as<bool>();
+  } catch (const YAML::Exception&) {
+    throw InputError(at(key), "true or false", "'" + node_[key].Scalar() + "'");
+  }
+}
+
+std::vector<Eigen::Vector2d> YamlMap::points(const std::string& key) const {
+  const YAML::Node list = get(key);
+  if (!list.IsSequence()) throw InputError(at(key), "a list of [x, y] points");
+  std::vector<Eigen::Vector2d> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node p = list[i];
+    const InputLocation where{file_, lineOf(p), dotted(key) + "[" + std::to_string(i) + "]"};
+    if (!p.IsSequence() || p.size() != 2) throw InputError(where, "a point [x, y] in metres");
+    out.emplace_back(toNumber(p[0], where), toNumber(p[1], where));
+  }
+  return out;
+}
+
+YamlMap YamlMap::map(const std::string& key) const {
+  used_.insert(key);
+  return YamlMap(has(key) ? node_[key] : YAML::Node(), file_, dotted(key));
+}
+
+void YamlMap::finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!used_.count(k)) {
+      std::string known;
+      for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
+      throw InputError({file_, lineOf(kv.first), dotted(k)},
+                       "a known key here (" + known + ")", "unknown key '" + k + "'");
+    }
+  }
+}
+
+}  // namespace amr

@@ -1,0 +1,48 @@
+// Reads a YAML mapping field by field with the line of every value in its errors, and refuses
+// keys it does not know. Internal to the io library (the only code that includes yaml-cpp).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/input_error.h"
+
+namespace amr {
+
+// Parses text as YAML; syntax errors become InputError with the line.
+YAML::Node parseYaml(const std::string& text, const std::string& file);
+
+class YamlMap {
+ public:
+  YamlMap(const YAML::Node& node, std::string file, std::string path);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key) const;                 // required, finite
+  double number(const std::string& key, double fallback) const;
+  double positive(const std::string& key, double fallback) const;
+  double nonNegative(const std::string& key, double fallback) const;
+  std::string text(const std::string& key) const;
+  std::string text(const std::string& key, const std::string& fallback) const;
+  std::string choice(const std::string& key, const std::vector<std::string>& options,
+                     const std::string& fallback) const;
+  bool flag(const std::string& key, bool fallback) const;
+  std::vector<Eigen::Vector2d> points(const std::string& key) const;  // [[x, y], ...]
+  YamlMap map(const std::string& key) const;  // an absent key gives an empty map
+  InputLocation at(const std::string& key) const;  // where the key's value is
+  InputLocation here() const;
+  // Refuses every key that was never asked for: a misspelt key must not be silently ignored.
+  void finish() const;
+
+ private:
+  YAML::Node node_;
+  std::string file_, path_;
+  mutable std::set<std::string> used_;
+  YAML::Node get(const std::string& key) const;
+  std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+};
+
+}  // namespace amr

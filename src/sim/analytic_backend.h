@@ -1,0 +1,16 @@
+// The analytic backend: the commanded profile through the shared wheel controllers and motors
+// into the lumped plant of eqs (14)-(15) and the kinematics (1)-(5). Wheels roll without slip:
+// each wheel's speed follows from v, ω by (4)-(5).
+#pragma once
+
+#include "sim/run_config.h"
+#include "sim/run_result.h"
+
+namespace amr {
+
+BackendResult runAnalytic(const RunConfig& cfg);
+
+// The commanded pose trajectory: (1)-(3) integrated along the profile at the run's step.
+Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt_s);
+
+}  // namespace amr

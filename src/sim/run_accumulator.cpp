@@ -1,0 +1,100 @@
+#include "sim/run_accumulator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace amr {
+
+namespace {
+constexpr double kSecondsPerHour = 3600.0;
+}
+
+RunAccumulator::RunAccumulator(const RunConfig& cfg, std::string backend) : cfg_(cfg), dt_(cfg.dt_s) {
+  r_.backend = std::move(backend);
+  log_every_ = std::max(1L, std::lround(cfg.log_interval_s / cfg.dt_s));
+  r_.log.reserve(static_cast<size_t>(cfg.profile.duration() / cfg.log_interval_s) + 2);
+}
+
+void RunAccumulator::track(int k, bool on, const char* kind, std::array<int, kWheels>& open, double t) {
+  if (on && !open[k]) {
+    r_.saturation.push_back({k, kind, t, t + dt_});
+    open[k] = static_cast<int>(r_.saturation.size());
+  } else if (on) {
+    r_.saturation[open[k] - 1].t_end_s = t + dt_;
+  } else {
+    open[k] = 0;
+  }
+}
+
+void RunAccumulator::step(double t, const Command& cmd, const Pose2& cmd_pose, const Pose2& pose,
+                          double v, double w, const std::array<WheelStep, kWheels>& wheels) {
+  const MotorParams& m = cfg_.motor;
+  EnergyLedger& L = r_.ledger;
+  double bus_W = 0, tau_left = 0, tau_right = 0;
+  for (int k = 0; k < kWheels; ++k) {
+    const WheelStep& s = wheels[k];
+    const double P_el = s.command.V * s.motor.i_mean_A;
+    const double P_emf = m.Ke_V_s_per_rad * s.w_rad_s * s.motor.i_mean_A;
+    const double P_mech = s.motor.torque_Nm * s.w_rad_s;
+    bus_W += P_el;
+    L.electrical_input_J += P_el * dt_;
+    L.copper_loss_J += m.Ra_ohm * s.motor.i2_mean_A2 * dt_;
+    L.magnetic_energy_change_J += 0.5 * m.La_H * (s.motor.i_end_A * s.motor.i_end_A - s.i0_A * s.i0_A);
+    L.gear_friction_loss_J += (P_emf - P_mech) * dt_;
+    L.wheel_work_J += P_mech * dt_;
+    // The exponential is monotonic within a step: its extremes are at the ends.
+    r_.peak_motor_current_A = std::max({r_.peak_motor_current_A, std::abs(s.i0_A), std::abs(s.motor.i_end_A)});
+    (isLeft(k) ? tau_left : tau_right) += s.motor.torque_Nm;
+    track(k, s.command.voltage_saturated, "voltage", open_voltage_, t);
+    track(k, s.command.current_limited, "current", open_current_, t);
+  }
+  // The driver is an ideal PWM stage: battery current = bus power / supply voltage.
+  const double Vs = cfg_.driver.supply_V;
+  if (bus_W >= 0) L.battery_drawn_J += bus_W * dt_;
+  else L.regenerated_J += -bus_W * dt_;
+  r_.peak_battery_current_A = std::max(r_.peak_battery_current_A, bus_W / Vs);
+  r_.paper_integrated_torque_Nms += (std::abs(tau_left) + std::abs(tau_right)) * dt_;
+  r_.distance_m += std::abs(v) * dt_;
+  const double dx = pose.x_m - cmd_pose.x_m, dy = pose.y_m - cmd_pose.y_m;
+  sq_dev_sum_ += dx * dx + dy * dy;
+  ++steps_;
+
+  if (steps_ % log_every_ == 0) {
+    LogRow row{};
+    row.t_s = t + dt_;
+    row.cmd_v_m_s = cmd.v_m_s;
+    row.cmd_w_rad_s = cmd.w_rad_s;
+    row.pose = pose;
+    row.v_m_s = v;
+    row.w_rad_s = w;
+    for (int k = 0; k < kWheels; ++k) {
+      row.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
+      row.torque_Nm[k] = wheels[k].motor.torque_Nm;
+      row.current_A[k] = wheels[k].motor.i_end_A;
+      row.voltage_V[k] = wheels[k].command.V;
+    }
+    row.battery_current_A = bus_W / Vs;
+    row.charge_drawn_Ah = L.battery_drawn_J / Vs / kSecondsPerHour;
+    row.energy_drawn_Wh = L.battery_drawn_J / kSecondsPerHour;
+    r_.log.push_back(row);
+  }
+}
+
+BackendResult RunAccumulator::finish(const Pose2& final_pose, const Pose2& cmd_end) {
+  r_.final_pose = final_pose;
+  const double Vs = cfg_.driver.supply_V;
+  const EnergyLedger& L = r_.ledger;
+  r_.duration_s = static_cast<double>(steps_) * dt_;
+  r_.charge_Ah = L.battery_drawn_J / Vs / kSecondsPerHour;
+  r_.regenerated_Ah = L.regenerated_J / Vs / kSecondsPerHour;
+  r_.net_charge_Ah = r_.charge_Ah - (cfg_.battery.accepts_regeneration ? r_.regenerated_Ah : 0.0);
+  r_.energy_Wh = L.battery_drawn_J / kSecondsPerHour;
+  r_.regenerated_Wh = L.regenerated_J / kSecondsPerHour;
+  r_.paper_current_figure_As = r_.paper_integrated_torque_Nms / cfg_.paper_torque_constant_Nm_per_A;
+  r_.final_pose_error_m = std::hypot(r_.final_pose.x_m - cmd_end.x_m, r_.final_pose.y_m - cmd_end.y_m);
+  r_.final_heading_error_rad = std::remainder(r_.final_pose.theta_rad - cmd_end.theta_rad, 2 * M_PI);
+  r_.path_deviation_rms_m = steps_ ? std::sqrt(sq_dev_sum_ / static_cast<double>(steps_)) : 0.0;
+  return r_;
+}
+
+}  // namespace amr

@@ -1,0 +1,42 @@
+// The bookkeeping every backend shares, fed once per step: battery power and charge, peak
+// currents, the motor half of the energy ledger, saturation intervals, the paper's integrated
+// torque, tracking error against the commanded pose, and the decimated log.
+#pragma once
+
+#include <array>
+
+#include "motor/dc_motor.h"
+#include "sim/run_config.h"
+#include "sim/run_result.h"
+
+namespace amr {
+
+struct WheelStep {
+  double w_rad_s = 0;      // wheel speed over the step
+  double i0_A = 0;         // current at the step start
+  MotorIntegrator::Step motor{};
+  VoltageCommand command;  // the voltage applied, with its limit flags
+};
+
+class RunAccumulator {
+ public:
+  RunAccumulator(const RunConfig& cfg, std::string backend);
+
+  // One step [t, t+dt]; pose/v/w are the robot's at the step end, cmd_pose the commanded pose.
+  void step(double t, const Command& cmd, const Pose2& cmd_pose, const Pose2& pose, double v,
+            double w, const std::array<WheelStep, kWheels>& wheels);
+  BackendResult& result() { return r_; }
+  // Closes open saturation intervals and fills the figures derived at the end.
+  BackendResult finish(const Pose2& final_pose, const Pose2& cmd_end_pose);
+
+ private:
+  const RunConfig& cfg_;
+  BackendResult r_;
+  double dt_;
+  long steps_ = 0, log_every_ = 1;
+  double sq_dev_sum_ = 0;
+  std::array<int, kWheels> open_voltage_{}, open_current_{};  // index+1 of an open interval, or 0
+  void track(int wheel, bool on, const char* kind, std::array<int, kWheels>& open, double t);
+};
+
+}  // namespace amr

@@ -1,0 +1,43 @@
+// Everything one run needs, resolved and validated: read-only for every backend.
+#pragma once
+
+#include <string>
+
+#include "analytic/dynamics.h"
+#include "analytic/kinematics.h"
+#include "control/wheel_controller.h"
+#include "model/robot_model.h"
+#include "motor/dc_motor.h"
+#include "trajectory/profile.h"
+
+namespace amr {
+
+struct BatteryOptions {
+  bool accepts_regeneration = true;  // else regenerated power is burnt in the driver's brake resistor
+};
+
+struct RunConfig {
+  std::string name;
+  RobotModel robot;
+  AnalyticParams analytic;      // the plant of the analytic backend (its variant chosen here)
+  Variant feedforward = Variant::Extended;  // the controller's inverse model
+  bool use_feedforward = true;
+  MotorParams motor;
+  DriverLimits driver;
+  ControllerGains gains;
+  BatteryOptions battery;
+  double paper_torque_constant_Nm_per_A = 0.32;  // converts ∫|τ| into the paper's "current"
+  Profile profile;
+  Pose2 start;
+  double dt_s = 1e-3;
+  double log_interval_s = 0.01;
+
+  // The analytic parameters with another variant (same robot, same friction).
+  AnalyticParams analyticAs(Variant v) const {
+    AnalyticParams p = analytic;
+    p.variant = v;
+    return p;
+  }
+};
+
+}  // namespace amr

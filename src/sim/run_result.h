@@ -1,0 +1,76 @@
+// What one backend produced for one run: the summary figures, the energy ledger, the motor-limit
+// report and the decimated time series. Plain data, written out by io/.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "analytic/kinematics.h"
+#include "model/robot_model.h"
+
+namespace amr {
+
+// Energy flows over the run [J]. Motor side: electrical = copper + magnetic + gear/friction +
+// wheel work. Robot side: wheel work = kinetic + rolling + sliding + viscous (+ residual).
+struct EnergyLedger {
+  double electrical_input_J = 0;      // Σ∫V·i dt over the four motors (net of regeneration)
+  double copper_loss_J = 0;           // Σ∫Ra·i² dt
+  double magnetic_energy_change_J = 0;  // Σ ½La(i_end² − i_start²)
+  double gear_friction_loss_J = 0;    // Σ∫(Ke·ω·i − τ·ω) dt: gearbox efficiency and friction
+  double wheel_work_J = 0;            // Σ∫τ·ω dt at the axles
+  double kinetic_energy_change_J = 0; // chassis and wheels
+  double rolling_resistance_J = 0;
+  double sliding_friction_J = 0;      // lateral (skid) sliding at the contacts
+  double viscous_J = 0;
+  double battery_drawn_J = 0;         // ∫max(P_bus, 0) dt
+  double regenerated_J = 0;           // ∫max(−P_bus, 0) dt: returned, or burnt in a brake resistor
+
+  double residual_J() const {
+    return electrical_input_J - copper_loss_J - magnetic_energy_change_J - gear_friction_loss_J -
+           kinetic_energy_change_J - rolling_resistance_J - sliding_friction_J - viscous_J;
+  }
+  double residualFraction() const {
+    return battery_drawn_J > 0 ? residual_J() / battery_drawn_J : 0.0;
+  }
+};
+
+struct SaturationInterval {
+  int wheel = 0;
+  std::string kind;  // "voltage" or "current"
+  double t_start_s = 0, t_end_s = 0;
+};
+
+struct LogRow {
+  double t_s;
+  double cmd_v_m_s, cmd_w_rad_s;
+  Pose2 pose;
+  double v_m_s, w_rad_s;
+  std::array<double, kWheels> wheel_speed_rad_s, torque_Nm, current_A, voltage_V;
+  double battery_current_A;
+  double charge_drawn_Ah, energy_drawn_Wh;
+};
+
+struct BackendResult {
+  std::string backend;  // "analytic:paper", "analytic:extended", "physics"
+  double duration_s = 0;
+  double distance_m = 0;
+  double peak_motor_current_A = 0;
+  double peak_battery_current_A = 0;
+  double charge_Ah = 0;            // drawn from the battery
+  double regenerated_Ah = 0;
+  double net_charge_Ah = 0;        // drawn − regenerated, if the battery accepts regeneration
+  double energy_Wh = 0;            // drawn from the battery
+  double regenerated_Wh = 0;
+  double paper_integrated_torque_Nms = 0;  // ∫(|τl| + |τr|) dt, side totals: the paper's quantity
+  double paper_current_figure_As = 0;      // that divided by the paper's torque constant
+  Pose2 final_pose;
+  double final_pose_error_m = 0;       // against the commanded profile's end pose
+  double final_heading_error_rad = 0;
+  double path_deviation_rms_m = 0;     // RMS distance to the commanded pose at the same time
+  EnergyLedger ledger;
+  std::vector<SaturationInterval> saturation;
+  std::vector<LogRow> log;
+};
+
+}  // namespace amr

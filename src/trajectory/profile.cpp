@@ -1,0 +1,36 @@
+#include "trajectory/profile.h"
+
+#include <algorithm>
+
+namespace amr {
+namespace {
+Command evaluate(const ProfilePiece& p, double t) {
+  const double tau = t - p.t0_s;
+  return {p.v0_m_s + p.a_m_s2 * tau, p.w0_rad_s + p.alpha_rad_s2 * tau, p.a_m_s2, p.alpha_rad_s2};
+}
+}  // namespace
+
+void Profile::append(double duration, double v0, double a, double w0, double alpha) {
+  if (duration <= 0) return;
+  pieces_.push_back({end_s_, duration, v0, a, w0, alpha});
+  end_s_ += duration;
+}
+
+void Profile::addEvent(const std::string& label) { events_.push_back({end_s_, label}); }
+
+Command Profile::sample(double t) const {
+  if (pieces_.empty() || t < 0 || t >= end_s_) return {};
+  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
+                             [](double x, const ProfilePiece& p) { return x < p.t0_s; });
+  return evaluate(*(it - 1), t);
+}
+
+Command ProfileCursor::at(double t) {
+  const auto& ps = p_->pieces();
+  if (ps.empty() || t < 0 || t >= p_->duration()) return {};
+  while (k_ + 1 < ps.size() && t >= ps[k_ + 1].t0_s) ++k_;
+  while (k_ > 0 && t < ps[k_].t0_s) --k_;
+  return evaluate(ps[k_], t);
+}
+
+}  // namespace amr

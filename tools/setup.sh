@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package amrtwin needs, then configures and builds it in build/.
+# Usage: tools/setup.sh            (as root, or with sudo available)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev          # linear algebra
+  libbullet-dev          # contact physics (Featherstone multibody)
+  liburdfdom-dev         # URDF parsing
+  libosmesa6-dev         # offscreen rendering, no display, no GPU
+  libcli11-dev           # command line
+  catch2                 # tests
+  nlohmann-json3-dev     # summary.json, params
+  libyaml-cpp-dev        # worlds/*.yaml, with line numbers in errors
+  libpng-dev             # PNG encoding
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo_cmd=""
+  [[ $(id -u) -eq 0 ]] || sudo_cmd="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo_cmd apt-get update -q
+  $sudo_cmd apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j "$(nproc)"
