@@ -4,6 +4,8 @@ project(amrtwin VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Whole-program optimisation: the per-step loop crosses small files (motor, controller, model).
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()

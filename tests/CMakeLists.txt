@@ -1,6 +1,29 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
+
+# Unit and integration tests of the core and the io layer (no process spawning).
 add_executable(amrtwin_tests
-  test_main.cpp)
+  motor/test_dc_motor.cpp
+  motor/test_datasheet.cpp
+  analytic/test_dynamics.cpp
+  trajectory/test_trapezoid.cpp
+  trajectory/test_route.cpp
+  sim/test_analytic_backend.cpp
+  sim/test_inverse_run.cpp
+  io/test_bad_input.cpp
+  io/test_robot_model.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_io Catch2::Catch2WithMain)
+target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(amrtwin_tests)
+
+# The command line as a user meets it: exit codes, messages, no half-written output.
+find_program(BASH bash REQUIRED)
+add_test(NAME cli.bad_input COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.run_default COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_default.sh
+         $<TARGET_FILE:amrtwin>)
+# An independent implementation of eqs (16)-(21), in Python, against `amrtwin inverse`.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.inverse_independent
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/inverse_independent.py
+         $<TARGET_FILE:amrtwin>)

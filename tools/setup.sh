@@ -5,12 +5,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config python3
   libeigen3-dev          # linear algebra
   libbullet-dev          # contact physics (Featherstone multibody)
   liburdfdom-dev         # URDF parsing
   libosmesa6-dev         # offscreen rendering, no display, no GPU
   libcli11-dev           # command line
+  libtinyxml-dev         # URDF line numbers in errors (urdfdom parses with it too)
   catch2                 # tests
   nlohmann-json3-dev     # summary.json, params
   libyaml-cpp-dev        # worlds/*.yaml, with line numbers in errors

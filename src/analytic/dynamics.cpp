@@ -8,31 +8,39 @@ const char* variantName(Variant v) { return v == Variant::Paper ? "paper" : "ext
 
 double sgn(double x) { return (x > 0) - (x < 0); }
 
-double AnalyticParams::massEff() const {
-  return variant == Variant::Paper ? m_kg : m_kg + 4.0 * wheel_inertia_kgm2 / (R_m * R_m);
-}
-double AnalyticParams::yawInertiaEff() const {
-  const double b = 0.5 * L_m;
-  return variant == Variant::Paper ? Iz_kgm2 : Iz_kgm2 + 4.0 * wheel_inertia_kgm2 * b * b / (R_m * R_m);
-}
-double AnalyticParams::rollingForce() const { return mu_r * m_kg * g_m_s2; }
-double AnalyticParams::slideMoment() const {
-  return variant == Variant::Paper ? 0.5 * L_m * mu_s * m_kg * g_m_s2 : mu_s * m_kg * g_m_s2 * a_m;
-}
-double AnalyticParams::viscousRot() const {
-  const double b = 0.5 * L_m;
-  return variant == Variant::Paper ? mu_v : mu_v * b * b;
+AnalyticCoeffs coefficients(const AnalyticParams& p) {
+  const double b = 0.5 * p.L_m, J4 = 4.0 * p.wheel_inertia_kgm2 / (p.R_m * p.R_m);
+  const double mg = p.m_kg * p.g_m_s2;
+  AnalyticCoeffs c{};
+  c.R_m = p.R_m;
+  c.L_m = p.L_m;
+  c.F_roll_N = p.mu_r * mg;
+  c.c_lin_N_s_per_m = p.mu_v;
+  if (p.variant == Variant::Paper) {
+    c.m_eff_kg = p.m_kg;
+    c.Iz_eff_kgm2 = p.Iz_kgm2;
+    c.M_slide_Nm = b * p.mu_s * mg;
+    c.c_rot_Nm_s = p.mu_v;
+    c.roll_has_sign = false;
+  } else {
+    c.m_eff_kg = p.m_kg + J4;
+    c.Iz_eff_kgm2 = p.Iz_kgm2 + J4 * b * b;
+    c.M_slide_Nm = p.mu_s * mg * p.a_m;
+    c.c_rot_Nm_s = p.mu_v * b * b;
+    c.roll_has_sign = true;
+  }
+  return c;
 }
 
-InverseResult inverseDynamics(const AnalyticParams& p, double v, double w, double dv, double dw) {
+InverseResult inverseDynamics(const AnalyticCoeffs& c, double v, double w, double dv, double dw) {
   InverseResult r;
-  const double roll = p.rollingHasSign() ? p.rollingForce() * sgn(v) : p.rollingForce();
-  r.F_total_N = p.massEff() * dv + roll + p.mu_v * v;                              // (16)
-  r.tau_total_Nm = p.yawInertiaEff() * dw + p.slideMoment() * sgn(w) + p.viscousRot() * w;  // (17)
-  r.F_right_N = 0.5 * r.F_total_N + r.tau_total_Nm / p.L_m;  // (18)
-  r.F_left_N = 0.5 * r.F_total_N - r.tau_total_Nm / p.L_m;   // (19)
-  r.tau_right_Nm = r.F_right_N * p.R_m;                      // (20)
-  r.tau_left_Nm = r.F_left_N * p.R_m;                        // (21)
+  const double roll = c.roll_has_sign ? c.F_roll_N * sgn(v) : c.F_roll_N;
+  r.F_total_N = c.m_eff_kg * dv + roll + c.c_lin_N_s_per_m * v;                       // (16)
+  r.tau_total_Nm = c.Iz_eff_kgm2 * dw + c.M_slide_Nm * sgn(w) + c.c_rot_Nm_s * w;     // (17)
+  r.F_right_N = 0.5 * r.F_total_N + r.tau_total_Nm / c.L_m;  // (18)
+  r.F_left_N = 0.5 * r.F_total_N - r.tau_total_Nm / c.L_m;   // (19)
+  r.tau_right_Nm = r.F_right_N * c.R_m;                      // (20)
+  r.tau_left_Nm = r.F_left_N * c.R_m;                        // (21)
   return r;
 }
 
@@ -48,16 +56,16 @@ double coulombAxisStep(double x, double M, double drive, double c, double Fc, do
 }
 }  // namespace
 
-BodyVelocity forwardStep(const AnalyticParams& p, const BodyVelocity& s, double tl, double tr,
+BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tl, double tr,
                          double dt) {
   BodyVelocity n;
-  const double push = (tl + tr) / p.R_m;  // (14): (τl + τr)/R
-  if (p.rollingHasSign())
-    n.v_m_s = coulombAxisStep(s.v_m_s, p.massEff(), push, p.mu_v, p.rollingForce(), dt);
+  const double push = (tl + tr) / c.R_m;  // (14): (τl + τr)/R
+  if (c.roll_has_sign)
+    n.v_m_s = coulombAxisStep(s.v_m_s, c.m_eff_kg, push, c.c_lin_N_s_per_m, c.F_roll_N, dt);
   else  // (14) as written: −μr·m·g whatever the direction
-    n.v_m_s = coulombAxisStep(s.v_m_s, p.massEff(), push - p.rollingForce(), p.mu_v, 0.0, dt);
-  const double turn = 0.5 * p.L_m / p.R_m * (tr - tl);  // (15): (L/2R)(τr − τl)
-  n.w_rad_s = coulombAxisStep(s.w_rad_s, p.yawInertiaEff(), turn, p.viscousRot(), p.slideMoment(), dt);
+    n.v_m_s = coulombAxisStep(s.v_m_s, c.m_eff_kg, push - c.F_roll_N, c.c_lin_N_s_per_m, 0.0, dt);
+  const double turn = 0.5 * c.L_m / c.R_m * (tr - tl);  // (15): (L/2R)(τr − τl)
+  n.w_rad_s = coulombAxisStep(s.w_rad_s, c.Iz_eff_kgm2, turn, c.c_rot_Nm_s, c.M_slide_Nm, dt);
   return n;
 }
 

@@ -30,12 +30,6 @@ struct AnalyticParams {
   double g_m_s2 = 9.81;     // g
   double wheel_inertia_kgm2 = 0;  // J per wheel: spin + reflected rotor (Extended only)
 
-  double massEff() const;         // m (Paper) or m + 4J/R² (Extended)        [kg]
-  double yawInertiaEff() const;   // Iz (Paper) or Iz + 4J·b²/R² (Extended)   [kg·m²]
-  double rollingForce() const;    // μr·m·g, (8)                              [N]
-  double slideMoment() const;     // (L/2)·μs·m·g (7),(9) or μs·m·g·a         [N·m]
-  double viscousRot() const;      // μv (11) or μv·b²                         [N·m·s/rad]
-  bool rollingHasSign() const { return variant == Variant::Extended; }
 };
 
 struct InverseResult {
@@ -45,11 +39,28 @@ struct InverseResult {
   double tau_left_Nm = 0, tau_right_Nm = 0;  // (20)-(21), side totals
 };
 
+// The lumped coefficients a variant uses, computed once per run (not per step).
+struct AnalyticCoeffs {
+  double m_eff_kg;        // m (Paper) or m + 4J/R² (Extended)
+  double Iz_eff_kgm2;     // Iz (Paper) or Iz + 4J·b²/R² (Extended)
+  double F_roll_N;        // μr·m·g, (8)
+  double M_slide_Nm;      // (L/2)·μs·m·g, (7),(9); or μs·m·g·a (Extended)
+  double c_lin_N_s_per_m; // μv, (10)
+  double c_rot_Nm_s;      // μv (11); or μv·b² (Extended)
+  double R_m, L_m;
+  bool roll_has_sign;     // Extended: rolling resistance opposes motion
+};
+AnalyticCoeffs coefficients(const AnalyticParams& p);
+
 double sgn(double x);  // −1, 0, +1
 
 // (16)-(21): the side torques that impose v(t), ω(t) with accelerations dv/dt, dω/dt.
-InverseResult inverseDynamics(const AnalyticParams& p, double v, double w, double dv_dt,
+InverseResult inverseDynamics(const AnalyticCoeffs& c, double v, double w, double dv_dt,
                               double dw_dt);
+inline InverseResult inverseDynamics(const AnalyticParams& p, double v, double w, double dv_dt,
+                                     double dw_dt) {
+  return inverseDynamics(coefficients(p), v, w, dv_dt, dw_dt);
+}
 
 struct BodyVelocity {
   double v_m_s = 0, w_rad_s = 0;
@@ -57,7 +68,7 @@ struct BodyVelocity {
 
 // One step of (14)-(15) under side torques τl, τr held over dt: semi-implicit, viscous implicit,
 // Coulomb terms stick-slip.
-BodyVelocity forwardStep(const AnalyticParams& p, const BodyVelocity& s, double tau_left,
+BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tau_left,
                          double tau_right, double dt);
 
 }  // namespace amr

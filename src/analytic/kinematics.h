@@ -25,12 +25,44 @@ inline void bodySpeedsFrom(const SideSpeeds& s, double R, double L, double& v, d
   w = R * (s.right_rad_s - s.left_rad_s) / L;
 }
 
-// (1)-(3) over one step with v, ω taken at the step's midpoint (second order).
-inline void integratePose(Pose2& p, double v_mid, double w_mid, double dt) {
-  const double theta_mid = p.theta_rad + 0.5 * w_mid * dt;
-  p.x_m += v_mid * std::cos(theta_mid) * dt;  // (1)
-  p.y_m += v_mid * std::sin(theta_mid) * dt;  // (2)
-  p.theta_rad += w_mid * dt;                  // (3)
+// cos and sin of a small angle by their Taylor series (|x| <= 0.1 rad: the first omitted term is
+// below 1e-20), else by the library.
+inline void sinCosSmall(double x, double& c, double& s) {
+  if (std::abs(x) > 0.1) {
+    c = std::cos(x);
+    s = std::sin(x);
+    return;
+  }
+  const double x2 = x * x;
+  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
+  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72 * (1 - x2 / 110)))));
 }
+
+// (1)-(3) step by step with v, ω at each step's midpoint (second order). It carries cos θ and
+// sin θ and rotates them by ω·dt each step, instead of evaluating sin and cos of θ.
+class PoseIntegrator {
+ public:
+  explicit PoseIntegrator(const Pose2& start)
+      : p_(start), c_(std::cos(start.theta_rad)), s_(std::sin(start.theta_rad)) {}
+
+  void step(double v_mid, double w_mid, double dt) {
+    double ch, sh;
+    sinCosSmall(0.5 * w_mid * dt, ch, sh);
+    const double cm = c_ * ch - s_ * sh, sm = s_ * ch + c_ * sh;  // heading at the midpoint
+    p_.x_m += v_mid * cm * dt;       // (1)
+    p_.y_m += v_mid * sm * dt;       // (2)
+    p_.theta_rad += w_mid * dt;      // (3)
+    c_ = cm * ch - sm * sh;
+    s_ = sm * ch + cm * sh;
+    const double k = 1.5 - 0.5 * (c_ * c_ + s_ * s_);  // keep (c, s) on the unit circle
+    c_ *= k;
+    s_ *= k;
+  }
+  const Pose2& pose() const { return p_; }
+
+ private:
+  Pose2 p_;
+  double c_, s_;
+};
 
 }  // namespace amr

@@ -9,26 +9,31 @@ namespace amr {
 
 Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt) {
   ProfileCursor cursor(profile);
-  Pose2 p = start;
+  PoseIntegrator p(start);
   const long n = std::lround(profile.duration() / dt);
   for (long s = 0; s < n; ++s) {
     const Command c = cursor.at((static_cast<double>(s) + 0.5) * dt);
-    integratePose(p, c.v_m_s, c.w_rad_s, dt);
+    p.step(c.v_m_s, c.w_rad_s, dt);
   }
-  return p;
+  return p.pose();
 }
 
 BackendResult runAnalytic(const RunConfig& cfg) {
-  const AnalyticParams& plant = cfg.analytic;
-  const AnalyticParams ff = cfg.analyticAs(cfg.feedforward);
+  const AnalyticCoeffs plant = coefficients(cfg.analytic);
+  // Model-matched feed-forward: each variant's controller inverts that variant (16)-(21).
+  const AnalyticCoeffs& ff = plant;
   const MotorIntegrator motor(cfg.motor, cfg.dt_s);
-  RunAccumulator acc(cfg, std::string("analytic:") + variantName(plant.variant));
-  std::array<WheelSpeedController, kWheels> controllers;
-  std::array<double, kWheels> current{};
+  RunAccumulator acc(cfg, std::string("analytic:") + variantName(cfg.analytic.variant));
+  // The plant ties a side's front and rear wheels to one speed, so their controllers and motors
+  // see identical inputs and hold identical states: each side is computed once, for both wheels.
+  constexpr int kSideWheel[2] = {kFrontLeft, kFrontRight};
+  std::array<WheelSpeedController, 2> controllers;
+  std::array<double, 2> current{};
   std::array<WheelStep, kWheels> wheels;
   ProfileCursor cursor(cfg.profile);
   BodyVelocity body;
-  Pose2 pose = cfg.start, cmd_pose = cfg.start;
+  PoseIntegrator pose(cfg.start), cmd_pose(cfg.start);
+  EnergyLedger& L = acc.result().ledger;
   const double dt = cfg.dt_s;
   const long n = std::lround(cfg.profile.duration() / dt);
   for (long s = 0; s < n; ++s) {
@@ -36,46 +41,48 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     const Command cmd = cursor.at(t);
     const SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, plant.R_m, plant.L_m);
     const SideSpeeds actual = wheelSpeedsFor(body.v_m_s, body.w_rad_s, plant.R_m, plant.L_m);
-    double tau_ff_left = 0, tau_ff_right = 0;
+    double tau_ff[2] = {0, 0};
     if (cfg.use_feedforward) {
       const InverseResult inv = inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2, cmd.dw_rad_s2);
-      tau_ff_left = 0.5 * inv.tau_left_Nm;  // two motors a side share the side torque
-      tau_ff_right = 0.5 * inv.tau_right_Nm;
+      tau_ff[0] = 0.5 * inv.tau_left_Nm;  // two motors a side share the side torque
+      tau_ff[1] = 0.5 * inv.tau_right_Nm;
     }
-    double tau_left = 0, tau_right = 0;
-    for (int k = 0; k < kWheels; ++k) {
-      const bool left = isLeft(k);
-      const double w_target = left ? target.left_rad_s : target.right_rad_s;
-      const double w_wheel = left ? actual.left_rad_s : actual.right_rad_s;
-      WheelStep& ws = wheels[k];
+    double side_torque[2];
+    for (int side = 0; side < 2; ++side) {
+      const double w_target = side == 0 ? target.left_rad_s : target.right_rad_s;
+      const double w_wheel = side == 0 ? actual.left_rad_s : actual.right_rad_s;
+      WheelStep& ws = wheels[kSideWheel[side]];
       ws.w_rad_s = w_wheel;
-      ws.i0_A = current[k];
-      ws.command = controllers[k].update(cfg.motor, cfg.driver, cfg.gains, w_target, w_wheel,
-                                         left ? tau_ff_left : tau_ff_right, dt);
-      ws.motor = motor.step(current[k], ws.command.V, w_wheel);
-      current[k] = ws.motor.i_end_A;
-      (left ? tau_left : tau_right) += ws.motor.torque_Nm;
+      ws.i0_A = current[side];
+      ws.command = controllers[side].update(cfg.motor, cfg.driver, cfg.gains, w_target, w_wheel,
+                                            tau_ff[side], dt);
+      ws.motor = motor.step(current[side], ws.command.V, w_wheel);
+      current[side] = ws.motor.i_end_A;
+      side_torque[side] = 2.0 * ws.motor.torque_Nm;
     }
-    const BodyVelocity next = forwardStep(plant, body, tau_left, tau_right, dt);
+    wheels[kRearLeft] = wheels[kFrontLeft];
+    wheels[kRearRight] = wheels[kFrontRight];
+    const BodyVelocity next = forwardStep(plant, body, side_torque[0], side_torque[1], dt);
     const double v_mid = 0.5 * (body.v_m_s + next.v_m_s), w_mid = 0.5 * (body.w_rad_s + next.w_rad_s);
-    integratePose(pose, v_mid, w_mid, dt);
+    pose.step(v_mid, w_mid, dt);
     const Command cmd_mid = cursor.at(t + 0.5 * dt);
-    integratePose(cmd_pose, cmd_mid.v_m_s, cmd_mid.w_rad_s, dt);
+    cmd_pose.step(cmd_mid.v_m_s, cmd_mid.w_rad_s, dt);
 
     // Robot half of the ledger: where the wheel work went, at the step's mid speeds.
-    EnergyLedger& L = acc.result().ledger;
-    L.kinetic_energy_change_J += 0.5 * plant.massEff() * (next.v_m_s * next.v_m_s - body.v_m_s * body.v_m_s) +
-                                 0.5 * plant.yawInertiaEff() * (next.w_rad_s * next.w_rad_s - body.w_rad_s * body.w_rad_s);
-    L.rolling_resistance_J += plant.rollingForce() * (plant.rollingHasSign() ? std::abs(v_mid) : v_mid) * dt;
-    L.sliding_friction_J += plant.slideMoment() * std::abs(w_mid) * dt;
-    L.viscous_J += (plant.mu_v * v_mid * v_mid + plant.viscousRot() * w_mid * w_mid) * dt;
+    L.kinetic_energy_change_J +=
+        0.5 * plant.m_eff_kg * (next.v_m_s * next.v_m_s - body.v_m_s * body.v_m_s) +
+        0.5 * plant.Iz_eff_kgm2 * (next.w_rad_s * next.w_rad_s - body.w_rad_s * body.w_rad_s);
+    L.rolling_resistance_J += plant.F_roll_N * (plant.roll_has_sign ? std::abs(v_mid) : v_mid) * dt;
+    L.sliding_friction_J += plant.M_slide_Nm * std::abs(w_mid) * dt;
+    L.viscous_J += (plant.c_lin_N_s_per_m * v_mid * v_mid + plant.c_rot_Nm_s * w_mid * w_mid) * dt;
     body = next;
-    if (!std::isfinite(body.v_m_s) || !std::isfinite(body.w_rad_s) || !std::isfinite(current[0]))
+    if (!std::isfinite(body.v_m_s) || !std::isfinite(body.w_rad_s) || !std::isfinite(current[0]) ||
+        !std::isfinite(current[1]))
       throw std::runtime_error("analytic backend: state not finite at step " + std::to_string(s) +
                                " (t = " + std::to_string(t) + " s)");
-    acc.step(t, cmd, cmd_pose, pose, body.v_m_s, body.w_rad_s, wheels);
+    acc.step(t, cmd, cmd_pose.pose(), pose.pose(), body.v_m_s, body.w_rad_s, wheels);
   }
-  return acc.finish(pose, cmd_pose);
+  return acc.finish(pose.pose(), cmd_pose.pose());
 }
 
 }  // namespace amr

@@ -31,6 +31,9 @@ void RunAccumulator::step(double t, const Command& cmd, const Pose2& cmd_pose, c
   const MotorParams& m = cfg_.motor;
   EnergyLedger& L = r_.ledger;
   double bus_W = 0, tau_left = 0, tau_right = 0;
+  // The exponential is monotonic within a step: its extremes are at the ends, and each step's
+  // start is the previous step's end (the first starts at rest).
+  double peak_A = r_.peak_motor_current_A;
   for (int k = 0; k < kWheels; ++k) {
     const WheelStep& s = wheels[k];
     const double P_el = s.command.V * s.motor.i_mean_A;
@@ -42,13 +45,13 @@ void RunAccumulator::step(double t, const Command& cmd, const Pose2& cmd_pose, c
     L.magnetic_energy_change_J += 0.5 * m.La_H * (s.motor.i_end_A * s.motor.i_end_A - s.i0_A * s.i0_A);
     L.gear_friction_loss_J += (P_emf - P_mech) * dt_;
     L.wheel_work_J += P_mech * dt_;
-    // The exponential is monotonic within a step: its extremes are at the ends.
-    r_.peak_motor_current_A = std::max({r_.peak_motor_current_A, std::abs(s.i0_A), std::abs(s.motor.i_end_A)});
+    peak_A = std::max(peak_A, std::abs(s.motor.i_end_A));
     (isLeft(k) ? tau_left : tau_right) += s.motor.torque_Nm;
-    track(k, s.command.voltage_saturated, "voltage", open_voltage_, t);
-    track(k, s.command.current_limited, "current", open_current_, t);
+    if (s.command.voltage_saturated || open_voltage_[k]) track(k, s.command.voltage_saturated, "voltage", open_voltage_, t);
+    if (s.command.current_limited || open_current_[k]) track(k, s.command.current_limited, "current", open_current_, t);
   }
   // The driver is an ideal PWM stage: battery current = bus power / supply voltage.
+  r_.peak_motor_current_A = peak_A;
   const double Vs = cfg_.driver.supply_V;
   if (bus_W >= 0) L.battery_drawn_J += bus_W * dt_;
   else L.regenerated_J += -bus_W * dt_;

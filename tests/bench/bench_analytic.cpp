@@ -1,1 +1,33 @@
-int main(){return 0;}
+// Benchmark (not a test): analytic-backend steps per second on one core, logging decimated to
+// 10 ms. A "step" is one 1 ms step of the whole loop: profile, four wheel controllers with the
+// inverse-model feed-forward, four exact motor integrations, eqs (14)-(15), kinematics and the
+// energy ledger. Run: build/amrtwin_bench [seconds-of-route-repeats]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "scenario/scenario.h"
+#include "sim/analytic_backend.h"
+
+int main(int argc, char** argv) {
+  using Clock = std::chrono::steady_clock;
+  const int laps = argc > 1 ? std::atoi(argv[1]) : 200;
+  amr::Scenario sc = amr::loadScenario(amr::kDefaultScenario);
+  // One long run: the square driven `laps` times in one profile (a shift's worth of laps).
+  amr::Route route = sc.route;
+  for (int k = 1; k < laps; ++k)
+    for (size_t w = 1; w < sc.route.waypoints_m.size(); ++w) route.waypoints_m.push_back(sc.route.waypoints_m[w]);
+  sc.run.profile = amr::buildProfile(route, sc.limits);
+  const long steps = std::lround(sc.run.profile.duration() / sc.run.dt_s);
+  for (amr::Variant v : {amr::Variant::Paper, amr::Variant::Extended}) {
+    sc.run.analytic.variant = v;
+    const auto t0 = Clock::now();
+    const amr::BackendResult r = amr::runAnalytic(sc.run);
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::printf("analytic:%-9s %ld steps (%.0f s simulated) in %.3f s: %.2f M steps/s, %.0fx real time, "
+                "log %zu rows, charge %.4f Ah\n",
+                amr::variantName(v), steps, sc.run.profile.duration(), s, static_cast<double>(steps) / s / 1e6,
+                sc.run.profile.duration() / s, r.log.size(), r.charge_Ah);
+  }
+  return 0;
+}

@@ -1,0 +1,92 @@
+// Eqs (14)-(21) on hand-computed cases with easy arithmetic.
+#include <catch2/catch.hpp>
+
+#include "analytic/dynamics.h"
+#include "analytic/kinematics.h"
+
+using namespace amr;
+
+namespace {
+AnalyticParams easy(Variant v) {
+  AnalyticParams p;
+  p.variant = v;
+  p.m_kg = 10;
+  p.Iz_kgm2 = 0.2;
+  p.R_m = 0.1;
+  p.L_m = 0.5;
+  p.a_m = 0.2;
+  p.mu_r = 0.01;
+  p.mu_s = 0.1;
+  p.mu_v = 0.5;
+  p.g_m_s2 = 10;
+  p.wheel_inertia_kgm2 = 0.001;
+  return p;
+}
+constexpr double kExact = 1e-12;
+}  // namespace
+
+TEST_CASE("eqs (16)-(21) as written, by hand") {
+  // v = 1, ω = 2, dv/dt = 0.5, dω/dt = 1:
+  // (16) F = 10·0.5 + 0.01·10·10 + 0.5·1 = 6.5 N
+  // (17) τ = 0.2·1 + 0.25·0.1·10·10·1 + 0.5·2 = 3.7 N·m
+  // (18) F_r = 3.25 + 3.7/0.5 = 10.65 N; (19) F_l = −4.15 N; (20),(21) ×R
+  const InverseResult r = inverseDynamics(easy(Variant::Paper), 1.0, 2.0, 0.5, 1.0);
+  CHECK(r.F_total_N == Approx(6.5).epsilon(kExact));
+  CHECK(r.tau_total_Nm == Approx(3.7).epsilon(kExact));
+  CHECK(r.F_right_N == Approx(10.65).epsilon(kExact));
+  CHECK(r.F_left_N == Approx(-4.15).epsilon(kExact));
+  CHECK(r.tau_right_Nm == Approx(1.065).epsilon(kExact));
+  CHECK(r.tau_left_Nm == Approx(-0.415).epsilon(kExact));
+}
+
+TEST_CASE("the paper's rolling resistance has no sign; sgn(0) = 0 for sliding") {
+  // At rest: F = μr·m·g = 1 N pushes forward to hold against (8) as written; no sliding moment.
+  const InverseResult r = inverseDynamics(easy(Variant::Paper), 0.0, 0.0, 0.0, 0.0);
+  CHECK(r.F_total_N == Approx(1.0).epsilon(kExact));
+  CHECK(r.tau_total_Nm == 0.0);
+  // Reversing: the paper still charges +1 N, i.e. rolling resistance *helps* backward motion.
+  CHECK(inverseDynamics(easy(Variant::Paper), -1.0, 0.0, 0.0, 0.0).F_total_N == Approx(1.0 - 0.5));
+}
+
+TEST_CASE("extended variant, by hand") {
+  // m_eff = 10 + 4·0.001/0.01 = 10.4 kg; b = 0.25, Iz_eff = 0.2 + 4·0.001·0.0625/0.01 = 0.225
+  // F = 10.4·0.5 + 1·sgn(1) + 0.5·1 = 6.7 N
+  // τ = 0.225·1 + 0.1·10·10·0.2·1 + 0.5·0.0625·2 = 0.225 + 2 + 0.0625 = 2.2875 N·m
+  const InverseResult r = inverseDynamics(easy(Variant::Extended), 1.0, 2.0, 0.5, 1.0);
+  CHECK(r.F_total_N == Approx(6.7).epsilon(kExact));
+  CHECK(r.tau_total_Nm == Approx(2.2875).epsilon(kExact));
+  CHECK(inverseDynamics(easy(Variant::Extended), -1.0, 0.0, 0.0, 0.0).F_total_N == Approx(-1.5));
+  CHECK(inverseDynamics(easy(Variant::Extended), 0.0, 0.0, 0.0, 0.0).F_total_N == 0.0);
+}
+
+TEST_CASE("forward (14)-(15) under the inverse torques reproduces the imposed accelerations") {
+  for (Variant v : {Variant::Paper, Variant::Extended}) {
+    const AnalyticParams p = easy(v);
+    const double dt = 1e-6;  // small: the viscous term is implicit, an O(dt) difference
+    const InverseResult r = inverseDynamics(p, 1.0, 2.0, 0.5, 1.0);
+    const BodyVelocity n = forwardStep(coefficients(p), {1.0, 2.0}, r.tau_left_Nm, r.tau_right_Nm, dt);
+    CHECK((n.v_m_s - 1.0) / dt == Approx(0.5).epsilon(1e-5));
+    CHECK((n.w_rad_s - 2.0) / dt == Approx(1.0).epsilon(1e-4));
+  }
+}
+
+TEST_CASE("Coulomb sliding holds the yaw at rest below the friction bound and stops at zero") {
+  const AnalyticParams p = easy(Variant::Paper);  // sliding moment (L/2)μs·m·g = 2.5 N·m
+  // Side torque difference giving a turning moment (L/2R)(τr − τl) = 2.4 N·m < 2.5: no motion.
+  const double d = 2.4 / (0.5 * p.L_m / p.R_m);
+  CHECK(forwardStep(coefficients(p), {0, 0}, -0.5 * d, 0.5 * d, 1e-3).w_rad_s == 0.0);
+  // Coasting yaw decelerates through zero and stays there, not oscillating.
+  BodyVelocity s{0, 0.01};
+  for (int k = 0; k < 10; ++k) s = forwardStep(coefficients(p), s, 0, 0, 1e-3);
+  CHECK(s.w_rad_s == 0.0);
+}
+
+TEST_CASE("kinematics (4)-(5) and their inverse") {
+  const SideSpeeds s = wheelSpeedsFor(1.0, 2.0, 0.1, 0.5);  // v_r = 1.5, v_l = 0.5 m/s
+  CHECK(s.right_rad_s == Approx(15.0));
+  CHECK(s.left_rad_s == Approx(5.0));
+  double v, w;
+  bodySpeedsFrom(s, 0.1, 0.5, v, w);
+  CHECK(v == Approx(1.0));
+  CHECK(w == Approx(2.0));
+}

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The command line refuses bad input: a message naming the file, line and field; a non-zero exit;
+# and no output folder or file, not even a half-written one.
+set -u
+amrtwin=$1 src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+
+expect_refusal() {  # name, expected message part, output path that must not appear, command...
+  local name=$1 want=$2 out=$3
+  shift 3
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$?
+  if ((rc == 0)); then echo "FAIL $name: exit 0"; fail=1; fi
+  if ! grep -qF -- "$want" "$work/stderr"; then
+    echo "FAIL $name: stderr lacks '$want':"; cat "$work/stderr"; fail=1
+  fi
+  if [[ -e $out ]] || compgen -G "$(dirname "$out")/.$(basename "$out").partial-*" >/dev/null; then
+    echo "FAIL $name: '$out' (or its staging folder) exists"; fail=1
+  fi
+  ((fail)) || echo "ok   $name"
+}
+
+cp "$src/urdf/amr_skid4.urdf" "$work/robot.urdf"
+cp "$src/urdf/motors/pololu_37d_12v_50to1.yaml" "$work/motor.yaml"
+sed -e 's#../urdf/amr_skid4.urdf#robot.urdf#' -e 's#../urdf/motors/pololu_37d_12v_50to1.yaml#motor.yaml#' \
+  "$src/worlds/square_sharp_corners.yaml" >"$work/good.yaml"
+
+expect_refusal missing-file "no/such.yaml: expected an existing, readable file" "$work/out1" \
+  "$amrtwin" run "$work/no/such.yaml" --out "$work/out1"
+
+sed 's/  v_max_m_s: 0.3/  v_mx_m_s: 0.3/' "$work/good.yaml" >"$work/unknown.yaml"
+expect_refusal unknown-key "unknown.yaml:16: 'limits.v_mx_m_s'" "$work/out2" \
+  "$amrtwin" run "$work/unknown.yaml" --out "$work/out2"
+
+sed 's/  a_max_m_s2: 0.5/  a_max_m_s2: nan/' "$work/good.yaml" >"$work/nan.yaml"
+expect_refusal nan "nan.yaml:17: 'limits.a_max_m_s2': expected a number, got 'nan'" "$work/out3" \
+  "$amrtwin" run "$work/nan.yaml" --out "$work/out3"
+
+sed 's/<mass value="0.4"\/>/<mass value="-0.4"\/>/' "$work/robot.urdf" >"$work/neg.urdf"
+sed 's#robot.urdf#neg.urdf#' "$work/good.yaml" >"$work/neg.yaml"
+expect_refusal negative-mass "neg.urdf:35: '<mass value=...>': expected a number >= 0" "$work/out4" \
+  "$amrtwin" run "$work/neg.yaml" --out "$work/out4"
+
+sed 's#</robot>#</robt>#' "$work/robot.urdf" >"$work/bad.urdf"
+sed 's#robot.urdf#bad.urdf#' "$work/good.yaml" >"$work/bad.yaml"
+expect_refusal malformed-urdf "bad.urdf:" "$work/out5" "$amrtwin" run "$work/bad.yaml" --out "$work/out5"
+
+# One good scenario and one bad: the good one must not be written either.
+expect_refusal good-and-bad "unknown.yaml:16" "$work/out6" \
+  "$amrtwin" run "$work/good.yaml" "$work/unknown.yaml" --out "$work/out6"
+
+printf 't,v,w\n0,0,0\n0.2,0.1,0\n0.1,0.2,0\n' >"$work/back.csv"
+expect_refusal non-increasing-time "back.csv:4: 't': expected time strictly increasing" "$work/inv.csv" \
+  "$amrtwin" inverse "$work/back.csv" --out "$work/inv.csv"
+
+# A failed run leaves an earlier good result in place.
+"$amrtwin" run "$work/good.yaml" --out "$work/keep" >/dev/null || { echo "FAIL good run"; fail=1; }
+"$amrtwin" run "$work/unknown.yaml" --out "$work/keep" >/dev/null 2>&1
+[[ -f $work/keep/summary.json ]] && echo "ok   earlier-result-kept" || { echo "FAIL earlier result lost"; fail=1; }
+exit $fail

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The README's main job: `amrtwin run` with no scenario runs the paper's square experiments and
+# writes the summary with every field the README promises.
+set -eu
+amrtwin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$amrtwin" run --out "$work/out" >"$work/stdout"
+for s in square_sharp_corners square_rounded_corners; do
+  test -s "$work/out/$s/timeseries.csv"
+  for field in duration_s distance_m peak_motor_current_A charge_Ah energy_Wh \
+               paper_integrated_torque_Nms paper_current_figure_As energy_ledger residual_fraction \
+               copper_loss_J gear_friction_loss_J kinetic_energy_change_J rolling_resistance_J; do
+    grep -q "\"$field\"" "$work/out/$s/summary.json" || { echo "missing $field in $s"; exit 1; }
+  done
+done
+grep -q "analytic:paper" "$work/stdout"
+# Same inputs, same bytes.
+"$amrtwin" run --out "$work/again" >/dev/null
+diff -r "$work/out" "$work/again"
+echo "ok"

@@ -1,0 +1,86 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "io/run_writer.h"
+#include "io/summary_json.h"
+#include "scenario/scenario.h"
+#include "sim/analytic_backend.h"
+
+using namespace amr;
+
+namespace {
+const std::string kSharp = AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml";
+const std::string kRounded = AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml";
+
+// The motor ledger is exact per step; the robot side takes the plant's mid-step speeds while the
+// back-EMF uses the step-start speed, an O(dt) mismatch of ~1e-4 of the input at 1 ms.
+constexpr double kAnalyticLedgerClosure = 1e-3;
+// With the feed-forward of the plant's own inverse, the PI only corrects the one-step lag of the
+// motor current: the applied torque integral stays within 0.5 % of the Simulink-block figure.
+constexpr double kModelMatchedTorque = 5e-3;
+// Tracking with a model-matched feed-forward: sub-millimetre at the end of a 4 m square.
+constexpr double kModelMatchedPose_m = 1e-3;
+
+double commandedDistance(const Scenario& sc) {
+  double d = 0;
+  for (const auto& p : sc.run.profile.pieces())
+    d += std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
+  return d;
+}
+}  // namespace
+
+TEST_CASE("both squares: ledger closes, tracking is tight, paper figure matches the block") {
+  for (const std::string& file : {kSharp, kRounded}) {
+    const Scenario sc = loadScenario(file);
+    const ScenarioRun run = runScenario(sc, RunOptions{});
+    REQUIRE(run.results.size() == 2);
+    INFO(file);
+    for (const BackendResult& r : run.results) {
+      INFO(r.backend);
+      CHECK(std::abs(r.ledger.residualFraction()) < kAnalyticLedgerClosure);
+      CHECK(r.final_pose_error_m < kModelMatchedPose_m);
+      CHECK(r.saturation.empty());
+      CHECK(r.distance_m == Approx(commandedDistance(sc)).epsilon(1e-4));
+      CHECK(r.energy_Wh == Approx(r.charge_Ah * sc.run.driver.supply_V));
+      CHECK(r.peak_motor_current_A < 5.5);
+    }
+    const double block = run.summary["paper_block"]["paper_integrated_torque_Nms"];
+    CHECK(run.results[0].backend == "analytic:paper");
+    CHECK(run.results[0].paper_integrated_torque_Nms == Approx(block).epsilon(kModelMatchedTorque));
+  }
+}
+
+TEST_CASE("the extended variant costs less than the paper's on this robot, for known reasons") {
+  // a = 0.10 m < b = 0.14 m: the skid moment μ·m·g·a is below the paper's μ·m·g·L/2, and the
+  // paper's rolling resistance keeps pushing at rest while rotating in place.
+  const Scenario sc = loadScenario(kSharp);
+  const ScenarioRun run = runScenario(sc, RunOptions{});
+  CHECK(run.results[1].ledger.sliding_friction_J <
+        run.results[0].ledger.sliding_friction_J * (0.10 / 0.14) * 1.01);
+  CHECK(run.results[1].charge_Ah < run.results[0].charge_Ah);
+}
+
+TEST_CASE("two identical runs give identical bytes") {
+  const Scenario sc = loadScenario(kRounded);
+  const std::string a = runScenario(sc, RunOptions{}).summary.dump();
+  const std::string b = runScenario(sc, RunOptions{}).summary.dump();
+  CHECK(a == b);
+}
+
+TEST_CASE("a profile faster than the motors can follow is flagged, not silently distorted") {
+  Scenario sc = loadScenario(kSharp);
+  sc.limits.v_max_m_s = 1.6;  // wheel speed 26.7 rad/s > the 20.9 rad/s no-load speed
+  sc.limits.a_max_m_s2 = 3.0;  // so that 1 m legs reach it
+  sc.run.profile = buildProfile(sc.route, sc.limits);
+  const BackendResult r = runAnalytic(sc.run);
+  REQUIRE_FALSE(r.saturation.empty());
+  CHECK(r.saturation.front().kind == "voltage");
+  CHECK(r.path_deviation_rms_m > 0.05);
+}
+
+TEST_CASE("a heavier robot draws more charge over the same route") {
+  Scenario sc = loadScenario(kRounded);
+  const double base = runAnalytic(sc.run).charge_Ah;
+  sc.run.analytic.m_kg += 5.0;
+  CHECK(runAnalytic(sc.run).charge_Ah > base * 1.2);
+}
