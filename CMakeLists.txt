@@ -56,6 +56,13 @@ target_include_directories(amrtwin_core PUBLIC src)
 target_link_libraries(amrtwin_core PUBLIC Eigen3::Eigen)
 
 # Adapters: one per third-party library.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)  # double: energy sums over 1e5 steps
+add_library(amrtwin_physics STATIC
+  src/physics/wheel_aligned_solver.cpp
+  src/physics/bullet_robot.cpp
+  src/physics/physics_backend.cpp)
+target_link_libraries(amrtwin_physics PUBLIC amrtwin_core PRIVATE PkgConfig::BULLET)
+
 add_library(amrtwin_urdf STATIC src/urdf/urdf_loader.cpp)
 target_link_libraries(amrtwin_urdf PUBLIC amrtwin_core PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML)
 
@@ -71,7 +78,7 @@ add_library(amrtwin_io STATIC
   src/io/params_json.cpp
   src/io/run_writer.cpp
   ${EMBED_CPP})
-target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf nlohmann_json::nlohmann_json
+target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp)
 
 add_executable(amrtwin src/cli/main.cpp)

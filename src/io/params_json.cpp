@@ -40,8 +40,8 @@ nlohmann::json paramsJson(const Scenario& sc) {
   };
   j["driver"] = {{"V_supply", q(r.driver.supply_V, "V", "supply voltage bound")},
                  {"I_limit", q(r.driver.current_limit_A, "A", "driver current limit (1e300 = none)")}};
-  j["floor"] = {{"lateral_friction", sc.floor.lateral_friction},
-                {"rolling_friction_m", sc.floor.rolling_friction_m}};
+  j["floor"] = {{"lateral_friction", r.floor.lateral_friction},
+                {"rolling_friction_m", r.floor.rolling_friction_m}};
   j["limits"] = {{"v_max", q(sc.limits.v_max_m_s, "m/s", "")},
                  {"a_max", q(sc.limits.a_max_m_s2, "m/s^2", "")},
                  {"w_max", q(sc.limits.w_max_rad_s, "rad/s", "")},

@@ -5,6 +5,7 @@
 #include "io/output_dir.h"
 #include "io/summary_json.h"
 #include "io/timeseries_csv.h"
+#include "physics/physics_backend.h"
 #include "sim/analytic_backend.h"
 #include "sim/inverse_run.h"
 
@@ -17,6 +18,7 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
     cfg.analytic.variant = v;
     run.results.push_back(runAnalytic(cfg));
   }
+  if (opt.physics) run.results.push_back(runPhysics(sc.run));
   const SampledProfile cmd = sampleProfile(sc.run.profile, sc.run.dt_s);
   const InverseOutput block = runInverse(cmd, sc.run.analyticAs(Variant::Paper), sc.run.motor,
                                          sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);

@@ -11,7 +11,8 @@
 namespace amr {
 
 struct RunOptions {
-  std::vector<Variant> analytic_variants = {Variant::Paper, Variant::Extended};
+  std::vector<Variant> analytic_variants = {Variant::Paper, Variant::Extended};  // empty: none
+  bool physics = true;
 };
 
 struct ScenarioRun {

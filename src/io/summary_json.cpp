@@ -12,6 +12,8 @@ nlohmann::json ledgerJson(const EnergyLedger& L) {
           {"rolling_resistance_J", L.rolling_resistance_J},
           {"sliding_friction_J", L.sliding_friction_J},
           {"viscous_J", L.viscous_J},
+          {"potential_energy_change_J", L.potential_energy_change_J},
+          {"contact_normal_J", L.contact_normal_J},
           {"battery_drawn_J", L.battery_drawn_J},
           {"regenerated_J", L.regenerated_J},
           {"residual_J", L.residual_J()},
@@ -42,6 +44,13 @@ nlohmann::json backendJson(const BackendResult& r) {
   for (const auto& s : r.saturation)
     sat.push_back({{"wheel", kWheelNames[s.wheel]}, {"kind", s.kind}, {"t_start_s", s.t_start_s}, {"t_end_s", s.t_end_s}});
   j["saturation"] = {{"intervals", sat}, {"any", !r.saturation.empty()}};
+  if (r.has_contact_stats)
+    for (int k = 0; k < kWheels; ++k) {
+      const WheelContactStats& w = r.wheel_contact[k];
+      j["wheels"][kWheelNames[k]] = {{"mean_normal_force_N", w.mean_normal_force_N},
+                                     {"slip_longitudinal_rms_m_s", w.slip_longitudinal_rms_m_s},
+                                     {"slip_lateral_rms_m_s", w.slip_lateral_rms_m_s}};
+    }
   return j;
 }
 

@@ -16,18 +16,12 @@
 
 namespace amr {
 
-struct FloorParams {
-  double lateral_friction = 1.0;    // [-] multiplies the wheels' (Bullet's combination rule)
-  double rolling_friction_m = 0.0;  // [m] Bullet's rolling friction length
-};
-
 struct Scenario {
   std::string source;  // the file
   std::string urdf_path, motor_path;
   RunConfig run;
   Route route;
   MotionLimits limits;
-  FloorParams floor;
   MotorDatasheet datasheet;
   MotorDerivation motor_derivation;
 };

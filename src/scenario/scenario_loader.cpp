@@ -38,8 +38,8 @@ Scenario loadScenario(const std::string& path) {
   robot.finish();
 
   const YamlMap floor = y.map("floor");
-  sc.floor.lateral_friction = floor.positive("lateral_friction", 1.0);
-  sc.floor.rolling_friction_m = floor.nonNegative("rolling_friction_m", 0.0);
+  run.floor.lateral_friction = floor.positive("lateral_friction", 1.0);
+  run.floor.rolling_friction_m = floor.nonNegative("rolling_friction_m", 0.0);
   floor.finish();
 
   const YamlMap route = y.map("route");
@@ -99,7 +99,7 @@ Scenario loadScenario(const std::string& path) {
   a.a_m = run.robot.halfWheelbase();
   a.mu_v = viscous;
   a.wheel_inertia_kgm2 = run.robot.wheel_spin_inertia_kgm2 + run.motor.rotor_inertia_kgm2;
-  lumpFriction(a, run.robot, sc.floor);
+  lumpFriction(a, run.robot, run.floor);
 
   try {
     run.profile = buildProfile(sc.route, sc.limits);

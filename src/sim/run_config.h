@@ -6,8 +6,10 @@
 #include "analytic/dynamics.h"
 #include "analytic/kinematics.h"
 #include "control/wheel_controller.h"
+#include "model/floor.h"
 #include "model/robot_model.h"
 #include "motor/dc_motor.h"
+#include "sim/physics_settings.h"
 #include "trajectory/profile.h"
 
 namespace amr {
@@ -19,6 +21,8 @@ struct BatteryOptions {
 struct RunConfig {
   std::string name;
   RobotModel robot;
+  FloorParams floor;
+  PhysicsSettings physics;
   AnalyticParams analytic;      // the plant of the analytic backend (its variant chosen here)
   Variant feedforward = Variant::Extended;  // the controller's inverse model
   bool use_feedforward = true;

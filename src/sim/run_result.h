@@ -23,12 +23,15 @@ struct EnergyLedger {
   double rolling_resistance_J = 0;
   double sliding_friction_J = 0;      // lateral (skid) sliding at the contacts
   double viscous_J = 0;
+  double potential_energy_change_J = 0;  // physics: the CoMs' height changes (contact deflection)
+  double contact_normal_J = 0;        // physics: work into the soft normal contacts (spring, damper)
   double battery_drawn_J = 0;         // ∫max(P_bus, 0) dt
   double regenerated_J = 0;           // ∫max(−P_bus, 0) dt: returned, or burnt in a brake resistor
 
   double residual_J() const {
     return electrical_input_J - copper_loss_J - magnetic_energy_change_J - gear_friction_loss_J -
-           kinetic_energy_change_J - rolling_resistance_J - sliding_friction_J - viscous_J;
+           kinetic_energy_change_J - rolling_resistance_J - sliding_friction_J - viscous_J -
+           potential_energy_change_J - contact_normal_J;
   }
   double residualFraction() const {
     return battery_drawn_J > 0 ? residual_J() / battery_drawn_J : 0.0;
@@ -39,6 +42,14 @@ struct SaturationInterval {
   int wheel = 0;
   std::string kind;  // "voltage" or "current"
   double t_start_s = 0, t_end_s = 0;
+};
+
+// Contact statistics of one wheel over a physics run (absent for the analytic model, which rolls
+// without slip by construction).
+struct WheelContactStats {
+  double mean_normal_force_N = 0;
+  double slip_longitudinal_rms_m_s = 0;  // contact-point velocity along the wheel
+  double slip_lateral_rms_m_s = 0;       // ... across it
 };
 
 struct LogRow {
@@ -70,6 +81,8 @@ struct BackendResult {
   double path_deviation_rms_m = 0;     // RMS distance to the commanded pose at the same time
   EnergyLedger ledger;
   std::vector<SaturationInterval> saturation;
+  bool has_contact_stats = false;
+  std::array<WheelContactStats, kWheels> wheel_contact{};
   std::vector<LogRow> log;
 };
 

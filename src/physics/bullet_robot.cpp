@@ -1,0 +1,231 @@
+#include "physics/bullet_robot.h"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/input_error.h"
+
+namespace amr {
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion bt(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+
+// Bullet takes a link's inertia as a diagonal in the link's CoM frame: amrtwin passes the URDF's
+// and refuses what would need a rotated principal frame.
+btVector3 principalInertia(const LinkDesc& l, const std::string& src) {
+  const Eigen::Matrix3d& I = l.inertia_kgm2;
+  const double scale = std::max(I.trace(), 1e-12);
+  const bool diagonal = std::abs(I(0, 1)) <= 1e-9 * scale && std::abs(I(0, 2)) <= 1e-9 * scale &&
+                        std::abs(I(1, 2)) <= 1e-9 * scale;
+  const bool aligned = l.inertial_origin.q.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9;
+  if (!diagonal || !aligned)
+    throw InputError({src, 0, "link '" + l.name + "'.inertial"},
+                     "for the physics backend, an inertia diagonal in the link frame (rpy 0, ixy = ixz = iyz = 0)");
+  return {I(0, 0), I(1, 1), I(2, 2)};
+}
+
+}  // namespace
+
+BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, const PhysicsSettings& s,
+                         double g, double dt, const Pose2& start)
+    : g_(g), dt_(dt) {
+  const RobotDescription& d = robot.description;
+  const std::string& src = d.source;
+  config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  solver_ = std::make_unique<WheelAlignedSolver>();
+  world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
+  world_->setGravity(btVector3(0, 0, -g));
+  btContactSolverInfo& info = world_->getSolverInfo();
+  info.m_numIterations = s.solver_iterations;
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+
+  // Links: the four wheels first (Bullet link k is amrtwin wheel k), then fixed children.
+  const LinkDesc& base = *d.link(d.root_link);
+  base_com_offset_L_ = bt(base.inertial_origin.p);
+  std::vector<const JointDesc*> joints;
+  for (const WheelInfo& w : robot.wheels)
+    for (const auto& j : d.joints)
+      if (j.name == w.joint) joints.push_back(&j);
+  for (const auto& j : d.joints) {
+    if (j.type == JointType::Continuous && j.parent == d.root_link) continue;
+    if (j.type != JointType::Fixed || j.parent != d.root_link)
+      throw InputError({src, 0, "joint '" + j.name + "'"},
+                       "for the physics backend, only the four wheel joints and fixed joints on the root");
+    joints.push_back(&j);
+  }
+  base_mass_ = base.mass_kg;
+  base_inertia_ = principalInertia(base, src);
+  body_ = std::make_unique<btMultiBody>(static_cast<int>(joints.size()), base_mass_, base_inertia_, false, false);
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const JointDesc& j = *joints[i];
+    const LinkDesc& l = *d.link(j.child);
+    link_mass_.push_back(l.mass_kg);
+    link_inertia_.push_back(principalInertia(l, src));
+    // Bullet wants the rotation that takes parent-frame vectors into this link's frame.
+    const btQuaternion rot_parent_to_this = bt(j.origin.q).inverse();
+    const btVector3 parent_com_to_pivot = bt(j.origin.p) - base_com_offset_L_;
+    const btVector3 pivot_to_com = bt(l.inertial_origin.p);
+    if (j.type == JointType::Fixed)
+      body_->setupFixed(static_cast<int>(i), l.mass_kg, link_inertia_.back(), -1, rot_parent_to_this,
+                        parent_com_to_pivot, pivot_to_com, true);
+    else
+      body_->setupRevolute(static_cast<int>(i), l.mass_kg, link_inertia_.back(), -1, rot_parent_to_this,
+                           bt(j.axis), parent_com_to_pivot, pivot_to_com, true);
+  }
+  for (int k = 0; k < kWheels; ++k) link_of_wheel_[k] = k;
+  body_->finalizeMultiDof();
+  body_->setLinearDamping(0);
+  body_->setAngularDamping(0);
+  body_->setMaxCoordinateVelocity(1000);
+  body_->setHasSelfCollision(false);
+  body_->setCanSleep(false);
+
+  // Place it: wheels touching the floor (static deflection settles in PhysicsSettings::settle_s).
+  const double axle_z = robot.wheel_radius_m - robot.wheels[0].p_B_m.z();
+  const btQuaternion q_WB(btVector3(0, 0, 1), start.theta_rad);
+  const btVector3 origin_W(start.x_m, start.y_m, axle_z);
+  body_->setBasePos(origin_W + btMatrix3x3(q_WB) * base_com_offset_L_);
+  body_->setWorldToBaseRot(q_WB.inverse());
+  world_->addMultiBody(body_.get());
+
+  auto makeShape = [&](const LinkDesc& l, const btVector3& com_L) -> btCollisionShape* {
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const Shape& c : l.collisions) {
+      std::unique_ptr<btCollisionShape> child;
+      switch (c.type) {
+        case ShapeType::Box: child = std::make_unique<btBoxShape>(bt(0.5 * c.box_size_m)); break;
+        case ShapeType::Sphere: child = std::make_unique<btSphereShape>(c.radius_m); break;
+        case ShapeType::Cylinder:
+          child = std::make_unique<btCylinderShapeZ>(btVector3(c.radius_m, c.radius_m, 0.5 * c.length_m));
+          break;
+        case ShapeType::Mesh:
+          throw InputError({src, 0, "link '" + l.name + "'.collision"},
+                           "box, sphere or cylinder collision geometry (meshes are for visuals only)");
+      }
+      compound->addChildShape(btTransform(bt(c.origin.q), bt(c.origin.p) - com_L), child.get());
+      shapes_.push_back(std::move(child));
+    }
+    shapes_.push_back(std::move(compound));
+    return shapes_.back().get();
+  };
+  auto addCollider = [&](int link, btCollisionShape* shape, const ContactParams* contact) {
+    auto col = std::make_unique<btMultiBodyLinkCollider>(body_.get(), link);
+    col->setCollisionShape(shape);
+    col->setContactProcessingThreshold(0);
+    if (contact) {
+      col->setFriction(contact->lateral_friction);
+      col->setRollingFriction(contact->rolling_friction_m);
+      col->setSpinningFriction(contact->spinning_friction_m);
+      col->setContactStiffnessAndDamping(s.contact_stiffness_N_per_m, s.contact_damping_N_s_per_m);
+    }
+    world_->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+    if (link < 0) body_->setBaseCollider(col.get());
+    else body_->getLink(link).m_collider = col.get();
+    objects_.push_back(std::move(col));
+  };
+  addCollider(-1, makeShape(base, base_com_offset_L_), base.has_contact ? &base.contact : nullptr);
+  std::vector<const btMultiBodyLinkCollider*> wheel_colliders;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const LinkDesc& l = *d.link(joints[i]->child);
+    addCollider(static_cast<int>(i), makeShape(l, bt(l.inertial_origin.p)), &l.contact);
+    if (static_cast<int>(i) < kWheels)
+      wheel_colliders.push_back(static_cast<const btMultiBodyLinkCollider*>(objects_.back().get()));
+  }
+  solver_->setWheels(wheel_colliders);
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  body_->forwardKinematics(scratch_q, scratch_m);
+  body_->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+
+  auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+  auto ground = std::make_unique<btCollisionObject>();
+  ground->setCollisionShape(plane.get());
+  ground->setFriction(floor.lateral_friction);
+  ground->setRollingFriction(floor.rolling_friction_m);
+  ground->setContactProcessingThreshold(0);
+  world_->addCollisionObject(ground.get(), btBroadphaseProxy::StaticFilter,
+                             btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  shapes_.push_back(std::move(plane));
+  objects_.push_back(std::move(ground));
+}
+
+BulletRobot::~BulletRobot() {
+  for (auto& o : objects_) world_->removeCollisionObject(o.get());
+  world_->removeMultiBody(body_.get());
+}
+
+void BulletRobot::step(const std::array<double, kWheels>& tau) {
+  for (int k = 0; k < kWheels; ++k) body_->addJointTorque(link_of_wheel_[k], tau[k]);
+  solver_->clearRecords();
+  world_->stepSimulation(dt_, 0, dt_);
+}
+
+double BulletRobot::wheelSpeed(int k) const { return body_->getJointVel(link_of_wheel_[k]); }
+
+RigidState BulletRobot::base() const {
+  return {body_->getBasePos(), body_->getBaseVel(), body_->getBaseOmega(),
+          btMatrix3x3(body_->getWorldToBaseRot().inverse())};
+}
+
+Pose2 BulletRobot::pose() const {
+  const RigidState b = base();
+  const btVector3 origin = b.com_W - b.R_WB * base_com_offset_L_;
+  return {origin.x(), origin.y(), std::atan2(b.R_WB[1][0], b.R_WB[0][0])};
+}
+
+double BulletRobot::forwardSpeed() const {
+  const RigidState b = base();
+  const btVector3 v_origin = b.v_W + b.omega_W.cross(-(b.R_WB * base_com_offset_L_));
+  return v_origin.dot(b.R_WB.getColumn(0));
+}
+
+double BulletRobot::yawRate() const { return body_->getBaseOmega().z(); }
+
+btVector3 BulletRobot::wheelCentre(int k) const {
+  return body_->getLink(link_of_wheel_[k]).m_collider->getWorldTransform().getOrigin();
+}
+
+btVector3 BulletRobot::wheelAngularVelocity(int k) const {
+  const btMultiBodyLinkCollider* c = body_->getLink(link_of_wheel_[k]).m_collider;
+  return body_->getBaseOmega() + c->getWorldTransform().getBasis().getColumn(1) * wheelSpeed(k);
+}
+
+btVector3 BulletRobot::wheelPointVelocity(int k, const btVector3& r) const {
+  const RigidState b = base();
+  const btVector3 v_centre = b.v_W + b.omega_W.cross(wheelCentre(k) - b.com_W);
+  return v_centre + wheelAngularVelocity(k).cross(r);
+}
+
+double BulletRobot::kineticEnergy() const {
+  const RigidState b = base();
+  auto rotational = [](const btMatrix3x3& R, const btVector3& I, const btVector3& w_W) {
+    const btVector3 w = R.transpose() * w_W;  // in the body's principal frame
+    return 0.5 * (I.x() * w.x() * w.x() + I.y() * w.y() * w.y() + I.z() * w.z() * w.z());
+  };
+  double E = 0.5 * base_mass_ * b.v_W.length2() + rotational(b.R_WB, base_inertia_, b.omega_W);
+  for (int i = 0; i < body_->getNumLinks(); ++i) {
+    const btTransform& X = body_->getLink(i).m_collider->getWorldTransform();
+    const btVector3 v = b.v_W + b.omega_W.cross(X.getOrigin() - b.com_W);
+    const btVector3 w = i < kWheels ? wheelAngularVelocity(i) : b.omega_W;
+    E += 0.5 * link_mass_[i] * v.length2() + rotational(X.getBasis(), link_inertia_[i], w);
+  }
+  return E;
+}
+
+double BulletRobot::potentialEnergy() const {
+  double E = base_mass_ * g_ * body_->getBasePos().z();
+  for (int i = 0; i < body_->getNumLinks(); ++i)
+    E += link_mass_[i] * g_ * body_->getLink(i).m_collider->getWorldTransform().getOrigin().z();
+  return E;
+}
+
+}  // namespace amr

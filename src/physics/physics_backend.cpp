@@ -1,0 +1,93 @@
+#include "physics/physics_backend.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "physics/bullet_robot.h"
+#include "sim/run_accumulator.h"
+
+namespace amr {
+
+BackendResult runPhysics(const RunConfig& cfg) {
+  const double dt = cfg.dt_s;
+  const AnalyticCoeffs ff = coefficients(cfg.analyticAs(cfg.feedforward));
+  const double R = cfg.analytic.R_m, L = cfg.analytic.L_m;
+  // Viscous drag μv as bearing drag at each wheel, c·(R·ω) per unit rim speed with c = μv/4:
+  // μv·v on a straight line and μv·b²·ω in a turn, the extended variant's terms.
+  const double c_bearing_Nm_s = 0.25 * cfg.analytic.mu_v * R * R;
+  const MotorIntegrator motor(cfg.motor, dt);
+  BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start);
+  RunAccumulator acc(cfg, "physics");
+  std::array<WheelSpeedController, kWheels> controllers;
+  std::array<double, kWheels> current{};
+  std::array<WheelStep, kWheels> wheels;
+  std::array<double, kWheels> joint_torque{};
+
+  // One control step: wheel controllers → motors → joint torques → Bullet.
+  auto control = [&](const Command& cmd) {
+    const SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, L);
+    InverseResult inv;
+    if (cfg.use_feedforward) inv = inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2, cmd.dw_rad_s2);
+    for (int k = 0; k < kWheels; ++k) {
+      const bool left = isLeft(k);
+      const double w = robot.wheelSpeed(k);
+      WheelStep& ws = wheels[k];
+      ws.w_rad_s = w;
+      ws.i0_A = current[k];
+      ws.command = controllers[k].update(cfg.motor, cfg.driver, cfg.gains,
+                                         left ? target.left_rad_s : target.right_rad_s, w,
+                                         0.5 * (left ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+      ws.motor = motor.step(current[k], ws.command.V, w);
+      current[k] = ws.motor.i_end_A;
+      joint_torque[k] = ws.motor.torque_Nm - c_bearing_Nm_s * w;
+    }
+    robot.step(joint_torque);
+  };
+
+  // Let the soft contacts settle under the motors holding still; not part of the run.
+  const long settle = std::lround(cfg.physics.settle_s / dt);
+  for (long s = 0; s < settle; ++s) control(Command{});
+  const double E_kin0 = robot.kineticEnergy(), E_pot0 = robot.potentialEnergy();
+
+  EnergyLedger& Lg = acc.result().ledger;
+  std::array<double, kWheels> sum_N{}, sum_slip_long2{}, sum_slip_lat2{};
+  ProfileCursor cursor(cfg.profile);
+  PoseIntegrator cmd_pose(cfg.start);
+  const long n = std::lround(cfg.profile.duration() / dt);
+  for (long s = 0; s < n; ++s) {
+    const double t = static_cast<double>(s) * dt;
+    const Command cmd = cursor.at(t);
+    control(cmd);
+    for (int k = 0; k < kWheels; ++k) Lg.viscous_J += c_bearing_Nm_s * wheels[k].w_rad_s * wheels[k].w_rad_s * dt;
+
+    // Contact work from the solver's impulses and the post-step velocities it solved for.
+    for (const WheelContactRecord& c : robot.contacts()) {
+      const btVector3 v = robot.wheelPointVelocity(c.wheel, c.lever_arm);
+      const double slip_long = v.dot(c.dir_rolling), slip_lat = v.dot(c.dir_axle);
+      Lg.sliding_friction_J -= c.rolling_impulse_N_s * slip_long + c.lateral_impulse_N_s * slip_lat;
+      Lg.rolling_resistance_J -= c.rolling_friction_impulse_Nm_s * robot.wheelAngularVelocity(c.wheel).dot(c.dir_axle);
+      Lg.contact_normal_J -= c.normal_impulse_N_s * v.dot(c.normal_on_wheel);
+      sum_N[c.wheel] += c.normal_impulse_N_s / dt;
+      sum_slip_long2[c.wheel] += slip_long * slip_long;
+      sum_slip_lat2[c.wheel] += slip_lat * slip_lat;
+    }
+    const Command cmd_mid = cursor.at(t + 0.5 * dt);
+    cmd_pose.step(cmd_mid.v_m_s, cmd_mid.w_rad_s, dt);
+    const Pose2 pose = robot.pose();
+    if (!std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.theta_rad))
+      throw std::runtime_error("physics backend: state not finite at step " + std::to_string(s) +
+                               " (t = " + std::to_string(t) + " s)");
+    acc.step(t, cmd, cmd_pose.pose(), pose, robot.forwardSpeed(), robot.yawRate(), wheels);
+  }
+  Lg.kinetic_energy_change_J = robot.kineticEnergy() - E_kin0;
+  Lg.potential_energy_change_J = robot.potentialEnergy() - E_pot0;
+  BackendResult r = acc.finish(robot.pose(), cmd_pose.pose());
+  r.has_contact_stats = true;
+  for (int k = 0; k < kWheels; ++k) {
+    const double steps = static_cast<double>(std::max(n, 1L));
+    r.wheel_contact[k] = {sum_N[k] / steps, std::sqrt(sum_slip_long2[k] / steps), std::sqrt(sum_slip_lat2[k] / steps)};
+  }
+  return r;
+}
+
+}  // namespace amr

@@ -1,0 +1,17 @@
+// Settings of the contact-physics backend, with the reason for each default (see the facts about
+// Debian's Bullet 3.24 in the README).
+#pragma once
+
+namespace amr {
+
+struct PhysicsSettings {
+  // Soft wheel contacts. Rigid four-wheel contact is statically indeterminate: the solver settled
+  // on a diagonal load split (~12/33/33/12 N) and the wheel speed loops fought. A tyre-like
+  // stiffness spreads the load evenly; static deflection m·g/(4k) = 0.2 mm here.
+  double contact_stiffness_N_per_m = 1e5;
+  double contact_damping_N_s_per_m = 1e3;  // ζ ≈ c/(2√(k·m/4)) ≈ 1.1: no bouncing
+  int solver_iterations = 20;  // converged well before: 10 gave the same torques in the notes
+  double settle_s = 0.3;       // at rest before the profile starts: contacts reach equilibrium
+};
+
+}  // namespace amr
