@@ -4,12 +4,14 @@
 //    sliding moment uses the half-track L/2 as lever arm (7),(9); μv serves both (10) and (11);
 //    no wheel or rotor inertia.
 //  - Extended: what a four-wheel skid-steer adds. Sliding moment μs·m·g·a (lateral friction
-//    μs·N at the four wheels, lever arm a = half-wheelbase); rolling resistance opposes motion;
+//    μs·N at the four wheels, lever arm a = half-wheelbase); rolling resistance μr·m·g/2 on each
+//    side opposes that side's rolling (so it also resists turning in place, by μr·m·g·b);
 //    wheel and rotor spin inertia J add m_eff = m + 4J/R² and Iz_eff = Iz + 4J·b²/R²; viscous
 //    drag μv per unit wheel-rim speed gives μv·b² for rotation.
 // Signs: τl, τr are side totals (two motors a side), positive driving forward. sgn(0) = 0 in the
-// inverse, as written; the forward step reads the Coulomb terms as stick-slip (zero speed holds
-// while the drive is below the friction bound).
+// inverse, as written; the forward step reads the sliding term as stick-slip (zero yaw rate holds
+// while the drive is below the friction bound) and regularises the extended rolling sign over
+// kRollingSignEps.
 #pragma once
 
 namespace amr {
@@ -48,9 +50,21 @@ struct AnalyticCoeffs {
   double c_lin_N_s_per_m; // μv, (10)
   double c_rot_Nm_s;      // μv (11); or μv·b² (Extended)
   double R_m, L_m;
-  bool roll_has_sign;     // Extended: rolling resistance opposes motion
+  bool roll_per_side;     // Extended: each side's rolling resistance opposes that side's motion
 };
 AnalyticCoeffs coefficients(const AnalyticParams& p);
+
+// Side speed below which the extended rolling resistance is ramped to zero in the forward step
+// (its sign is undefined at rest; 1 mm/s is far below any commanded speed).
+constexpr double kRollingSignEps_m_s = 1e-3;
+
+// Rolling resistance (8) as a force against v and a moment about z.
+// Paper: F = μr·m·g whatever the motion, M = 0. Extended: μr·m·g/2 on each side against the
+// side's speed v ± ω·L/2, with the sign regularised over eps (eps = 0: the exact sgn).
+struct RollingLoad {
+  double F_N, M_Nm;
+};
+RollingLoad rollingLoad(const AnalyticCoeffs& c, double v, double w, double eps_m_s);
 
 double sgn(double x);  // −1, 0, +1
 

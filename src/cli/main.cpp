@@ -27,13 +27,14 @@ std::vector<amr::Variant> variantsFrom(const std::string& v) {
 }
 
 int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const std::string& variant,
-           const std::string& out) {
+           const std::string& tracking, const std::string& out) {
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
   for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s));
   amr::RunOptions opt;
   opt.analytic_variants = backend == "physics" ? std::vector<amr::Variant>{} : variantsFrom(variant);
-  opt.physics = backend != "analytic";
+  opt.physics = backend != "analytic" && tracking != "on";
+  opt.physics_tracked = backend != "analytic" && tracking != "off";
   std::vector<amr::ScenarioRun> runs;
   for (const auto& sc : loaded) runs.push_back(amr::runScenario(sc, opt));
   amr::writeRuns(runs, out);
@@ -80,13 +81,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   std::vector<std::string> scenarios;
-  std::string out = "out", variant = "both", backend = "both";
+  std::string out = "out", variant = "both", backend = "both", tracking = "both";
   CLI::App* run = app.add_subcommand("run", "run scenarios (default: the paper's experiments)");
   run->add_option("scenarios", scenarios, "scenario files (worlds/*.yaml)");
   run->add_option("--variant", variant, "analytic variant: paper, extended or both")
       ->check(CLI::IsMember({"paper", "extended", "both"}));
   run->add_option("--backend", backend, "analytic, physics or both")
       ->check(CLI::IsMember({"analytic", "physics", "both"}));
+  run->add_option("--tracking", tracking, "physics pose tracking: off, on or both (side by side)")
+      ->check(CLI::IsMember({"off", "on", "both"}));
   run->add_option("--out", out, "output folder");
 
   std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
@@ -113,7 +116,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*motor) return cmdMotor(motor_file);
-    return cmdRun(scenarios, backend, variant, out);  // `run`, or no subcommand at all
+    return cmdRun(scenarios, backend, variant, tracking, out);  // `run`, or no subcommand at all
   } catch (const amr::InputError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;

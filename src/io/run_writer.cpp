@@ -19,6 +19,11 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
     run.results.push_back(runAnalytic(cfg));
   }
   if (opt.physics) run.results.push_back(runPhysics(sc.run));
+  if (opt.physics_tracked) {
+    RunConfig cfg = sc.run;
+    cfg.pose_tracking = true;
+    run.results.push_back(runPhysics(cfg));
+  }
   const SampledProfile cmd = sampleProfile(sc.run.profile, sc.run.dt_s);
   const InverseOutput block = runInverse(cmd, sc.run.analyticAs(Variant::Paper), sc.run.motor,
                                          sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);

@@ -1,5 +1,7 @@
 #include "io/summary_json.h"
 
+#include <cmath>
+
 namespace amr {
 
 nlohmann::json ledgerJson(const EnergyLedger& L) {
@@ -77,6 +79,25 @@ nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>&
   j["paper_block"]["what"] =
       "the paper's Simulink block: eqs (16)-(21) on the commanded profile, integrated |torque|";
   for (const auto& r : results) j["backends"][r.backend] = backendJson(r);
+  // Every other backend against each physics run: the plant's difference, same controller.
+  for (const auto& p : results) {
+    if (p.backend.rfind("physics", 0) != 0) continue;
+    for (const auto& a : results) {
+      if (&a == &p) continue;
+      auto rel = [](double x, double ref) { return ref != 0 ? (x - ref) / ref : 0.0; };
+      j["differences"][p.backend + " vs " + a.backend] = {
+          {"duration_s", p.duration_s - a.duration_s},
+          {"charge_Ah", p.charge_Ah - a.charge_Ah},
+          {"charge_relative", rel(p.charge_Ah, a.charge_Ah)},
+          {"energy_Wh", p.energy_Wh - a.energy_Wh},
+          {"energy_relative", rel(p.energy_Wh, a.energy_Wh)},
+          {"peak_motor_current_A", p.peak_motor_current_A - a.peak_motor_current_A},
+          {"paper_integrated_torque_relative", rel(p.paper_integrated_torque_Nms, a.paper_integrated_torque_Nms)},
+          {"final_pose_distance_m", std::hypot(p.final_pose.x_m - a.final_pose.x_m, p.final_pose.y_m - a.final_pose.y_m)},
+          {"path_deviation_rms_m", {{"first", p.path_deviation_rms_m}, {"second", a.path_deviation_rms_m}}},
+      };
+    }
+  }
   return j;
 }
 

@@ -17,17 +17,20 @@ BackendResult runPhysics(const RunConfig& cfg) {
   const double c_bearing_Nm_s = 0.25 * cfg.analytic.mu_v * R * R;
   const MotorIntegrator motor(cfg.motor, dt);
   BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start);
-  RunAccumulator acc(cfg, "physics");
+  RunAccumulator acc(cfg, cfg.pose_tracking ? "physics:tracked" : "physics");
   std::array<WheelSpeedController, kWheels> controllers;
   std::array<double, kWheels> current{};
   std::array<WheelStep, kWheels> wheels;
   std::array<double, kWheels> joint_torque{};
 
-  // One control step: wheel controllers → motors → joint torques → Bullet.
-  auto control = [&](const Command& cmd) {
+  // One control step: wheel controllers → motors → joint torques → Bullet. The wheel-speed
+  // targets follow `cmd` (tracking-corrected or not); the feed-forward follows the plan `ref`:
+  // its Coulomb terms switch with sgn(ω), and a tracker's small ω corrections would toggle the
+  // whole sliding moment (±0.42 N·m a motor here), doubling the charge with no gain in tracking.
+  auto control = [&](const Command& cmd, const Command& ref) {
     const SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, L);
     InverseResult inv;
-    if (cfg.use_feedforward) inv = inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2, cmd.dw_rad_s2);
+    if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2);
     for (int k = 0; k < kWheels; ++k) {
       const bool left = isLeft(k);
       const double w = robot.wheelSpeed(k);
@@ -46,7 +49,7 @@ BackendResult runPhysics(const RunConfig& cfg) {
 
   // Let the soft contacts settle under the motors holding still; not part of the run.
   const long settle = std::lround(cfg.physics.settle_s / dt);
-  for (long s = 0; s < settle; ++s) control(Command{});
+  for (long s = 0; s < settle; ++s) control(Command{}, Command{});
   const double E_kin0 = robot.kineticEnergy(), E_pot0 = robot.potentialEnergy();
 
   EnergyLedger& Lg = acc.result().ledger;
@@ -57,7 +60,7 @@ BackendResult runPhysics(const RunConfig& cfg) {
   for (long s = 0; s < n; ++s) {
     const double t = static_cast<double>(s) * dt;
     const Command cmd = cursor.at(t);
-    control(cmd);
+    control(cfg.pose_tracking ? trackPose(cmd, cmd_pose.pose(), robot.pose(), cfg.tracking) : cmd, cmd);
     for (int k = 0; k < kWheels; ++k) Lg.viscous_J += c_bearing_Nm_s * wheels[k].w_rad_s * wheels[k].w_rad_s * dt;
 
     // Contact work from the solver's impulses and the post-step velocities it solved for.

@@ -70,7 +70,19 @@ Scenario loadScenario(const std::string& path) {
   const std::string ff = ctl.choice("feedforward", {"paper", "extended", "none"}, "extended");
   run.use_feedforward = ff != "none";
   run.feedforward = variantFrom(ff == "none" ? "extended" : ff);
+  const YamlMap trk = ctl.map("pose_tracking");
+  run.tracking.k_x_per_s = trk.nonNegative("k_x_per_s", run.tracking.k_x_per_s);
+  run.tracking.k_y_per_m2 = trk.nonNegative("k_y_per_m2", run.tracking.k_y_per_m2);
+  run.tracking.k_theta_per_m = trk.nonNegative("k_theta_per_m", run.tracking.k_theta_per_m);
+  trk.finish();
   ctl.finish();
+
+  const YamlMap phy = y.map("physics");
+  run.physics.contact_stiffness_N_per_m = phy.positive("contact_stiffness_N_per_m", run.physics.contact_stiffness_N_per_m);
+  run.physics.contact_damping_N_s_per_m = phy.nonNegative("contact_damping_N_s_per_m", run.physics.contact_damping_N_s_per_m);
+  run.physics.solver_iterations = static_cast<int>(phy.positive("solver_iterations", run.physics.solver_iterations));
+  run.physics.settle_s = phy.nonNegative("settle_s", run.physics.settle_s);
+  phy.finish();
 
   const YamlMap sim = y.map("sim");
   run.dt_s = sim.positive("dt_s", 1e-3);

@@ -72,7 +72,8 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     L.kinetic_energy_change_J +=
         0.5 * plant.m_eff_kg * (next.v_m_s * next.v_m_s - body.v_m_s * body.v_m_s) +
         0.5 * plant.Iz_eff_kgm2 * (next.w_rad_s * next.w_rad_s - body.w_rad_s * body.w_rad_s);
-    L.rolling_resistance_J += plant.F_roll_N * (plant.roll_has_sign ? std::abs(v_mid) : v_mid) * dt;
+    const RollingLoad roll = rollingLoad(plant, v_mid, w_mid, kRollingSignEps_m_s);
+    L.rolling_resistance_J += (roll.F_N * v_mid + roll.M_Nm * w_mid) * dt;
     L.sliding_friction_J += plant.M_slide_Nm * std::abs(w_mid) * dt;
     L.viscous_J += (plant.c_lin_N_s_per_m * v_mid * v_mid + plant.c_rot_Nm_s * w_mid * w_mid) * dt;
     body = next;

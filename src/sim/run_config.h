@@ -5,6 +5,7 @@
 
 #include "analytic/dynamics.h"
 #include "analytic/kinematics.h"
+#include "control/pose_tracker.h"
 #include "control/wheel_controller.h"
 #include "model/floor.h"
 #include "model/robot_model.h"
@@ -29,6 +30,8 @@ struct RunConfig {
   MotorParams motor;
   DriverLimits driver;
   ControllerGains gains;
+  bool pose_tracking = false;  // correct the command from the pose error (physics backend)
+  PoseTrackingGains tracking;
   BatteryOptions battery;
   double paper_torque_constant_Nm_per_A = 0.32;  // converts ∫|τ| into the paper's "current"
   Profile profile;
