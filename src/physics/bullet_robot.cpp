@@ -34,7 +34,7 @@ btVector3 principalInertia(const LinkDesc& l, const std::string& src) {
 }  // namespace
 
 BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, const PhysicsSettings& s,
-                         double g, double dt, const Pose2& start)
+                         double g, double dt, const Pose2& start, double rotor_inertia_kgm2)
     : g_(g), dt_(dt) {
   const RobotDescription& d = robot.description;
   const std::string& src = d.source;
@@ -70,6 +70,7 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
     const LinkDesc& l = *d.link(j.child);
     link_mass_.push_back(l.mass_kg);
     link_inertia_.push_back(principalInertia(l, src));
+    if (j.type == JointType::Continuous) link_inertia_.back() += rotor_inertia_kgm2 * bt(j.axis).absolute();
     // Bullet wants the rotation that takes parent-frame vectors into this link's frame.
     const btQuaternion rot_parent_to_this = bt(j.origin.q).inverse();
     const btVector3 parent_com_to_pivot = bt(j.origin.p) - base_com_offset_L_;

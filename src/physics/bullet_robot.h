@@ -34,8 +34,10 @@ struct RigidState {
 
 class BulletRobot {
  public:
+  // rotor_inertia_kgm2: each motor's rotor inertia reflected to its wheel, added to the wheel
+  // link's spin inertia (the rotor turns with the wheel through the gearbox).
   BulletRobot(const RobotModel& robot, const FloorParams& floor, const PhysicsSettings& s,
-              double gravity_m_s2, double dt_s, const Pose2& start);
+              double gravity_m_s2, double dt_s, const Pose2& start, double rotor_inertia_kgm2);
   ~BulletRobot();
   BulletRobot(const BulletRobot&) = delete;
   BulletRobot& operator=(const BulletRobot&) = delete;

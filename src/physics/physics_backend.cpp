@@ -16,7 +16,8 @@ BackendResult runPhysics(const RunConfig& cfg) {
   // μv·v on a straight line and μv·b²·ω in a turn, the extended variant's terms.
   const double c_bearing_Nm_s = 0.25 * cfg.analytic.mu_v * R * R;
   const MotorIntegrator motor(cfg.motor, dt);
-  BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start);
+  BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start,
+                    cfg.motor.rotor_inertia_kgm2);
   RunAccumulator acc(cfg, cfg.pose_tracking ? "physics:tracked" : "physics");
   std::array<WheelSpeedController, kWheels> controllers;
   std::array<double, kWheels> current{};

@@ -11,16 +11,6 @@ namespace {
 
 Variant variantFrom(const std::string& s) { return s == "paper" ? Variant::Paper : Variant::Extended; }
 
-// The paper's lumped friction from the contact parameters both backends share. Bullet combines
-// friction as the product μ_wheel·μ_floor and rolling friction as rf_w·μ_f + rf_f·μ_w [m]; a
-// rolling-friction length c gives a resisting torque c·N, i.e. a force c·N/R: μr = c/R.
-void lumpFriction(AnalyticParams& a, const RobotModel& robot, const FloorParams& floor) {
-  const ContactParams& w = robot.wheel_contact;
-  a.mu_s = w.lateral_friction * floor.lateral_friction;
-  a.mu_r = (w.rolling_friction_m * floor.lateral_friction + floor.rolling_friction_m * w.lateral_friction) /
-           robot.wheel_radius_m;
-}
-
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
@@ -94,7 +84,6 @@ Scenario loadScenario(const std::string& path) {
 
   // Everything is read: now the files it points to, then the derived model.
   const TextFile urdf = readText(sc.urdf_path);
-  run.robot = buildRobotModel(loadUrdf(urdf.text, urdf.name));
   sc.datasheet = loadMotorDatasheet(sc.motor_path);
   sc.motor_derivation = deriveMotor(sc.datasheet);
   run.motor = sc.motor_derivation.params;
@@ -103,15 +92,8 @@ Scenario loadScenario(const std::string& path) {
   else
     run.paper_torque_constant_Nm_per_A = run.motor.Kt_Nm_per_A();
 
-  AnalyticParams& a = run.analytic;
-  a.m_kg = run.robot.mass_kg;
-  a.Iz_kgm2 = run.robot.Iz_kgm2;
-  a.R_m = run.robot.wheel_radius_m;
-  a.L_m = run.robot.track_m;
-  a.a_m = run.robot.halfWheelbase();
-  a.mu_v = viscous;
-  a.wheel_inertia_kgm2 = run.robot.wheel_spin_inertia_kgm2 + run.motor.rotor_inertia_kgm2;
-  lumpFriction(a, run.robot, run.floor);
+  run.analytic.mu_v = viscous;
+  setRobot(run, buildRobotModel(loadUrdf(urdf.text, urdf.name)));
 
   try {
     run.profile = buildProfile(sc.route, sc.limits);

@@ -47,4 +47,8 @@ struct RunConfig {
   }
 };
 
+// Sets the robot and the analytic parameters lumped from it, the floor and the motor (which must
+// be set first): m, Iz, R, L, a, J and, from Bullet's friction combination rules, μs and μr.
+void setRobot(RunConfig& cfg, RobotModel robot);
+
 }  // namespace amr

@@ -21,6 +21,12 @@ constexpr double kModelMatchedTorque = 5e-3;
 // Tracking with a model-matched feed-forward: sub-millimetre at the end of a 4 m square.
 constexpr double kModelMatchedPose_m = 1e-3;
 
+RunOptions analyticOnly() {
+  RunOptions o;
+  o.physics = o.physics_tracked = false;
+  return o;
+}
+
 double commandedDistance(const Scenario& sc) {
   double d = 0;
   for (const auto& p : sc.run.profile.pieces())
@@ -32,7 +38,7 @@ double commandedDistance(const Scenario& sc) {
 TEST_CASE("both squares: ledger closes, tracking is tight, paper figure matches the block") {
   for (const std::string& file : {kSharp, kRounded}) {
     const Scenario sc = loadScenario(file);
-    const ScenarioRun run = runScenario(sc, RunOptions{});
+    const ScenarioRun run = runScenario(sc, analyticOnly());
     REQUIRE(run.results.size() == 2);
     INFO(file);
     for (const BackendResult& r : run.results) {
@@ -54,7 +60,7 @@ TEST_CASE("the extended variant costs less than the paper's on this robot, for k
   // a = 0.10 m < b = 0.14 m: the skid moment μ·m·g·a is below the paper's μ·m·g·L/2, and the
   // paper's rolling resistance keeps pushing at rest while rotating in place.
   const Scenario sc = loadScenario(kSharp);
-  const ScenarioRun run = runScenario(sc, RunOptions{});
+  const ScenarioRun run = runScenario(sc, analyticOnly());
   CHECK(run.results[1].ledger.sliding_friction_J <
         run.results[0].ledger.sliding_friction_J * (0.10 / 0.14) * 1.01);
   CHECK(run.results[1].charge_Ah < run.results[0].charge_Ah);
@@ -62,8 +68,8 @@ TEST_CASE("the extended variant costs less than the paper's on this robot, for k
 
 TEST_CASE("two identical runs give identical bytes") {
   const Scenario sc = loadScenario(kRounded);
-  const std::string a = runScenario(sc, RunOptions{}).summary.dump();
-  const std::string b = runScenario(sc, RunOptions{}).summary.dump();
+  const std::string a = runScenario(sc, analyticOnly()).summary.dump();
+  const std::string b = runScenario(sc, analyticOnly()).summary.dump();
   CHECK(a == b);
 }
 

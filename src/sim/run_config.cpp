@@ -1,0 +1,23 @@
+#include "sim/run_config.h"
+
+namespace amr {
+
+void setRobot(RunConfig& cfg, RobotModel robot) {
+  cfg.robot = std::move(robot);
+  AnalyticParams& a = cfg.analytic;
+  const RobotModel& r = cfg.robot;
+  a.m_kg = r.mass_kg;
+  a.Iz_kgm2 = r.Iz_kgm2;
+  a.R_m = r.wheel_radius_m;
+  a.L_m = r.track_m;
+  a.a_m = r.halfWheelbase();
+  a.wheel_inertia_kgm2 = r.wheel_spin_inertia_kgm2 + cfg.motor.rotor_inertia_kgm2;
+  // Bullet combines friction as the product μ_wheel·μ_floor and rolling friction as
+  // rf_w·μ_f + rf_f·μ_w [m]; a rolling-friction length c resists with a torque c·N, a force c·N/R.
+  const ContactParams& w = r.wheel_contact;
+  a.mu_s = w.lateral_friction * cfg.floor.lateral_friction;
+  a.mu_r = (w.rolling_friction_m * cfg.floor.lateral_friction +
+            cfg.floor.rolling_friction_m * w.lateral_friction) / r.wheel_radius_m;
+}
+
+}  // namespace amr

@@ -1,0 +1,56 @@
+// Scripted manoeuvres for engine-vs-model tests: the default robot and scenario with a profile
+// built piece by piece, and averages over a window of the decimated log.
+#pragma once
+
+#include <functional>
+
+#include "scenario/scenario.h"
+#include "sim/run_result.h"
+
+namespace amr::test {
+
+inline RunConfig defaultRun() {
+  return loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml").run;
+}
+
+// Accelerate at a to v, cruise for `cruise_s`, stop.
+inline Profile straight(double v, double a, double cruise_s) {
+  Profile p;
+  p.append(v / a, 0, a, 0, 0);
+  p.append(cruise_s, v, 0, 0, 0);
+  p.append(v / a, v, -a, 0, 0);
+  return p;
+}
+
+// Turn in place: ramp to w at alpha, hold for `hold_s`, ramp down.
+inline Profile turnInPlace(double w, double alpha, double hold_s) {
+  Profile p;
+  p.append(w / alpha, 0, 0, 0, alpha);
+  p.append(hold_s, 0, 0, w, 0);
+  p.append(w / alpha, 0, 0, w, -alpha);
+  return p;
+}
+
+// Accelerate to v, then ramp ω to v/r and hold the arc for `hold_s`.
+inline Profile arc(double v, double r, double a, double alpha, double hold_s) {
+  Profile p;
+  const double w = v / r;
+  p.append(v / a, 0, a, 0, 0);
+  p.append(w / alpha, v, 0, 0, alpha);
+  p.append(hold_s, v, 0, w, 0);
+  return p;
+}
+
+// Mean of f(row) over log rows with t in [t0, t1].
+inline double mean(const BackendResult& r, double t0, double t1, const std::function<double(const LogRow&)>& f) {
+  double s = 0;
+  int n = 0;
+  for (const LogRow& row : r.log)
+    if (row.t_s >= t0 && row.t_s <= t1) {
+      s += f(row);
+      ++n;
+    }
+  return n ? s / n : 0.0;
+}
+
+}  // namespace amr::test

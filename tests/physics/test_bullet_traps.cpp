@@ -1,0 +1,39 @@
+// Guards for the traps of Debian's Bullet 3.24 that the physics backend avoids.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "maneuvers.h"
+#include "physics/bullet_robot.h"
+#include "physics/physics_backend.h"
+
+using namespace amr;
+using test::mean;
+
+TEST_CASE("soft contacts: the four wheels share the load evenly (rigid contact split it diagonally)") {
+  RunConfig c = test::defaultRun();
+  c.profile = test::straight(0.3, 0.5, 1.0);
+  const BackendResult r = runPhysics(c);
+  const double quarter = c.analytic.m_kg * c.analytic.g_m_s2 / 4;
+  // The base CoM sits on the axle midline: any split beyond a few percent is the solver's.
+  for (const auto& w : r.wheel_contact) CHECK(w.mean_normal_force_N == Approx(quarter).epsilon(0.03));
+}
+
+TEST_CASE("no hidden damping: coasting loses speed only to rolling resistance and drag") {
+  RunConfig c = test::defaultRun();
+  c.profile = test::straight(0.3, 0.5, 1.0);
+  const BackendResult r = runPhysics(c);
+  // Bullet's default 0.04 link damping would add ~23 % to this torque (see the straight-line test
+  // for the exact value); here the cruise torque is within 2 % of rolling + viscous.
+  const AnalyticParams& a = c.analytic;
+  const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;
+  CHECK(mean(r, 0.8, 1.5, [](const LogRow& x) { return x.torque_Nm[0]; }) == Approx(expected).epsilon(0.02));
+}
+
+TEST_CASE("joint speeds above Bullet's default 100 rad/s clamp are reachable") {
+  const RunConfig c = test::defaultRun();
+  BulletRobot robot(c.robot, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0}, c.motor.rotor_inertia_kgm2);
+  // 2 N·m a wheel, far above the friction limit μ·N·R ≈ 0.59 N·m: the wheels spin up while
+  // slipping, past 100 rad/s within a second unless Bullet clamps them.
+  for (int s = 0; s < 1000; ++s) robot.step({2.0, 2.0, 2.0, 2.0});
+  for (int k = 0; k < kWheels; ++k) CHECK(robot.wheelSpeed(k) > 105.0);
+}

@@ -1,0 +1,105 @@
+// Contact physics against the lumped model on scripted manoeuvres. Each tolerance is named with
+// the physical reason for its size; the measured agreement is usually far tighter.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "io/run_writer.h"
+#include "maneuvers.h"
+#include "physics/physics_backend.h"
+#include "sim/analytic_backend.h"
+
+using namespace amr;
+using test::mean;
+
+namespace {
+// Straight line: rolling friction is a torque c·N per wheel, summed c·ΣN = c·m·g exactly; what is
+// left is the soft contacts' dynamic deflection and the solver's convergence at 20 iterations.
+constexpr double kStraightTorque = 0.02;
+// Acceleration: the total force does not depend on the front/rear load transfer; the motor
+// current lags the ramp by La/Ra and the PI corrects within ~30 ms of each ramp change.
+constexpr double kRampTorque = 0.03;
+// In place: the skid moment μ·N·a per wheel with aligned pyramid friction is exact; the residue is
+// the yaw-rate loop's settling and the front/rear normal-force split (CoM on the axle midline).
+constexpr double kInPlaceTorque = 0.02;
+// Arc: the centripetal force m·v·ω is carried by lateral friction, shifting sliding between the
+// axles and load between the sides, which the lumped model ignores; its share of the turning
+// moment is of order v·ω/(μs·g) = 4 % at v = 0.2 m/s, r = 0.2 m.
+constexpr double kArcTurningTorque = 0.04;
+// Squares: the extended model's charge against contact physics, the design target.
+constexpr double kSquareCharge = 0.05;
+
+double wheelTorque(const BackendResult& r, double t0, double t1, int k) {
+  return mean(r, t0, t1, [k](const LogRow& x) { return x.torque_Nm[k]; });
+}
+}  // namespace
+
+TEST_CASE("straight line at constant speed: wheel torque = (μr·m·g + μv·v)·R/4") {
+  RunConfig c = test::defaultRun();
+  c.profile = test::straight(0.3, 0.5, 4.0);
+  const BackendResult r = runPhysics(c);
+  const AnalyticParams& a = c.analytic;
+  const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;  // 0.01856 N·m
+  for (int k = 0; k < kWheels; ++k) CHECK(wheelTorque(r, 1.5, 4.0, k) == Approx(expected).epsilon(kStraightTorque));
+  CHECK(mean(r, 1.5, 4.0, [](const LogRow& x) { return x.v_m_s; }) == Approx(0.3).epsilon(1e-3));
+}
+
+TEST_CASE("acceleration ramp: wheel torque = (m_eff·a + μr·m·g + μv·v)·R/4, inertias included") {
+  RunConfig c = test::defaultRun();
+  c.profile = test::straight(0.3, 0.5, 1.0);
+  c.analytic.variant = Variant::Extended;
+  const BackendResult phys = runPhysics(c), model = runAnalytic(c);
+  for (int k = 0; k < kWheels; ++k)  // inside the 0.6 s ramp, away from its ends
+    CHECK(wheelTorque(phys, 0.1, 0.5, k) == Approx(wheelTorque(model, 0.1, 0.5, k)).epsilon(kRampTorque));
+}
+
+TEST_CASE("turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R + viscous, at any heading") {
+  RunConfig c = test::defaultRun();
+  c.profile = test::turnInPlace(2.0, 6.0, 3.0);
+  const AnalyticParams& a = c.analytic;
+  const double N = a.m_kg * a.g_m_s2 / 4, b = a.L_m / 2;
+  const double expected = a.mu_s * N * a.R_m * a.a_m / b + a.mu_r * N * a.R_m +
+                          0.25 * a.mu_v * a.R_m * a.R_m * (2.0 * b / a.R_m);  // 0.4389 N·m
+  for (double heading : {0.0, 0.5, 1.2}) {  // world-fixed friction axes would make this differ
+    c.start = {0, 0, heading};
+    const BackendResult r = runPhysics(c);
+    INFO("heading " << heading);
+    CHECK(mean(r, 1.0, 3.0, [](const LogRow& x) { return x.w_rad_s; }) == Approx(2.0).epsilon(1e-3));
+    for (int k = 0; k < kWheels; ++k)
+      CHECK(std::abs(wheelTorque(r, 1.0, 3.0, k)) == Approx(expected).epsilon(kInPlaceTorque));
+  }
+}
+
+TEST_CASE("constant-radius arc: the turning torque follows the extended model") {
+  for (double radius : {0.4, 0.2}) {
+    RunConfig c = test::defaultRun();
+    c.profile = test::arc(0.2, radius, 0.5, 4.0, 4.0);
+    c.analytic.variant = Variant::Extended;
+    const BackendResult phys = runPhysics(c), model = runAnalytic(c);
+    auto turning = [](const BackendResult& r) {
+      return wheelTorque(r, 2.0, 4.5, kFrontRight) + wheelTorque(r, 2.0, 4.5, kRearRight) -
+             wheelTorque(r, 2.0, 4.5, kFrontLeft) - wheelTorque(r, 2.0, 4.5, kRearLeft);
+    };
+    INFO("radius " << radius);
+    CHECK(turning(phys) == Approx(turning(model)).epsilon(kArcTurningTorque));
+    CHECK(mean(phys, 2.0, 4.5, [](const LogRow& x) { return x.w_rad_s; }) == Approx(0.2 / radius).epsilon(1e-2));
+  }
+}
+
+TEST_CASE("the 1 m squares: extended charge within 5 % of physics; ledger measured, closing") {
+  for (const char* file : {"square_sharp_corners", "square_rounded_corners"}) {
+    const Scenario sc = loadScenario(std::string(AMRTWIN_SOURCE_DIR "/worlds/") + file + ".yaml");
+    RunOptions opt;
+    opt.physics_tracked = false;
+    const ScenarioRun run = runScenario(sc, opt);
+    REQUIRE(run.results.size() == 3);
+    const BackendResult &paper = run.results[0], &ext = run.results[1], &phys = run.results[2];
+    INFO(file);
+    CHECK(phys.charge_Ah == Approx(ext.charge_Ah).epsilon(kSquareCharge));
+    // Contact physics measures every term; 2 % is the design bound, 1e-3 is what it achieves.
+    CHECK(std::abs(phys.ledger.residualFraction()) < 0.02);
+    CHECK(phys.ledger.sliding_friction_J > 0);
+    CHECK(phys.ledger.rolling_resistance_J > 0);
+    WARN(file << ": paper variant charge " << paper.charge_Ah << " Ah vs physics " << phys.charge_Ah
+              << " Ah (" << 100 * (paper.charge_Ah / phys.charge_Ah - 1) << " %)");
+  }
+}

@@ -1,0 +1,77 @@
+// Contact physics responds to its inputs as physics does, so no replay of the model could pass.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "io/summary_json.h"
+#include "maneuvers.h"
+#include "physics/physics_backend.h"
+
+using namespace amr;
+using test::mean;
+
+namespace {
+double turningTorque(const BackendResult& r) {
+  double s = 0;
+  for (int k = 0; k < kWheels; ++k) s += std::abs(mean(r, 1.0, 3.0, [k](const LogRow& x) { return x.torque_Nm[k]; }));
+  return s / kWheels;
+}
+double slip(const BackendResult& r) {
+  double s = 0;
+  for (const auto& w : r.wheel_contact) s += w.slip_longitudinal_rms_m_s + w.slip_lateral_rms_m_s;
+  return s;
+}
+RunConfig withFloor(double lateral_friction) {
+  RunConfig c = test::defaultRun();
+  c.floor.lateral_friction = lateral_friction;
+  setRobot(c, c.robot);  // re-lump μs from the new floor
+  return c;
+}
+}  // namespace
+
+TEST_CASE("a lower floor friction lowers the turning torque and raises the slip") {
+  RunConfig hi = withFloor(1.0), lo = withFloor(0.6);
+  hi.profile = lo.profile = test::turnInPlace(2.0, 6.0, 3.0);
+  const BackendResult rh = runPhysics(hi), rl = runPhysics(lo);
+  // The skid moment scales with μ: 0.6× on the sliding part of the torque.
+  CHECK(turningTorque(rl) < 0.7 * turningTorque(rh));
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
+  RunConfig a = sc.run, b = sc.run;
+  b.floor.lateral_friction = 0.4;
+  setRobot(b, b.robot);
+  CHECK(slip(runPhysics(b)) > slip(runPhysics(a)));
+}
+
+TEST_CASE("a payload raises the charge") {
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
+  RunConfig heavy = sc.run;
+  RobotDescription d = heavy.robot.description;
+  for (auto& l : d.links)
+    if (l.name == d.root_link) {
+      l.inertia_kgm2 *= (l.mass_kg + 5.0) / l.mass_kg;
+      l.mass_kg += 5.0;
+    }
+  setRobot(heavy, buildRobotModel(d));
+  CHECK(runPhysics(heavy).charge_Ah > 1.3 * runPhysics(sc.run).charge_Ah);
+}
+
+TEST_CASE("a wider track lowers the in-place turning torque as a/b says") {
+  RunConfig narrow = test::defaultRun(), wide = narrow;
+  RobotDescription d = wide.robot.description;
+  for (auto& j : d.joints) j.origin.p.y() *= 0.18 / 0.14;  // b: 0.14 → 0.18 m
+  setRobot(wide, buildRobotModel(d));
+  narrow.profile = wide.profile = test::turnInPlace(2.0, 6.0, 3.0);
+  const BackendResult rn = runPhysics(narrow), rw = runPhysics(wide);
+  // The sliding part μ·N·R·a/b scales with 1/b; rolling resistance μr·N·R does not, and the
+  // viscous bearing drag grows with the wheel speed ω·b/R.
+  const AnalyticParams& a = narrow.analytic;
+  const double N = a.m_kg * a.g_m_s2 / 4;
+  auto predicted = [&](double b) {
+    return a.mu_s * N * a.R_m * a.a_m / b + a.mu_r * N * a.R_m + 0.25 * a.mu_v * a.R_m * 2.0 * b;
+  };
+  CHECK(turningTorque(rw) / turningTorque(rn) == Approx(predicted(0.18) / predicted(0.14)).epsilon(0.01));
+}
+
+TEST_CASE("two identical physics runs give identical results") {
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
+  CHECK(backendJson(runPhysics(sc.run)).dump() == backendJson(runPhysics(sc.run)).dump());
+}
