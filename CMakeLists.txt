@@ -87,6 +87,8 @@ target_link_libraries(amrtwin PRIVATE amrtwin_io CLI11::CLI11)
 
 add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)
 target_link_libraries(amrtwin_bench PRIVATE amrtwin_io)
+add_executable(amrtwin_bench_physics tests/bench/bench_physics.cpp)
+target_link_libraries(amrtwin_bench_physics PRIVATE amrtwin_io PkgConfig::BULLET)
 
 include(CTest)
 if(BUILD_TESTING)
