@@ -67,6 +67,16 @@ target_link_libraries(amrtwin_physics PUBLIC amrtwin_core PRIVATE PkgConfig::BUL
 add_library(amrtwin_urdf STATIC src/urdf/urdf_loader.cpp)
 target_link_libraries(amrtwin_urdf PUBLIC amrtwin_core PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML)
 
+# Pictures: OSMesa for snapshots (link OSMesa, not libGL: both together make glGetString NULL),
+# libpng for encoding.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+add_library(amrtwin_render STATIC
+  src/render/camera.cpp
+  src/render/offscreen_renderer.cpp
+  src/render/png_writer.cpp)
+target_link_libraries(amrtwin_render PUBLIC amrtwin_core PRIVATE PkgConfig::OSMESA PNG::PNG)
+
 add_library(amrtwin_io STATIC
   src/scenario/scenario_loader.cpp
   src/scenario/yaml_reader.cpp
@@ -79,7 +89,7 @@ add_library(amrtwin_io STATIC
   src/io/params_json.cpp
   src/io/run_writer.cpp
   ${EMBED_CPP})
-target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics nlohmann_json::nlohmann_json
+target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics amrtwin_render nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp)
 
 add_executable(amrtwin src/cli/main.cpp)
