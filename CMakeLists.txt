@@ -89,14 +89,25 @@ add_library(amrtwin_io STATIC
   src/io/params_json.cpp
   src/io/run_writer.cpp
   ${EMBED_CPP})
-target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics amrtwin_render nlohmann_json::nlohmann_json
+target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp)
 
+# The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+add_library(amrtwin_report STATIC
+  src/report/plot.cpp
+  src/report/figures.cpp
+  src/report/html_report.cpp
+  src/report/run_folder.cpp)
+target_link_libraries(amrtwin_report PUBLIC amrtwin_io amrtwin_render PRIVATE PkgConfig::PLPLOT)
+
 add_executable(amrtwin src/cli/main.cpp)
-target_link_libraries(amrtwin PRIVATE amrtwin_io CLI11::CLI11)
+target_link_libraries(amrtwin PRIVATE amrtwin_report CLI11::CLI11)
 
 add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)
 target_link_libraries(amrtwin_bench PRIVATE amrtwin_io)
+add_executable(amrtwin_bench_render tests/bench/bench_render.cpp)
+target_link_libraries(amrtwin_bench_render PRIVATE amrtwin_io amrtwin_render)
 add_executable(amrtwin_bench_physics tests/bench/bench_physics.cpp)
 target_link_libraries(amrtwin_bench_physics PRIVATE amrtwin_io PkgConfig::BULLET)
 

@@ -14,8 +14,9 @@ add_executable(amrtwin_tests
   io/test_robot_model.cpp
   physics/test_engine_vs_model.cpp
   physics/test_sensitivity.cpp
-  physics/test_bullet_traps.cpp)
-target_link_libraries(amrtwin_tests PRIVATE amrtwin_io Catch2::Catch2WithMain PkgConfig::BULLET)
+  physics/test_bullet_traps.cpp
+  render/test_renderer.cpp)
+target_link_libraries(amrtwin_tests PRIVATE amrtwin_report Catch2::Catch2WithMain PkgConfig::BULLET)
 target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(amrtwin_tests)
 

@@ -8,6 +8,7 @@
 #include "io/output_dir.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
+#include "report/run_folder.h"
 #include "io/summary_json.h"
 #include "motor/datasheet_loader.h"
 #include "scenario/scenario.h"
@@ -27,7 +28,7 @@ std::vector<amr::Variant> variantsFrom(const std::string& v) {
 }
 
 int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const std::string& variant,
-           const std::string& tracking, const std::string& out) {
+           const std::string& tracking, const std::string& out, amr::PictureOptions pictures) {
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
   for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s));
@@ -37,7 +38,7 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
   opt.physics_tracked = backend != "analytic" && tracking != "off";
   std::vector<amr::ScenarioRun> runs;
   for (const auto& sc : loaded) runs.push_back(amr::runScenario(sc, opt));
-  amr::writeRuns(runs, out);
+  amr::writeRunFolder(runs, out, pictures, stderr);
   std::cout << amr::comparisonTable(runs) << "wrote " << out << "/\n";
   return 0;
 }
@@ -91,6 +92,12 @@ int main(int argc, char** argv) {
   run->add_option("--tracking", tracking, "physics pose tracking: off, on or both (side by side)")
       ->check(CLI::IsMember({"off", "on", "both"}));
   run->add_option("--out", out, "output folder");
+  amr::PictureOptions pictures;
+  bool no_pictures = false;
+  run->add_flag("--no-pictures", no_pictures, "write data only: no snapshots, charts or report");
+  run->add_option("--image-width", pictures.width_px, "snapshot width [px]")->check(CLI::Range(16, 8192));
+  run->add_option("--image-height", pictures.height_px, "snapshot height [px]")->check(CLI::Range(16, 8192));
+  run->add_option("--snapshot-times", pictures.extra_times_s, "extra snapshot times [s]");
 
   std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
   CLI::App* inv = app.add_subcommand("inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");
@@ -116,7 +123,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*motor) return cmdMotor(motor_file);
-    return cmdRun(scenarios, backend, variant, tracking, out);  // `run`, or no subcommand at all
+    pictures.enabled = !no_pictures;
+    return cmdRun(scenarios, backend, variant, tracking, out, pictures);  // `run`, or no subcommand at all
   } catch (const amr::InputError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;

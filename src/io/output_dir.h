@@ -14,7 +14,8 @@ class OutputDir {
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
-  std::string path(const std::string& file) const;  // where to write `file` now
+  // Where to write `file` (or a folder) now; creates its parent folders.
+  std::string path(const std::string& file) const;
   void commit();  // replaces the destination with what was written
 
  private:

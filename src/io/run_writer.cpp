@@ -31,22 +31,19 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
   return run;
 }
 
-void writeRuns(const std::vector<ScenarioRun>& runs, const std::string& out_dir) {
-  OutputDir out(out_dir);
-  if (runs.size() == 1) {
-    writeTextFile(out.path("summary.json"), runs[0].summary.dump(2) + "\n");
-    writeTextFile(out.path("timeseries.csv"), timeseriesCsv(runs[0].results));
-  } else {
-    nlohmann::json all;
-    for (const auto& r : runs) {
-      const std::string name = r.scenario->run.name;
-      writeTextFile(out.path(name + "/summary.json"), r.summary.dump(2) + "\n");
-      writeTextFile(out.path(name + "/timeseries.csv"), timeseriesCsv(r.results));
-      all["experiments"][name] = r.summary;
-    }
-    writeTextFile(out.path("summary.json"), all.dump(2) + "\n");
+std::string scenarioFolder(const std::vector<ScenarioRun>& runs, const ScenarioRun& run) {
+  return runs.size() == 1 ? "" : run.scenario->run.name + "/";
+}
+
+void writeRunData(const std::vector<ScenarioRun>& runs, const OutputDir& out) {
+  nlohmann::json all;
+  for (const auto& r : runs) {
+    const std::string dir = scenarioFolder(runs, r);
+    writeTextFile(out.path(dir + "summary.json"), r.summary.dump(2) + "\n");
+    writeTextFile(out.path(dir + "timeseries.csv"), timeseriesCsv(r.results));
+    all["experiments"][r.scenario->run.name] = r.summary;
   }
-  out.commit();
+  if (runs.size() > 1) writeTextFile(out.path("summary.json"), all.dump(2) + "\n");
 }
 
 std::string comparisonTable(const std::vector<ScenarioRun>& runs) {

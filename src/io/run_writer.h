@@ -24,9 +24,12 @@ struct ScenarioRun {
 
 ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt);
 
-// One scenario: DIR/summary.json and DIR/timeseries.csv. Several: DIR/<name>/... for each, and
-// DIR/summary.json comparing them. Nothing appears at DIR unless every run and write succeeded.
-void writeRuns(const std::vector<ScenarioRun>& runs, const std::string& out_dir);
+class OutputDir;
+// The run folder's data. One scenario: summary.json and timeseries.csv. Several: <name>/... for
+// each, and summary.json holding them all.
+void writeRunData(const std::vector<ScenarioRun>& runs, const OutputDir& out);
+// Where one scenario's files go in the run folder ("" or "<name>/").
+std::string scenarioFolder(const std::vector<ScenarioRun>& runs, const ScenarioRun& run);
 
 // A plain-text table of the headline figures, for the terminal.
 std::string comparisonTable(const std::vector<ScenarioRun>& runs);

@@ -218,13 +218,26 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   img.width = cam.width_px;
   img.height = cam.height_px;
   img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
+  const size_t src_stride = static_cast<size_t>(W) * 4;
+  if (ss == 2) {  // the default: a straight 2×2 average the compiler vectorises
+    for (int y = 0; y < img.height; ++y) {
+      const unsigned char* r0 = &impl_->buffer[static_cast<size_t>(H - 1 - 2 * y) * src_stride];
+      const unsigned char* r1 = r0 - src_stride;
+      unsigned char* dst = &img.rgb[static_cast<size_t>(y) * img.width * 3];
+      for (int x = 0; x < img.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          dst[3 * x + c] = static_cast<unsigned char>(
+              (r0[8 * x + c] + r0[8 * x + 4 + c] + r1[8 * x + c] + r1[8 * x + 4 + c] + 2) >> 2);
+    }
+    return;
+  }
   const int n = ss * ss;
   std::vector<int>& acc = impl_->accumulator;
   acc.assign(static_cast<size_t>(img.width) * 3, 0);
   for (int y = 0; y < img.height; ++y) {
     std::fill(acc.begin(), acc.end(), 0);
     for (int dy = 0; dy < ss; ++dy) {
-      const unsigned char* src = &impl_->buffer[static_cast<size_t>(H - 1 - (y * ss + dy)) * W * 4];
+      const unsigned char* src = &impl_->buffer[static_cast<size_t>(H - 1 - (y * ss + dy)) * src_stride];
       for (int x = 0; x < img.width; ++x)
         for (int dx = 0; dx < ss; ++dx, src += 4) {
           acc[3 * x] += src[0];

@@ -3,7 +3,9 @@
 //   route {strategy: sharp|smooth, waypoints_m, corner_radius_m}, limits {v_max_m_s, a_max_m_s2,
 //   w_max_rad_s, alpha_max_rad_s2}, driver {supply_V, current_limit_A}, battery
 //   {accepts_regeneration}, controller {Kp_V_per_rad_s, Ki_V_per_rad, feedforward:
-//   paper|extended|none}, sim {dt_s, log_interval_s, gravity_m_s2}.
+//   paper|extended|none, pose_tracking {k_x_per_s, k_y_per_m2, k_theta_per_m}}, physics
+//   {contact_stiffness_N_per_m, contact_damping_N_s_per_m, solver_iterations, settle_s},
+//   pictures {width_px, height_px, times_s: [..]}, sim {dt_s, log_interval_s, gravity_m_s2}.
 // The analytic backend runs both variants (paper, extended) unless told one.
 // Paths are relative to the scenario file. Unknown keys are errors.
 #pragma once
@@ -11,6 +13,7 @@
 #include <string>
 
 #include "motor/datasheet.h"
+#include "report/picture_options.h"
 #include "sim/run_config.h"
 #include "trajectory/route.h"
 
@@ -24,6 +27,7 @@ struct Scenario {
   MotionLimits limits;
   MotorDatasheet datasheet;
   MotorDerivation motor_derivation;
+  PictureOptions pictures;
 };
 
 // The file shipped inside the binary that a bare `amrtwin run` uses, and the default robot.

@@ -74,6 +74,14 @@ Scenario loadScenario(const std::string& path) {
   run.physics.settle_s = phy.nonNegative("settle_s", run.physics.settle_s);
   phy.finish();
 
+  const YamlMap pic = y.map("pictures");
+  sc.pictures.width_px = static_cast<int>(pic.positive("width_px", sc.pictures.width_px));
+  sc.pictures.height_px = static_cast<int>(pic.positive("height_px", sc.pictures.height_px));
+  sc.pictures.extra_times_s = pic.numbers("times_s");
+  for (size_t i = 0; i < sc.pictures.extra_times_s.size(); ++i)
+    requireNonNegative(sc.pictures.extra_times_s[i], pic.at("times_s"), "a time in seconds");
+  pic.finish();
+
   const YamlMap sim = y.map("sim");
   run.dt_s = sim.positive("dt_s", 1e-3);
   run.log_interval_s = sim.positive("log_interval_s", 0.01);

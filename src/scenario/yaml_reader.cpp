@@ -110,6 +110,17 @@ std::vector<Eigen::Vector2d> YamlMap::points(const std::string& key) const {
   return out;
 }
 
+std::vector<double> YamlMap::numbers(const std::string& key) const {
+  used_.insert(key);
+  if (!has(key)) return {};
+  const YAML::Node list = node_[key];
+  if (!list.IsSequence()) throw InputError(at(key), "a list of numbers");
+  std::vector<double> out;
+  for (size_t i = 0; i < list.size(); ++i)
+    out.push_back(toNumber(list[i], {file_, lineOf(list[i]), dotted(key) + "[" + std::to_string(i) + "]"}));
+  return out;
+}
+
 YamlMap YamlMap::map(const std::string& key) const {
   used_.insert(key);
   return YamlMap(has(key) ? node_[key] : YAML::Node(), file_, dotted(key));

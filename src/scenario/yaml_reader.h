@@ -31,6 +31,7 @@ class YamlMap {
                      const std::string& fallback) const;
   bool flag(const std::string& key, bool fallback) const;
   std::vector<Eigen::Vector2d> points(const std::string& key) const;  // [[x, y], ...]
+  std::vector<double> numbers(const std::string& key) const;  // [a, b, ...]; absent: empty
   YamlMap map(const std::string& key) const;  // an absent key gives an empty map
   InputLocation at(const std::string& key) const;  // where the key's value is
   InputLocation here() const;

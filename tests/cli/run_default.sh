@@ -15,6 +15,16 @@ for s in square_sharp_corners square_rounded_corners; do
   done
 done
 grep -q "analytic:paper" "$work/stdout"
+# Pictures: the report and every image it shows exist; snapshots and charts are PNG.
+for page in "$work/out/report.html" "$work/out"/*/report.html; do
+  test -s "$page"
+  dir=$(dirname "$page")
+  grep -o 'src="[^"]*"' "$page" | sed 's/src="//; s/"$//' | while read -r img; do
+    test -s "$dir/$img" || { echo "missing $img in $page"; exit 1; }
+    head -c 8 "$dir/$img" | grep -q PNG || { echo "$img is not a PNG"; exit 1; }
+  done
+done
+test "$(ls "$work/out/square_sharp_corners/snapshots" | wc -l)" -ge 6
 # Same inputs, same bytes.
 "$amrtwin" run --out "$work/again" >/dev/null
 diff -r "$work/out" "$work/again"

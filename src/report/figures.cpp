@@ -1,0 +1,209 @@
+#include "report/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "render/offscreen_renderer.h"
+#include "report/plot.h"
+#include "sim/analytic_backend.h"
+
+namespace amr {
+namespace {
+
+// The backend whose robot the snapshots show: contact physics if it ran.
+const BackendResult& shownBackend(const ScenarioRun& run) {
+  for (const auto& r : run.results)
+    if (r.backend == "physics") return r;
+  return run.results.front();
+}
+
+std::vector<Eigen::Vector2d> pathOf(const BackendResult& r) {
+  std::vector<Eigen::Vector2d> p;
+  for (const auto& row : r.log) p.emplace_back(row.pose.x_m, row.pose.y_m);
+  return p;
+}
+
+std::vector<Eigen::Vector2d> commandedPath(const ScenarioRun& run) {
+  const RunConfig& c = run.scenario->run;
+  std::vector<Eigen::Vector2d> p;
+  ProfileCursor cursor(c.profile);
+  PoseIntegrator pose(c.start);
+  const long n = std::lround(c.profile.duration() / c.dt_s);
+  const long every = std::max(1L, std::lround(c.log_interval_s / c.dt_s));
+  p.emplace_back(c.start.x_m, c.start.y_m);
+  for (long s = 0; s < n; ++s) {
+    const Command cmd = cursor.at((static_cast<double>(s) + 0.5) * c.dt_s);
+    pose.step(cmd.v_m_s, cmd.w_rad_s, c.dt_s);
+    if ((s + 1) % every == 0) p.emplace_back(pose.pose().x_m, pose.pose().y_m);
+  }
+  return p;
+}
+
+Eigen::Vector3d rgbUnit(const std::string& backend) { return backendColour(backend).cast<double>() / 255.0; }
+
+// The robot's pose at time t from a log, wheel angles integrated from the logged wheel speeds.
+RobotPose poseAt(const BackendResult& r, double t) {
+  RobotPose p;
+  if (r.log.empty()) return p;
+  double prev_t = 0;
+  for (const LogRow& row : r.log) {
+    if (row.t_s > t + 1e-9) break;
+    for (int k = 0; k < kWheels; ++k) p.wheel_angle_rad[k] += row.wheel_speed_rad_s[k] * (row.t_s - prev_t);
+    prev_t = row.t_s;
+    p.x_m = row.pose.x_m;
+    p.y_m = row.pose.y_m;
+    p.yaw_rad = row.pose.theta_rad;
+  }
+  if (t < r.log.front().t_s) {
+    const Pose2& s = r.log.front().pose;
+    p.x_m = s.x_m;
+    p.y_m = s.y_m;
+    p.yaw_rad = s.theta_rad;
+  }
+  return p;
+}
+
+std::string slug(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+}  // namespace
+
+std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions& opt, const std::string& dir,
+                                   const std::string& rel) {
+  const Scenario& sc = *run.scenario;
+  const BackendResult& shown = shownBackend(run);
+  Scene scene;
+  scene.robot = &sc.run.robot;
+  scene.waypoints_m = sc.route.waypoints_m;
+  scene.paths.push_back({commandedPath(run), rgbUnit("command"), 1.5});
+  for (const auto& r : run.results) scene.paths.push_back({pathOf(r), rgbUnit(r.backend), 2.0});
+  Eigen::Vector2d lo = sc.route.waypoints_m.front(), hi = lo;
+  for (const auto& w : sc.route.waypoints_m) {
+    lo = lo.cwiseMin(w);
+    hi = hi.cwiseMax(w);
+  }
+  scene.floor_extent_m = 0.5 * (hi - lo).maxCoeff() + 2.5;
+
+  OffscreenRenderer renderer;
+  Image img;
+  std::vector<Figure> out;
+  std::filesystem::create_directories(dir);
+  auto shoot = [&](const Camera& cam, const std::string& name, const std::string& caption) {
+    renderer.render(scene, cam, img);
+    writePng(img, dir + "/" + name);
+    out.push_back({rel + name, caption});
+  };
+
+  // Overviews: every path, the robot where it ended.
+  scene.robots = {poseAt(shown, sc.run.profile.duration())};
+  shoot(topDownFraming(lo, hi, opt.width_px, opt.height_px, 0.35), "overview_top.png",
+        "From above: commanded path (grey) and the driven paths; the " + shown.backend + " robot at the end");
+  const Eigen::Vector2d mid = 0.5 * (lo + hi);
+  shoot(obliqueView({mid.x(), mid.y(), 0.0}, 1.6 * (hi - lo).norm() + 1.0, opt.width_px, opt.height_px),
+        "overview_perspective.png", "Perspective overview");
+
+  std::vector<ProfileEvent> moments = sc.run.profile.events();
+  for (double t : opt.extra_times_s) moments.push_back({t, "t = " + std::to_string(t) + " s"});
+  int k = 0;
+  for (const auto& e : moments) {
+    const RobotPose p = poseAt(shown, e.t_s);
+    scene.robots = {p};
+    char name[64];
+    std::snprintf(name, sizeof name, "event_%02d_%s.png", k++, slug(e.label).c_str());
+    char caption[160];
+    std::snprintf(caption, sizeof caption, "%s at t = %.2f s (%s)", e.label.c_str(), e.t_s, shown.backend.c_str());
+    shoot(obliqueView({p.x_m, p.y_m, 0.05}, 1.1, opt.width_px, opt.height_px), name, caption);
+  }
+  return out;
+}
+
+std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::string& dir, const std::string& rel) {
+  std::filesystem::create_directories(dir);
+  std::vector<Figure> out;
+  const std::string name = run.scenario->run.name;
+
+  std::vector<Series> paths;
+  Series cmd{"commanded", {}, {}, backendColour("command"), 1.5, true};
+  for (const auto& p : commandedPath(run)) {
+    cmd.x.push_back(p.x());
+    cmd.y.push_back(p.y());
+  }
+  paths.push_back(cmd);
+  for (const auto& r : run.results) {
+    Series s{r.backend, {}, {}, backendColour(r.backend)};
+    for (const auto& row : r.log) {
+      s.x.push_back(row.pose.x_m);
+      s.y.push_back(row.pose.y_m);
+    }
+    paths.push_back(s);
+  }
+  linePlot(dir + "/xy_paths.png", {name + ": paths", "x [m]", "y [m]", 700, 650, true}, paths);
+  out.push_back({rel + "xy_paths.png", "XY paths: commanded, analytic and physics"});
+
+  std::vector<Series> current, torque;
+  for (const auto& r : run.results) {
+    Series s{r.backend, {}, {}, backendColour(r.backend)};
+    for (const auto& row : r.log) {
+      s.x.push_back(row.t_s);
+      s.y.push_back(row.battery_current_A);
+    }
+    current.push_back(s);
+    if (r.backend == "analytic:paper" || r.backend == "physics:tracked") continue;
+    for (int side = 0; side < 2; ++side) {
+      Series t{r.backend + (side ? " right" : " left"), {}, {}, backendColour(r.backend), 1.6, side == 1};
+      for (const auto& row : r.log) {
+        t.x.push_back(row.t_s);
+        t.y.push_back(side ? row.torque_Nm[kFrontRight] + row.torque_Nm[kRearRight]
+                           : row.torque_Nm[kFrontLeft] + row.torque_Nm[kRearLeft]);
+      }
+      torque.push_back(t);
+    }
+  }
+  linePlot(dir + "/battery_current.png", {name + ": battery current", "time [s]", "battery current [A]"}, current);
+  out.push_back({rel + "battery_current.png", "Battery current (all four motors through the driver)"});
+  linePlot(dir + "/wheel_torques.png", {name + ": side torques", "time [s]", "side torque tau_l, tau_r [N m]"}, torque);
+  out.push_back({rel + "wheel_torques.png", "Side torques: extended model against contact physics"});
+
+  const std::vector<std::string> cats = {"copper", "gear+brush", "sliding", "rolling", "viscous", "kinetic", "regen"};
+  std::vector<BarGroup> bars;
+  for (const auto& r : run.results) {
+    const EnergyLedger& L = r.ledger;
+    bars.push_back({r.backend,
+                    {L.copper_loss_J, L.gear_friction_loss_J, L.sliding_friction_J, L.rolling_resistance_J,
+                     L.viscous_J, std::max(0.0, L.kinetic_energy_change_J), L.regenerated_J},
+                    backendColour(r.backend)});
+  }
+  barPlot(dir + "/energy_ledger.png", {name + ": where the energy went", "", "energy [J]"}, cats, bars);
+  out.push_back({rel + "energy_ledger.png", "Energy ledger per backend"});
+  return out;
+}
+
+std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs, const std::string& dir) {
+  static const Eigen::Vector3i kPalette[] = {{214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {148, 103, 189}, {255, 127, 14}, {140, 86, 75}};
+  std::vector<Series> current, charge;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const BackendResult& r = shownBackend(runs[i]);
+    const Eigen::Vector3i c = kPalette[i % 6];
+    Series a{runs[i].scenario->run.name + " (" + r.backend + ")", {}, {}, c, 1.6};
+    Series q = a;
+    for (const auto& row : r.log) {
+      a.x.push_back(row.t_s);
+      a.y.push_back(row.battery_current_A);
+      q.x.push_back(row.t_s);
+      q.y.push_back(row.charge_drawn_Ah * 1000.0);
+    }
+    current.push_back(a);
+    charge.push_back(q);
+  }
+  std::filesystem::create_directories(dir);
+  linePlot(dir + "/current_strategies.png", {"Battery current, every experiment", "time [s]", "battery current [A]"}, current);
+  linePlot(dir + "/charge_strategies.png", {"Charge drawn from the battery", "time [s]", "charge [mAh]"}, charge);
+  return {{"current_strategies.png", "Battery current of every experiment (the paper's Figs. 4 and 7, with real currents)"},
+          {"charge_strategies.png", "Cumulative charge drawn from the battery"}};
+}
+
+}  // namespace amr

@@ -1,0 +1,113 @@
+#include "report/html_report.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace amr {
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string num(double x, const char* fmt) {
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, x);
+  return b;
+}
+
+void figureGrid(std::ostringstream& h, const std::vector<Figure>& figs, const char* cls) {
+  h << "<div class=\"" << cls << "\">\n";
+  for (const auto& f : figs)
+    h << "<figure><a href=\"" << esc(f.file) << "\"><img src=\"" << esc(f.file) << "\" alt=\"" << esc(f.caption)
+      << "\" loading=\"lazy\"></a><figcaption>" << esc(f.caption) << "</figcaption></figure>\n";
+  h << "</div>\n";
+}
+
+const char* kStyle = R"(body{font-family:system-ui,-apple-system,'DejaVu Sans',sans-serif;margin:2em auto;max-width:1250px;color:#222;padding:0 1em}
+h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
+table{border-collapse:collapse;font-size:.9em;margin:1em 0}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:right}
+th{background:#f2f4f7}td:first-child,td:nth-child(2),th:first-child{text-align:left}
+tr.best td{background:#eefaf0}.charts,.snaps{display:grid;gap:1em}.charts{grid-template-columns:repeat(auto-fill,minmax(560px,1fr))}
+.snaps{grid-template-columns:repeat(auto-fill,minmax(300px,1fr))}figure{margin:0}img{width:100%;border:1px solid #ddd}
+figcaption{font-size:.85em;color:#555}.note{color:#555;font-size:.9em}pre{background:#f6f8fa;padding:1em;overflow:auto;font-size:.8em}
+.sat{color:#b00;font-weight:bold})";
+
+}  // namespace
+
+std::string htmlReport(const std::string& title, const std::vector<ReportSection>& sections,
+                       const std::vector<Figure>& comparison) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << esc(title)
+    << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>" << esc(title) << "</h1>\n";
+  h << "<p class=\"note\">Each experiment runs the same commanded profile through the same wheel controllers and "
+       "motor models into three plants: the paper's equations as written (<code>analytic:paper</code>), the "
+       "extended lumped model (<code>analytic:extended</code>) and Bullet contact physics (<code>physics</code>; "
+       "<code>physics:tracked</code> adds pose tracking). Charge and energy are drawn from the battery through an "
+       "ideal PWM driver. The paper's own figure is <code>paper A&middot;s</code>: &int;(|&tau;<sub>l</sub>|+|&tau;"
+       "<sub>r</sub>|)dt divided by its torque constant 0.32 N&middot;m/A.</p>\n";
+  h << "<h2>Comparison</h2>\n<table><tr><th>experiment</th><th>backend</th><th>time [s]</th><th>distance [m]</th>"
+       "<th>peak motor current [A]</th><th>charge [mAh]</th><th>energy [Wh]</th><th>regenerated [Wh]</th>"
+       "<th>paper &int;|&tau;| [N&middot;m&middot;s]</th><th>paper A&middot;s</th><th>final pose error [mm]</th>"
+       "<th>path RMS [mm]</th><th>ledger residual</th><th>motor limits</th></tr>\n";
+  for (const auto& s : sections)
+    for (const auto& r : s.run->results) {
+      h << "<tr><td>" << esc(s.run->scenario->run.name) << "</td><td>" << esc(r.backend) << "</td><td>"
+        << num(r.duration_s, "%.2f") << "</td><td>" << num(r.distance_m, "%.3f") << "</td><td>"
+        << num(r.peak_motor_current_A, "%.3f") << "</td><td>" << num(r.charge_Ah * 1e3, "%.3f") << "</td><td>"
+        << num(r.energy_Wh, "%.4f") << "</td><td>" << num(r.regenerated_Wh, "%.4f") << "</td><td>"
+        << num(r.paper_integrated_torque_Nms, "%.3f") << "</td><td>" << num(r.paper_current_figure_As, "%.2f")
+        << "</td><td>" << num(r.final_pose_error_m * 1e3, "%.1f") << "</td><td>"
+        << num(r.path_deviation_rms_m * 1e3, "%.1f") << "</td><td>" << num(r.ledger.residualFraction(), "%.1e")
+        << "</td><td>" << (r.saturation.empty() ? "within" : "<span class=\"sat\">saturated</span>") << "</td></tr>\n";
+    }
+  h << "</table>\n";
+  if (!comparison.empty()) figureGrid(h, comparison, "charts");
+
+  for (const auto& s : sections) {
+    const Scenario& sc = *s.run->scenario;
+    h << "<h2 id=\"" << esc(sc.run.name) << "\">" << esc(sc.run.name) << "</h2>\n<p class=\"note\">"
+      << esc(sc.source) << ": strategy <b>" << strategyName(sc.route.strategy) << "</b>, v<sub>max</sub> "
+      << num(sc.limits.v_max_m_s, "%.2f") << " m/s, &omega;<sub>max</sub> " << num(sc.limits.w_max_rad_s, "%.2f")
+      << " rad/s, " << sc.route.waypoints_m.size() << " waypoints.</p>\n";
+    h << "<table><tr><th>ledger [J]</th>";
+    for (const auto& r : s.run->results) h << "<th>" << esc(r.backend) << "</th>";
+    h << "</tr>\n";
+    const std::pair<const char*, double EnergyLedger::*> rows[] = {
+        {"electrical input", &EnergyLedger::electrical_input_J}, {"copper loss", &EnergyLedger::copper_loss_J},
+        {"gear and brush friction", &EnergyLedger::gear_friction_loss_J}, {"wheel work", &EnergyLedger::wheel_work_J},
+        {"sliding (skid) friction", &EnergyLedger::sliding_friction_J}, {"rolling resistance", &EnergyLedger::rolling_resistance_J},
+        {"viscous", &EnergyLedger::viscous_J}, {"kinetic energy change", &EnergyLedger::kinetic_energy_change_J},
+        {"regenerated", &EnergyLedger::regenerated_J}};
+    for (const auto& [label, field] : rows) {
+      h << "<tr><td>" << label << "</td>";
+      for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.*field, "%.3f") << "</td>";
+      h << "</tr>\n";
+    }
+    h << "<tr><td>residual</td>";
+    for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
+    h << "</tr></table>\n";
+    for (const auto& r : s.run->results)
+      if (!r.saturation.empty())
+        h << "<p class=\"sat\">" << esc(r.backend) << ": " << r.saturation.size()
+          << " interval(s) where a motor hit its voltage or current limit (see summary.json).</p>\n";
+    figureGrid(h, s.charts, "charts");
+    figureGrid(h, s.snapshots, "snaps");
+    h << "<details><summary>Resolved parameters</summary><pre>" << esc(s.run->summary["parameters"].dump(2))
+      << "</pre></details>\n";
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+}  // namespace amr

@@ -1,0 +1,20 @@
+// report.html: the comparison table, the charts and the snapshots of one or more scenarios, in
+// one self-contained page (images by relative path, no scripts, no network).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/figures.h"
+
+namespace amr {
+
+struct ReportSection {
+  const ScenarioRun* run;
+  std::vector<Figure> charts, snapshots;  // paths relative to the report's folder
+};
+
+std::string htmlReport(const std::string& title, const std::vector<ReportSection>& sections,
+                       const std::vector<Figure>& comparison);
+
+}  // namespace amr

@@ -1,0 +1,152 @@
+#include "report/plot.h"
+
+#include <plstream.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+namespace amr {
+namespace {
+
+constexpr int kInk = 1, kGrid = 2, kFirstSeries = 3;
+
+struct Stream {
+  plstream pls;
+  explicit Stream(const std::string& path, const PlotFrame& f) {
+    pls.sdev("pngcairo");
+    pls.sfnam(path.c_str());
+    pls.spage(0, 0, f.width_px, f.height_px, 0, 0);
+    pls.scolbg(255, 255, 255);
+    pls.init();
+    pls.scol0(kInk, 30, 30, 30);
+    pls.scol0(kGrid, 215, 215, 215);
+  }
+};
+
+void axes(plstream& pls, const PlotFrame& f, double x0, double x1, double y0, double y1) {
+  pls.col0(kInk);
+  pls.env(x0, x1, y0, y1, f.equal_aspect ? 1 : 0, -2);  // -2: no box yet
+  pls.col0(kGrid);
+  pls.width(1);
+  pls.box("g", 0, 0, "g", 0, 0);
+  pls.col0(kInk);
+  pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
+  pls.lab(f.x_label.c_str(), f.y_label.c_str(), f.title.c_str());
+}
+
+void legend(plstream& pls, const std::vector<std::string>& labels, const std::vector<int>& opts,
+            const std::vector<int>& colours, const std::vector<double>& widths, const std::vector<int>& styles) {
+  const int n = static_cast<int>(labels.size());
+  std::vector<const char*> text;
+  for (const auto& l : labels) text.push_back(l.c_str());
+  std::vector<PLINT> opt(opts.begin(), opts.end()), col(colours.begin(), colours.end()),
+      tcol(n, kInk), sty(styles.begin(), styles.end()), pat(n, 0);
+  std::vector<PLFLT> w(widths.begin(), widths.end()), scale(n, 1.0);
+  PLFLT lx, ly;
+  pls.legend(&lx, &ly, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, kInk, 1, 0, 0, n,
+             opt.data(), 1.0, 0.9, 2.0, 0.0, tcol.data(), text.data(), col.data(), pat.data(), scale.data(),
+             w.data(), col.data(), sty.data(), w.data(), nullptr, nullptr, nullptr, nullptr);
+}
+
+void requireWritten(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("PLplot could not write '" + path + "'");
+}
+
+}  // namespace
+
+void linePlot(const std::string& path, const PlotFrame& f, const std::vector<Series>& series) {
+  double x0 = std::numeric_limits<double>::max(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const auto& s : series)
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]);
+      y1 = std::max(y1, s.y[i]);
+    }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(y1 > y0)) y1 = y0 + 1;
+  const double pad = 0.06 * (y1 - y0);
+  {
+    Stream st(path, f);
+    plstream& pls = st.pls;
+    const double xpad = f.equal_aspect ? 0.06 * (x1 - x0) : 0.0;
+    axes(pls, f, x0 - xpad, x1 + xpad, y0 - pad, y1 + pad + (f.equal_aspect ? 0 : 2.5 * pad));
+    std::vector<std::string> labels;
+    std::vector<int> opts, cols, styles;
+    std::vector<double> widths;
+    for (size_t k = 0; k < series.size(); ++k) {
+      const Series& s = series[k];
+      const int c = kFirstSeries + static_cast<int>(k);
+      pls.scol0(c, s.rgb[0], s.rgb[1], s.rgb[2]);
+      pls.col0(c);
+      pls.width(s.width);
+      pls.lsty(s.dashed ? 2 : 1);
+      pls.line(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
+      labels.push_back(s.label);
+      opts.push_back(PL_LEGEND_LINE);
+      cols.push_back(c);
+      styles.push_back(s.dashed ? 2 : 1);
+      widths.push_back(s.width);
+    }
+    pls.lsty(1);
+    legend(pls, labels, opts, cols, widths, styles);
+  }  // the file is written when the stream ends
+  requireWritten(path);
+}
+
+void barPlot(const std::string& path, const PlotFrame& f, const std::vector<std::string>& categories,
+             const std::vector<BarGroup>& groups) {
+  double top = 0;
+  for (const auto& g : groups)
+    for (double v : g.values) top = std::max(top, v);
+  if (!(top > 0)) top = 1;
+  {
+    Stream st(path, f);
+    plstream& pls = st.pls;
+    const int n = static_cast<int>(categories.size());
+    pls.col0(kInk);
+    pls.env(0, n, 0, top * 1.25, 0, -2);
+    pls.col0(kGrid);
+    pls.box("", 0, 0, "g", 0, 0);
+    pls.col0(kInk);
+    pls.box("bc", 1, 0, "bcnstv", 0, 0);
+    for (int i = 0; i < n; ++i) pls.mtex("b", 1.5, (i + 0.5) / n, 0.5, categories[i].c_str());
+    pls.lab("", f.y_label.c_str(), f.title.c_str());
+    const double slot = 0.8 / static_cast<double>(std::max<size_t>(1, groups.size()));
+    std::vector<std::string> labels;
+    std::vector<int> opts, cols, styles;
+    std::vector<double> widths;
+    for (size_t g = 0; g < groups.size(); ++g) {
+      const int c = kFirstSeries + static_cast<int>(g);
+      pls.scol0(c, groups[g].rgb[0], groups[g].rgb[1], groups[g].rgb[2]);
+      pls.col0(c);
+      for (int i = 0; i < n; ++i) {
+        const double x0 = i + 0.1 + static_cast<double>(g) * slot, v = std::max(0.0, groups[g].values[i]);
+        PLFLT xs[4] = {x0, x0, x0 + slot * 0.9, x0 + slot * 0.9}, ys[4] = {0, v, v, 0};
+        pls.fill(4, xs, ys);
+      }
+      labels.push_back(groups[g].label);
+      opts.push_back(PL_LEGEND_LINE);
+      cols.push_back(c);
+      styles.push_back(1);
+      widths.push_back(8);
+    }
+    legend(pls, labels, opts, cols, widths, styles);
+  }
+  requireWritten(path);
+}
+
+Eigen::Vector3i backendColour(const std::string& b) {
+  if (b == "command") return {90, 90, 90};
+  if (b == "analytic:paper") return {255, 127, 14};
+  if (b == "analytic:extended") return {44, 160, 44};
+  if (b == "physics") return {31, 119, 180};
+  if (b == "physics:tracked") return {148, 103, 189};
+  return {140, 86, 75};
+}
+
+}  // namespace amr
