@@ -27,7 +27,9 @@ set(AMRTWIN_EMBED_FILES
   urdf/amr_skid4.urdf
   urdf/motors/pololu_37d_12v_50to1.yaml
   worlds/square_sharp_corners.yaml
-  worlds/square_rounded_corners.yaml)
+  worlds/square_rounded_corners.yaml
+  worlds/route_sharp_turns.yaml
+  worlds/route_smooth_turns.yaml)
 set(EMBED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
 string(REPLACE ";" "|" EMBED_LIST "${AMRTWIN_EMBED_FILES}")
 add_custom_command(
@@ -92,16 +94,22 @@ add_library(amrtwin_io STATIC
 target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp)
 
+# Sweeps: cases in parallel threads, shards, merging.
+find_package(Threads REQUIRED)
+add_library(amrtwin_sweep STATIC src/sweep/sweep.cpp src/sweep/sweep_table.cpp)
+target_link_libraries(amrtwin_sweep PUBLIC amrtwin_io Threads::Threads)
+
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 add_library(amrtwin_report STATIC
   src/report/plot.cpp
   src/report/figures.cpp
   src/report/html_report.cpp
-  src/report/run_folder.cpp)
-target_link_libraries(amrtwin_report PUBLIC amrtwin_io amrtwin_render PRIVATE PkgConfig::PLPLOT)
+  src/report/run_folder.cpp
+  src/report/sweep_chart.cpp)
+target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render PRIVATE PkgConfig::PLPLOT)
 
-add_executable(amrtwin src/cli/main.cpp)
+add_executable(amrtwin src/cli/main.cpp src/cli/sweep_commands.cpp)
 target_link_libraries(amrtwin PRIVATE amrtwin_report CLI11::CLI11)
 
 add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)

@@ -8,6 +8,7 @@
 #include "io/output_dir.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
+#include "cli/sweep_commands.h"
 #include "report/run_folder.h"
 #include "io/summary_json.h"
 #include "motor/datasheet_loader.h"
@@ -19,7 +20,9 @@ namespace {
 // The embedded default: the paper's experiments.
 const std::vector<std::string> kDefaultSuite = {
     std::string(amr::kEmbeddedPrefix) + "worlds/square_sharp_corners.yaml",
-    std::string(amr::kEmbeddedPrefix) + "worlds/square_rounded_corners.yaml"};
+    std::string(amr::kEmbeddedPrefix) + "worlds/square_rounded_corners.yaml",
+    std::string(amr::kEmbeddedPrefix) + "worlds/route_sharp_turns.yaml",
+    std::string(amr::kEmbeddedPrefix) + "worlds/route_smooth_turns.yaml"};
 
 std::vector<amr::Variant> variantsFrom(const std::string& v) {
   if (v == "paper") return {amr::Variant::Paper};
@@ -115,6 +118,23 @@ int main(int argc, char** argv) {
   CLI::App* motor = app.add_subcommand("motor", "derive motor parameters from a datasheet file and check it");
   motor->add_option("datasheet", motor_file, "motor datasheet YAML");
 
+  amr::cli::SweepArgs sw;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over one or two parameters, in parallel");
+  sweep->add_option("scenario", sw.scenario, "scenario file")->required();
+  sweep->add_option("--param", sw.param, "cruise_speed [m/s], corner_radius [m], payload [kg] or floor_friction")->required();
+  sweep->add_option("--values", sw.values, "FROM:TO:COUNT or a,b,c (SI units)")->required();
+  sweep->add_option("--param2", sw.param2, "a second parameter (grid)");
+  sweep->add_option("--values2", sw.values2, "its values");
+  sweep->add_option("--backend", sw.backend, "analytic, physics or both")->check(CLI::IsMember({"analytic", "physics", "both"}));
+  sweep->add_option("--jobs", sw.jobs, "threads (default: all cores)")->check(CLI::Range(1, 1024));
+  sweep->add_option("--shard", sw.shard, "run only shard K of N (K/N), for a job array; merge with merge-sweeps");
+  sweep->add_option("--out", sw.out, "output folder");
+  std::vector<std::string> shard_files;
+  std::string merged = "sweep";
+  CLI::App* merge = app.add_subcommand("merge-sweeps", "merge the sweep.csv of several shards into one result");
+  merge->add_option("files", shard_files, "sweep.csv of every shard")->required();
+  merge->add_option("--out", merged, "output folder");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*inv) return cmdInverse(profile, scenario, inv_out, inv_variant);
@@ -123,9 +143,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*motor) return cmdMotor(motor_file);
+    if (*sweep) {
+      if (sw.param2.empty() != sw.values2.empty())
+        throw std::invalid_argument("--param2 and --values2 go together");
+      return amr::cli::runSweepCommand(sw);
+    }
+    if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged);
     pictures.enabled = !no_pictures;
     return cmdRun(scenarios, backend, variant, tracking, out, pictures);  // `run`, or no subcommand at all
   } catch (const amr::InputError& e) {
+    std::cerr << "amrtwin: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

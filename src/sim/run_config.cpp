@@ -20,4 +20,14 @@ void setRobot(RunConfig& cfg, RobotModel robot) {
             cfg.floor.rolling_friction_m * w.lateral_friction) / r.wheel_radius_m;
 }
 
+void addPayload(RunConfig& cfg, double kg) {
+  RobotDescription d = cfg.robot.description;
+  for (auto& l : d.links)
+    if (l.name == d.root_link) {
+      l.inertia_kgm2 *= (l.mass_kg + kg) / l.mass_kg;
+      l.mass_kg += kg;
+    }
+  setRobot(cfg, buildRobotModel(d));
+}
+
 }  // namespace amr

@@ -51,4 +51,8 @@ struct RunConfig {
 // be set first): m, Iz, R, L, a, J and, from Bullet's friction combination rules, μs and μr.
 void setRobot(RunConfig& cfg, RobotModel robot);
 
+// Adds a payload [kg] to the root link, spread like its own mass (inertia scaled in proportion),
+// and re-lumps the model.
+void addPayload(RunConfig& cfg, double payload_kg);
+
 }  // namespace amr

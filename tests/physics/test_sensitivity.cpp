@@ -44,13 +44,8 @@ TEST_CASE("a lower floor friction lowers the turning torque and raises the slip"
 TEST_CASE("a payload raises the charge") {
   const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
   RunConfig heavy = sc.run;
-  RobotDescription d = heavy.robot.description;
-  for (auto& l : d.links)
-    if (l.name == d.root_link) {
-      l.inertia_kgm2 *= (l.mass_kg + 5.0) / l.mass_kg;
-      l.mass_kg += 5.0;
-    }
-  setRobot(heavy, buildRobotModel(d));
+  addPayload(heavy, 5.0);
+  CHECK(heavy.analytic.m_kg == Approx(13.0));
   CHECK(runPhysics(heavy).charge_Ah > 1.3 * runPhysics(sc.run).charge_Ah);
 }
 

@@ -1,0 +1,80 @@
+#include "cli/sweep_commands.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "io/embedded.h"
+#include "io/output_dir.h"
+#include "report/sweep_chart.h"
+#include "sweep/sweep.h"
+
+namespace amr::cli {
+namespace {
+
+void writeOutputs(const SweepTable& t, const std::string& out_dir) {
+  OutputDir out(out_dir);
+  writeTextFile(out.path("sweep.csv"), sweepTableCsv(t));
+  nlohmann::json j;
+  j["cases"] = t.rows.size();
+  j["parameters"] = t.axes();
+  for (const auto& b : t.backends()) {
+    const int best = optimumRow(t, b);
+    if (best < 0) {
+      j["optimum"][b] = nullptr;  // every case saturated a motor
+      continue;
+    }
+    nlohmann::json o;
+    for (const auto& ax : t.axes()) o[ax] = t.rows[best][t.column(ax)];
+    o["Wh_per_m"] = t.rows[best][t.column(b + ".Wh_per_m")];
+    o["charge_Ah"] = t.rows[best][t.column(b + ".charge_Ah")];
+    j["optimum"][b] = o;
+  }
+  writeTextFile(out.path("sweep.json"), j.dump(2) + "\n");
+  writeSweepChart(out.path("sweep.png"), t);
+  out.commit();
+  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png)\n", j["optimum"].dump(2).c_str(), out_dir.c_str());
+}
+
+}  // namespace
+
+int runSweepCommand(const SweepArgs& a) {
+  const Scenario base = loadScenario(a.scenario);
+  std::vector<SweepAxis> axes{{sweepParamFrom(a.param), parseValues(a.values)}};
+  if (!a.param2.empty()) axes.push_back({sweepParamFrom(a.param2), parseValues(a.values2)});
+  std::vector<SweepCase> cases = sweepCases(axes);
+  if (!a.shard.empty()) {
+    int k = 0, n = 0;
+    char tail = 0;
+    if (std::sscanf(a.shard.c_str(), "%d/%d%c", &k, &n, &tail) != 2)
+      throw std::invalid_argument("--shard '" + a.shard + "': expected K/N, e.g. 2/8");
+    cases = shardOf(cases, k, n);
+  }
+  SweepBackends b;
+  b.analytic = a.backend != "physics";
+  b.physics = a.backend != "analytic";
+  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bool tty = ::isatty(2);
+  std::fprintf(stderr, "sweep: %zu cases on %d threads\n", cases.size(), jobs);
+  const auto rows = runSweep(base, axes, cases, b, jobs, [&](int done, int total, const SweepRow& r) {
+    if (!tty) return;
+    std::fprintf(stderr, "\r[%3d/%3d] case %d done%s", done, total, r.c.index, done == total ? "\n" : "   ");
+    std::fflush(stderr);
+  });
+  writeOutputs(parseSweepCsv(sweepCsv(axes, rows), "<sweep>"), a.out);
+  return 0;
+}
+
+int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out) {
+  std::vector<std::pair<std::string, SweepTable>> shards;
+  for (const auto& f : files) {
+    const TextFile t = readText(f);
+    shards.emplace_back(t.name, parseSweepCsv(t.text, t.name));
+  }
+  writeOutputs(mergeSweeps(shards), out);
+  return 0;
+}
+
+}  // namespace amr::cli

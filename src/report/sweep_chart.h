@@ -1,0 +1,12 @@
+// The chart of a sweep: Wh per metre against the first swept parameter, the optimum marked.
+#pragma once
+
+#include <string>
+
+#include "sweep/sweep_table.h"
+
+namespace amr {
+
+void writeSweepChart(const std::string& path, const SweepTable& t);
+
+}  // namespace amr

@@ -1,0 +1,201 @@
+#include "sweep/sweep.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "common/input_error.h"
+#include "io/csv_format.h"
+#include "physics/physics_backend.h"
+#include "sim/analytic_backend.h"
+
+namespace amr {
+
+const char* sweepParamName(SweepParam p) {
+  switch (p) {
+    case SweepParam::CruiseSpeed: return "cruise_speed_m_s";
+    case SweepParam::CornerRadius: return "corner_radius_m";
+    case SweepParam::Payload: return "payload_kg";
+    case SweepParam::FloorFriction: return "floor_friction";
+  }
+  return "";
+}
+
+SweepParam sweepParamFrom(const std::string& s) {
+  const std::pair<const char*, SweepParam> names[] = {{"cruise_speed", SweepParam::CruiseSpeed},
+                                                      {"corner_radius", SweepParam::CornerRadius},
+                                                      {"payload", SweepParam::Payload},
+                                                      {"floor_friction", SweepParam::FloorFriction}};
+  for (const auto& [name, p] : names)
+    if (s == name || s == sweepParamName(p)) return p;
+  throw std::invalid_argument("unknown sweep parameter '" + s +
+                              "': expected cruise_speed, corner_radius, payload or floor_friction");
+}
+
+std::vector<double> parseValues(const std::string& spec) {
+  auto number = [&](const std::string& t) {
+    size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(t, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != t.size() || !std::isfinite(x))
+      throw std::invalid_argument("sweep values '" + spec + "': '" + t + "' is not a finite number");
+    return x;
+  };
+  std::vector<std::string> parts;
+  std::string part;
+  const char sep = spec.find(':') != std::string::npos ? ':' : ',';
+  std::istringstream in(spec);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  if (sep == ':') {
+    if (parts.size() != 3) throw std::invalid_argument("sweep values '" + spec + "': expected FROM:TO:COUNT");
+    const double a = number(parts[0]), b = number(parts[1]), n = number(parts[2]);
+    if (n < 2 || n != std::floor(n) || n > 10000)
+      throw std::invalid_argument("sweep values '" + spec + "': COUNT must be an integer from 2 to 10000");
+    std::vector<double> v;
+    for (int i = 0; i < static_cast<int>(n); ++i) v.push_back(a + (b - a) * i / (n - 1));
+    return v;
+  }
+  std::vector<double> v;
+  for (const auto& p : parts) v.push_back(number(p));
+  if (v.empty()) throw std::invalid_argument("sweep values are empty");
+  return v;
+}
+
+std::vector<SweepCase> sweepCases(const std::vector<SweepAxis>& axes) {
+  std::vector<SweepCase> out{{0, {}}};
+  for (const auto& ax : axes) {
+    std::vector<SweepCase> next;
+    for (const auto& c : out)
+      for (double v : ax.values) {
+        SweepCase n = c;
+        n.values.push_back(v);
+        next.push_back(n);
+      }
+    out = next;
+  }
+  for (size_t i = 0; i < out.size(); ++i) out[i].index = static_cast<int>(i);
+  return out;
+}
+
+std::vector<SweepCase> shardOf(const std::vector<SweepCase>& all, int k, int n) {
+  if (n < 1 || k < 1 || k > n) throw std::invalid_argument("shard must be K/N with 1 <= K <= N");
+  std::vector<SweepCase> out;
+  for (const auto& c : all)
+    if (c.index % n == k - 1) out.push_back(c);
+  return out;
+}
+
+Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, const SweepCase& c) {
+  Scenario sc = base;
+  const InputLocation where{base.source, 0, ""};
+  for (size_t i = 0; i < axes.size(); ++i) {
+    const double x = c.values[i];
+    switch (axes[i].param) {
+      case SweepParam::CruiseSpeed:
+        sc.limits.v_max_m_s = requirePositive(x, where, "cruise speed [m/s]");
+        break;
+      case SweepParam::CornerRadius:
+        if (sc.route.strategy != Strategy::Smooth)
+          throw InputError({base.source, 0, "route.strategy"}, "a smooth route to sweep the corner radius");
+        sc.route.corner_radius_m = requirePositive(x, where, "corner radius [m]");
+        break;
+      case SweepParam::Payload:
+        addPayload(sc.run, requireNonNegative(x, where, "payload [kg]"));
+        break;
+      case SweepParam::FloorFriction:
+        sc.run.floor.lateral_friction = requirePositive(x, where, "floor friction");
+        setRobot(sc.run, sc.run.robot);
+        break;
+    }
+  }
+  try {
+    sc.run.profile = buildProfile(sc.route, sc.limits);
+  } catch (const RouteError& e) {
+    throw InputError(where, "a route the swept limits can drive", e.what());
+  }
+  sc.run.name = base.run.name + "#" + std::to_string(c.index);
+  return sc;
+}
+
+namespace {
+SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const SweepCase& c,
+                 const SweepBackends& b) {
+  const Scenario sc = applyCase(base, axes, c);
+  SweepRow row{c, {}, 0};
+  for (const auto& p : sc.run.profile.pieces())
+    row.path_length_m += std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
+  RunConfig cfg = sc.run;
+  cfg.log_interval_s = cfg.profile.duration() + 1;  // no time series: only the totals are kept
+  if (b.analytic)
+    for (Variant v : {Variant::Paper, Variant::Extended}) {
+      cfg.analytic.variant = v;
+      row.results.push_back(runAnalytic(cfg));
+    }
+  if (b.physics) row.results.push_back(runPhysics(cfg));
+  for (auto& r : row.results) r.log.clear();
+  return row;
+}
+}  // namespace
+
+std::vector<SweepRow> runSweep(const Scenario& base, const std::vector<SweepAxis>& axes,
+                               const std::vector<SweepCase>& cases, const SweepBackends& backends, int jobs,
+                               const std::function<void(int, int, const SweepRow&)>& progress) {
+  for (const auto& c : cases) applyCase(base, axes, c);  // refuse bad values before any work
+  std::vector<SweepRow> rows(cases.size());
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex report;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < cases.size();) {
+      try {
+        rows[i] = runCase(base, axes, cases[i], backends);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report);
+        if (!failure) failure = std::current_exception();
+        next = cases.size();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(report);
+      if (progress) progress(++done, static_cast<int>(cases.size()), rows[i]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, jobs); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return rows;
+}
+
+std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<SweepRow>& rows) {
+  std::string s = "case";
+  for (const auto& a : axes) s += std::string(",") + sweepParamName(a.param);
+  s += ",path_length_m";
+  if (!rows.empty())
+    for (const auto& r : rows.front().results)
+      for (const char* col : {"duration_s", "distance_m", "charge_Ah", "energy_Wh", "Wh_per_m", "peak_motor_current_A", "saturated"})
+        s += "," + r.backend + "." + col;
+  s += "\n";
+  for (const auto& row : rows) {
+    std::string line;
+    appendNumber(line, row.c.index);
+    for (double v : row.c.values) appendNumber(line, v);
+    appendNumber(line, row.path_length_m);
+    for (const auto& r : row.results)
+      for (double x : {r.duration_s, r.distance_m, r.charge_Ah, r.energy_Wh, r.energy_Wh / row.path_length_m,
+                       r.peak_motor_current_A, r.saturation.empty() ? 0.0 : 1.0})
+        appendNumber(line, x);
+    s += line + "\n";
+  }
+  return s;
+}
+
+}  // namespace amr

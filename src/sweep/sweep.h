@@ -1,0 +1,58 @@
+// Sweeps over one or two design parameters: every case is a full run (analytic variants and
+// contact physics), cases run in parallel on all cores, and a sweep can be cut into shards for a
+// cluster's job array and merged back.
+#pragma once
+
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "sim/run_result.h"
+
+namespace amr {
+
+enum class SweepParam { CruiseSpeed, CornerRadius, Payload, FloorFriction };
+
+struct SweepAxis {
+  SweepParam param;
+  std::vector<double> values;  // SI: m/s, m, kg, [-]
+};
+const char* sweepParamName(SweepParam p);        // "cruise_speed_m_s", ...
+SweepParam sweepParamFrom(const std::string& s);  // throws std::invalid_argument naming the choices
+std::vector<double> parseValues(const std::string& spec);  // "a:b:n" (n values) or "a,b,c"
+
+struct SweepCase {
+  int index = 0;
+  std::vector<double> values;  // one per axis
+};
+
+struct SweepRow {
+  SweepCase c;
+  std::vector<BackendResult> results;  // without logs
+  double path_length_m = 0;
+};
+
+// The grid (first axis slowest), and the cases of shard k (1-based) of n.
+std::vector<SweepCase> sweepCases(const std::vector<SweepAxis>& axes);
+std::vector<SweepCase> shardOf(const std::vector<SweepCase>& all, int k, int n);
+
+// The scenario with a case's values applied (profile rebuilt, model re-lumped). Throws
+// InputError for a value the scenario cannot take (a corner radius on a sharp route, ...).
+Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, const SweepCase& c);
+
+struct SweepBackends {
+  bool analytic = true, physics = true;
+};
+
+// Runs the cases on `jobs` threads; `progress` (nullable) is called after each case finishes.
+std::vector<SweepRow> runSweep(const Scenario& base, const std::vector<SweepAxis>& axes,
+                               const std::vector<SweepCase>& cases, const SweepBackends& backends, int jobs,
+                               const std::function<void(int done, int total, const SweepRow&)>& progress);
+
+// CSV: case, the axis values, then per backend duration_s, distance_m, charge_Ah, energy_Wh,
+// Wh_per_m, peak_motor_current_A, saturated.
+std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<SweepRow>& rows);
+
+}  // namespace amr
