@@ -96,7 +96,7 @@ target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physic
 
 # Sweeps: cases in parallel threads, shards, merging.
 find_package(Threads REQUIRED)
-add_library(amrtwin_sweep STATIC src/sweep/sweep.cpp src/sweep/sweep_table.cpp)
+add_library(amrtwin_sweep STATIC src/sweep/sweep.cpp src/sweep/sweep_table.cpp src/sweep/feasibility.cpp)
 target_link_libraries(amrtwin_sweep PUBLIC amrtwin_io Threads::Threads)
 
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.

@@ -14,6 +14,7 @@
 #include "motor/datasheet_loader.h"
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
+#include "sweep/feasibility.h"
 
 namespace {
 
@@ -31,7 +32,8 @@ std::vector<amr::Variant> variantsFrom(const std::string& v) {
 }
 
 int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const std::string& variant,
-           const std::string& tracking, const std::string& out, amr::PictureOptions pictures) {
+           const std::string& tracking, const std::string& out, amr::PictureOptions pictures,
+           bool feasibility) {
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
   for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s));
@@ -40,7 +42,11 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
   opt.physics = backend != "analytic" && tracking != "on";
   opt.physics_tracked = backend != "analytic" && tracking != "off";
   std::vector<amr::ScenarioRun> runs;
-  for (const auto& sc : loaded) runs.push_back(amr::runScenario(sc, opt));
+  for (const auto& sc : loaded) {
+    std::fprintf(stderr, "running %s\n", sc.run.name.c_str());
+    runs.push_back(amr::runScenario(sc, opt));
+    if (feasibility) runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
+  }
   amr::writeRunFolder(runs, out, pictures, stderr);
   std::cout << amr::comparisonTable(runs) << "wrote " << out << "/\n";
   return 0;
@@ -96,7 +102,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"off", "on", "both"}));
   run->add_option("--out", out, "output folder");
   amr::PictureOptions pictures;
-  bool no_pictures = false;
+  bool no_pictures = false, no_feasibility = false;
+  run->add_flag("--no-feasibility", no_feasibility, "skip the search for the fastest limits the motors can follow");
   run->add_flag("--no-pictures", no_pictures, "write data only: no snapshots, charts or report");
   run->add_option("--image-width", pictures.width_px, "snapshot width [px]")->check(CLI::Range(16, 8192));
   run->add_option("--image-height", pictures.height_px, "snapshot height [px]")->check(CLI::Range(16, 8192));
@@ -150,7 +157,7 @@ int main(int argc, char** argv) {
     }
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged);
     pictures.enabled = !no_pictures;
-    return cmdRun(scenarios, backend, variant, tracking, out, pictures);  // `run`, or no subcommand at all
+    return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility);  // `run`, or no subcommand at all
   } catch (const amr::InputError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;

@@ -97,6 +97,20 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
     h << "<tr><td>residual</td>";
     for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
     h << "</tr></table>\n";
+    if (s.run->summary.contains("feasibility")) {
+      const auto& f = s.run->summary["feasibility"];
+      h << "<p><b>Motor limits.</b> As given, the extended model " << (f["saturates_as_given"].get<bool>() ? "<span class=\"sat\">saturates a motor</span>" : "stays within the motors' limits") << ". ";
+      if (f.contains("limits_at_max_scale")) {
+        const auto& l = f["limits_at_max_scale"];
+        h << (f["bounded_by_motors"].get<bool>() ? "The fastest limits the motors can follow" : "No saturation even at")
+          << ": " << num(f["max_scale"].get<double>(), "%.2f") << "&times; the scenario's, v<sub>max</sub> "
+          << num(l["v_max_m_s"].get<double>(), "%.2f") << " m/s, a<sub>max</sub> " << num(l["a_max_m_s2"].get<double>(), "%.2f")
+          << " m/s&sup2;, &omega;<sub>max</sub> " << num(l["w_max_rad_s"].get<double>(), "%.2f") << " rad/s, &alpha;<sub>max</sub> "
+          << num(l["alpha_max_rad_s2"].get<double>(), "%.2f") << " rad/s&sup2;; contact physics there "
+          << (f["physics_saturates_at_max_scale"].get<bool>() ? "saturates" : "does not saturate") << ".";
+      }
+      h << "</p>\n";
+    }
     for (const auto& r : s.run->results)
       if (!r.saturation.empty())
         h << "<p class=\"sat\">" << esc(r.backend) << ": " << r.saturation.size()
