@@ -15,7 +15,9 @@ add_executable(amrtwin_tests
   physics/test_engine_vs_model.cpp
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
-  render/test_renderer.cpp)
+  render/test_renderer.cpp
+  sweep/test_sweep.cpp
+  experiments/test_paper_experiments.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_report Catch2::Catch2WithMain PkgConfig::BULLET)
 target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(amrtwin_tests)
@@ -26,6 +28,8 @@ add_test(NAME cli.bad_input COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.run_default COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_default.sh
          $<TARGET_FILE:amrtwin>)
+add_test(NAME cli.sweep_shards COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_shards.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 # An independent implementation of eqs (16)-(21), in Python, against `amrtwin inverse`.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.inverse_independent

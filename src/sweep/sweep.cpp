@@ -60,7 +60,7 @@ std::vector<double> parseValues(const std::string& spec) {
     if (n < 2 || n != std::floor(n) || n > 10000)
       throw std::invalid_argument("sweep values '" + spec + "': COUNT must be an integer from 2 to 10000");
     std::vector<double> v;
-    for (int i = 0; i < static_cast<int>(n); ++i) v.push_back(a + (b - a) * i / (n - 1));
+    for (int i = 0; i < static_cast<int>(n); ++i) v.push_back(i + 1 == n ? b : a + (b - a) * i / (n - 1));
     return v;
   }
   std::vector<double> v;

@@ -1,0 +1,64 @@
+#include <catch2/catch.hpp>
+
+#include "common/input_error.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_table.h"
+
+using namespace amr;
+
+TEST_CASE("value lists and grids") {
+  const auto v = parseValues("0.1:0.3:3");
+  REQUIRE(v.size() == 3);
+  CHECK(v[1] == Approx(0.2));
+  CHECK(v[2] == 0.3);  // the end is exact
+  CHECK(parseValues("1,2.5,4") == std::vector<double>{1, 2.5, 4});
+  CHECK_THROWS_AS(parseValues("1:2"), std::invalid_argument);
+  CHECK_THROWS_AS(parseValues("a,b"), std::invalid_argument);
+  CHECK_THROWS_AS(sweepParamFrom("speed"), std::invalid_argument);
+  const auto cases = sweepCases({{SweepParam::Payload, {0, 5}}, {SweepParam::CruiseSpeed, {0.2, 0.3, 0.4}}});
+  REQUIRE(cases.size() == 6);
+  CHECK(cases[4].values == std::vector<double>{5, 0.3});
+  const auto s1 = shardOf(cases, 1, 4), s4 = shardOf(cases, 4, 4);
+  CHECK(s1.size() == 2);
+  CHECK(s4.size() == 1);
+  CHECK(s4[0].index == 3);
+}
+
+TEST_CASE("a sweep obeys physics: more payload, more charge, on every backend") {
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
+  const std::vector<SweepAxis> axes{{SweepParam::Payload, {0, 4, 8}}};
+  const auto rows = runSweep(sc, axes, sweepCases(axes), SweepBackends{}, 2, nullptr);
+  REQUIRE(rows.size() == 3);
+  for (size_t b = 0; b < rows[0].results.size(); ++b) {
+    INFO(rows[0].results[b].backend);
+    CHECK(rows[1].results[b].charge_Ah > rows[0].results[b].charge_Ah);
+    CHECK(rows[2].results[b].charge_Ah > rows[1].results[b].charge_Ah);
+  }
+}
+
+TEST_CASE("threads do not change a sweep's results") {
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
+  const std::vector<SweepAxis> axes{{SweepParam::CruiseSpeed, {0.2, 0.3, 0.4}}};
+  const auto one = runSweep(sc, axes, sweepCases(axes), SweepBackends{}, 1, nullptr);
+  const auto two = runSweep(sc, axes, sweepCases(axes), SweepBackends{}, 2, nullptr);
+  CHECK(sweepCsv(axes, one) == sweepCsv(axes, two));
+}
+
+TEST_CASE("values a scenario cannot take are refused before any case runs") {
+  const Scenario sharp = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
+  const std::vector<SweepAxis> radius{{SweepParam::CornerRadius, {0.1, 0.2}}};
+  CHECK_THROWS_AS(runSweep(sharp, radius, sweepCases(radius), SweepBackends{}, 1, nullptr), InputError);
+  const std::vector<SweepAxis> negative{{SweepParam::Payload, {-3}}};
+  CHECK_THROWS_AS(runSweep(sharp, negative, sweepCases(negative), SweepBackends{}, 1, nullptr), InputError);
+}
+
+TEST_CASE("merging refuses shards that do not fit together") {
+  const std::string a = "case,payload_kg,path_length_m,x.Wh_per_m,x.saturated\n0,0,4,1,0\n2,4,4,2,0\n";
+  const std::string b = "case,payload_kg,path_length_m,x.Wh_per_m,x.saturated\n1,2,4,0.5,0\n";
+  const SweepTable m = mergeSweeps({{"a", parseSweepCsv(a, "a")}, {"b", parseSweepCsv(b, "b")}});
+  REQUIRE(m.rows.size() == 3);
+  CHECK(m.rows[1][1] == 2);
+  CHECK(optimumRow(m, "x") == 1);
+  CHECK_THROWS_AS(mergeSweeps({{"a", parseSweepCsv(a, "a")}, {"a2", parseSweepCsv(a, "a2")}}), InputError);
+  CHECK_THROWS_AS(parseSweepCsv("case,path_length_m\n0,abc\n", "bad"), InputError);
+}
