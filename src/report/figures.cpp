@@ -103,7 +103,7 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
   shoot(topDownFraming(lo, hi, opt.width_px, opt.height_px, 0.35), "overview_top.png",
         "From above: commanded path (grey) and the driven paths; the " + shown.backend + " robot at the end");
   const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  shoot(obliqueView({mid.x(), mid.y(), 0.0}, 1.6 * (hi - lo).norm() + 1.0, opt.width_px, opt.height_px),
+  shoot(obliqueView({mid.x(), mid.y(), 0.0}, 0.85 * (hi - lo).norm() + 0.8, opt.width_px, opt.height_px),
         "overview_perspective.png", "Perspective overview");
 
   std::vector<ProfileEvent> moments = sc.run.profile.events();

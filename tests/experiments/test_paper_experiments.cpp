@@ -25,7 +25,7 @@ TEST_CASE("smooth turning is cheaper than sharp, on the square and on the route,
     REQUIRE(a.results.size() == b.results.size());
     for (size_t k = 0; k < a.results.size(); ++k) {
       INFO(a.results[k].backend);
-      CHECK(b.results[k].charge_Ah < 0.9 * a.results[k].charge_Ah);   // README: 15-28 % less
+      CHECK(b.results[k].charge_Ah < 0.9 * a.results[k].charge_Ah);   // README: 16-19 % less
       CHECK(b.results[k].energy_Wh < 0.9 * a.results[k].energy_Wh);
       CHECK(b.results[k].paper_integrated_torque_Nms < a.results[k].paper_integrated_torque_Nms);
     }
