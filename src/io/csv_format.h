@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace amr {
 
@@ -12,6 +14,20 @@ inline void appendNumber(std::string& line, double x) {
   std::snprintf(buf, sizeof buf, "%.10g", x);
   if (!line.empty() && line.back() != '\n') line += ',';
   line += buf;
+}
+
+// The cells of one CSV line (no quoting: amrtwin's CSVs hold numbers and plain names), with
+// surrounding blanks and a trailing carriage return removed; "a," gives {"a", ""}.
+inline std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
+    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
 }
 
 }  // namespace amr

@@ -8,19 +8,6 @@
 #include "io/embedded.h"
 
 namespace amr {
-namespace {
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-}  // namespace
 
 SampledProfile readProfileCsv(const std::string& path) {
   const TextFile f = readText(path);
@@ -30,7 +17,7 @@ SampledProfile readProfileCsv(const std::string& path) {
   if (!std::getline(in, line))
     throw InputError({f.name, 1, "header"}, "a header line 't,v,w'", "an empty file");
   ++line_no;
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = splitCsvLine(line);
   const std::vector<std::string> expected = {"t", "v", "w"};
   if (header != expected)
     throw InputError({f.name, 1, "header"}, "the columns t,v,w ([s], [m/s], [rad/s])", "'" + line + "'");
@@ -38,7 +25,7 @@ SampledProfile readProfileCsv(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = splitCsvLine(line);
     if (cells.size() != 3)
       throw InputError({f.name, line_no, ""}, "3 values (t, v, w)", std::to_string(cells.size()) + " values");
     double x[3];

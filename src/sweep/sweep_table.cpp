@@ -11,13 +11,6 @@
 namespace amr {
 
 namespace {
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  return out;
-}
 const std::string kSuffix = ".Wh_per_m";
 }  // namespace
 
@@ -50,12 +43,12 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& source) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (t.columns.empty()) {
-      t.columns = splitCsv(line);
+      t.columns = splitCsvLine(line);
       if (t.columns.empty() || t.columns[0] != "case" || t.column("path_length_m") < 0)
         throw InputError({source, n, "header"}, "a sweep CSV written by amrtwin sweep (case,...,path_length_m,...)");
       continue;
     }
-    const auto cells = splitCsv(line);
+    const auto cells = splitCsvLine(line);
     if (cells.size() != t.columns.size())
       throw InputError({source, n, ""}, std::to_string(t.columns.size()) + " values", std::to_string(cells.size()));
     std::vector<double> row;
