@@ -32,7 +32,7 @@ std::vector<amr::Variant> variantsFrom(const std::string& v) {
 }
 
 int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const std::string& variant,
-           const std::string& tracking, const std::string& out, amr::PictureOptions pictures,
+           const std::string& tracking, const std::string& out, const amr::PictureOverrides& pictures,
            bool feasibility) {
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
@@ -101,13 +101,17 @@ int main(int argc, char** argv) {
   run->add_option("--tracking", tracking, "physics pose tracking: off, on or both (side by side)")
       ->check(CLI::IsMember({"off", "on", "both"}));
   run->add_option("--out", out, "output folder");
-  amr::PictureOptions pictures;
+  amr::PictureOverrides pictures;
   bool no_pictures = false, no_feasibility = false;
   run->add_flag("--no-feasibility", no_feasibility, "skip the search for the fastest limits the motors can follow");
   run->add_flag("--no-pictures", no_pictures, "write data only: no snapshots, charts or report");
   run->add_option("--image-width", pictures.width_px, "snapshot width [px]")->check(CLI::Range(16, 8192));
   run->add_option("--image-height", pictures.height_px, "snapshot height [px]")->check(CLI::Range(16, 8192));
   run->add_option("--snapshot-times", pictures.extra_times_s, "extra snapshot times [s]");
+  run->add_option("--camera-distance", pictures.chase_distance_m, "event views: camera distance [m]")->check(CLI::PositiveNumber);
+  run->add_option("--camera-elevation", pictures.elevation_deg, "camera elevation [deg]")->check(CLI::Range(1.0, 89.0));
+  run->add_option("--camera-azimuth", pictures.azimuth_deg, "camera azimuth about +z [deg], 0: from +x");
+  run->add_option("--fov", pictures.fov_y_deg, "vertical field of view [deg]")->check(CLI::Range(5.0, 160.0));
 
   std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
   CLI::App* inv = app.add_subcommand("inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");

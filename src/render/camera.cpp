@@ -63,12 +63,15 @@ Camera topDownFraming(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int 
   return c;
 }
 
-Camera obliqueView(const Eigen::Vector3d& target, double distance, int w, int h) {
+Camera obliqueView(const Eigen::Vector3d& target, double distance, int w, int h, double elevation_deg,
+                   double azimuth_deg, double fov_y_deg) {
   Camera c;
   c.width_px = w;
   c.height_px = h;
+  c.fov_y_deg = fov_y_deg;
   c.target_m = target;
-  c.eye_m = target + distance * Eigen::Vector3d(-0.55, -0.65, 0.52).normalized();
+  const double el = elevation_deg * M_PI / 180.0, az = azimuth_deg * M_PI / 180.0;
+  c.eye_m = target + distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   return c;
 }
 

@@ -27,7 +27,9 @@ struct Camera {
 // A top-down camera framing the rectangle [lo, hi] (world x, y) with a margin.
 Camera topDownFraming(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int width_px,
                       int height_px, double margin_m);
-// A perspective camera looking at `target` from a fixed oblique direction at `distance_m`.
-Camera obliqueView(const Eigen::Vector3d& target_m, double distance_m, int width_px, int height_px);
+// A perspective camera looking at `target` from `distance_m` away, from the direction given by an
+// elevation above the floor and an azimuth about +z (0: from +x) [degrees, at the edge only].
+Camera obliqueView(const Eigen::Vector3d& target_m, double distance_m, int width_px, int height_px,
+                   double elevation_deg = 31.0, double azimuth_deg = -130.0, double fov_y_deg = 45.0);
 
 }  // namespace amr

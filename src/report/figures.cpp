@@ -103,7 +103,8 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
   shoot(topDownFraming(lo, hi, opt.width_px, opt.height_px, 0.35), "overview_top.png",
         "From above: commanded path (grey) and the driven paths; the " + shown.backend + " robot at the end");
   const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  shoot(obliqueView({mid.x(), mid.y(), 0.0}, 0.85 * (hi - lo).norm() + 0.8, opt.width_px, opt.height_px),
+  shoot(obliqueView({mid.x(), mid.y(), 0.0}, 0.85 * (hi - lo).norm() + 0.8, opt.width_px, opt.height_px,
+                    opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
         "overview_perspective.png", "Perspective overview");
 
   std::vector<ProfileEvent> moments = sc.run.profile.events();
@@ -116,7 +117,9 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
     std::snprintf(name, sizeof name, "event_%02d_%s.png", k++, slug(e.label).c_str());
     char caption[160];
     std::snprintf(caption, sizeof caption, "%s at t = %.2f s (%s)", e.label.c_str(), e.t_s, shown.backend.c_str());
-    shoot(obliqueView({p.x_m, p.y_m, 0.05}, 1.1, opt.width_px, opt.height_px), name, caption);
+    shoot(obliqueView({p.x_m, p.y_m, 0.05}, opt.chase_distance_m, opt.width_px, opt.height_px, opt.elevation_deg,
+                      opt.azimuth_deg, opt.fov_y_deg),
+          name, caption);
   }
   return out;
 }

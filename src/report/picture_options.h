@@ -1,15 +1,38 @@
-// What pictures a run writes (plain settings: read from a scenario's `pictures` section and the
-// command line).
+// What pictures a run writes: read from a scenario's `pictures` section, then overridden from
+// the command line.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 namespace amr {
 
 struct PictureOptions {
-  bool enabled = true;
   int width_px = 640, height_px = 480;  // snapshots
   std::vector<double> extra_times_s;    // snapshots at these times, beside the events
+  double chase_distance_m = 1.1;        // event views: camera distance from the robot
+  double elevation_deg = 31.0;          // event and overview views: camera height angle
+  double azimuth_deg = -130.0;          // ... and the direction it looks from (0: from +x)
+  double fov_y_deg = 45.0;
+};
+
+// Command-line settings: each given one replaces the scenario's.
+struct PictureOverrides {
+  bool enabled = true;
+  std::optional<int> width_px, height_px;
+  std::optional<double> chase_distance_m, elevation_deg, azimuth_deg, fov_y_deg;
+  std::vector<double> extra_times_s;  // added to the scenario's
+
+  PictureOptions applyTo(PictureOptions o) const {
+    if (width_px) o.width_px = *width_px;
+    if (height_px) o.height_px = *height_px;
+    if (chase_distance_m) o.chase_distance_m = *chase_distance_m;
+    if (elevation_deg) o.elevation_deg = *elevation_deg;
+    if (azimuth_deg) o.azimuth_deg = *azimuth_deg;
+    if (fov_y_deg) o.fov_y_deg = *fov_y_deg;
+    o.extra_times_s.insert(o.extra_times_s.end(), extra_times_s.begin(), extra_times_s.end());
+    return o;
+  }
 };
 
 }  // namespace amr

@@ -8,7 +8,7 @@
 
 namespace amr {
 
-void writeRunFolder(const std::vector<ScenarioRun>& runs, const std::string& out_dir, const PictureOptions& pic,
+void writeRunFolder(const std::vector<ScenarioRun>& runs, const std::string& out_dir, const PictureOverrides& pic,
                     std::FILE* progress) {
   OutputDir out(out_dir);
   writeRunData(runs, out);
@@ -17,9 +17,7 @@ void writeRunFolder(const std::vector<ScenarioRun>& runs, const std::string& out
     for (const auto& r : runs) {
       const std::string dir = scenarioFolder(runs, r);
       if (progress) std::fprintf(progress, "pictures: %s\n", r.scenario->run.name.c_str());
-      PictureOptions opt = pic;
-      opt.extra_times_s.insert(opt.extra_times_s.end(), r.scenario->pictures.extra_times_s.begin(),
-                               r.scenario->pictures.extra_times_s.end());
+      const PictureOptions opt = pic.applyTo(r.scenario->pictures);
       ReportSection s{&r, writeScenarioCharts(r, out.path(dir + "charts"), dir + "charts/"),
                       writeSnapshots(r, opt, out.path(dir + "snapshots"), dir + "snapshots/")};
       if (runs.size() > 1) {  // each experiment also gets its own page, paths relative to it

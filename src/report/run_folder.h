@@ -10,8 +10,9 @@
 
 namespace amr {
 
+// Each scenario's `pictures` settings apply, with `pictures` from the command line over them.
 // Progress lines go to `progress` (null: silent).
 void writeRunFolder(const std::vector<ScenarioRun>& runs, const std::string& out_dir,
-                    const PictureOptions& pictures, std::FILE* progress);
+                    const PictureOverrides& pictures, std::FILE* progress);
 
 }  // namespace amr

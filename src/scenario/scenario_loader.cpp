@@ -78,6 +78,13 @@ Scenario loadScenario(const std::string& path) {
   sc.pictures.width_px = static_cast<int>(pic.positive("width_px", sc.pictures.width_px));
   sc.pictures.height_px = static_cast<int>(pic.positive("height_px", sc.pictures.height_px));
   sc.pictures.extra_times_s = pic.numbers("times_s");
+  sc.pictures.chase_distance_m = pic.positive("camera_distance_m", sc.pictures.chase_distance_m);
+  sc.pictures.elevation_deg = pic.number("camera_elevation_deg", sc.pictures.elevation_deg);
+  sc.pictures.azimuth_deg = pic.number("camera_azimuth_deg", sc.pictures.azimuth_deg);
+  sc.pictures.fov_y_deg = pic.positive("fov_deg", sc.pictures.fov_y_deg);
+  if (sc.pictures.elevation_deg <= 0 || sc.pictures.elevation_deg >= 90)
+    throw InputError(pic.at("camera_elevation_deg"), "an elevation between 0 and 90 degrees");
+  if (sc.pictures.fov_y_deg >= 170) throw InputError(pic.at("fov_deg"), "a field of view below 170 degrees");
   for (size_t i = 0; i < sc.pictures.extra_times_s.size(); ++i)
     requireNonNegative(sc.pictures.extra_times_s[i], pic.at("times_s"), "a time in seconds");
   pic.finish();

@@ -103,3 +103,10 @@ TEST_CASE("a profile whose time does not increase names the line") {
   CHECK_THROWS_AS(readProfileCsv(dir.write("r.csv", "t,v,w\n0,nan,0\n1,0,0\n")), InputError);
   CHECK_THROWS_AS(readProfileCsv(dir.write("s.csv", "t,v,w\n0,abc,0\n1,0,0\n")), InputError);
 }
+
+TEST_CASE("picture settings a camera cannot take are refused") {
+  TempDir dir("camera");
+  const std::string sc = scenarioWith(dir, slurp("urdf/amr_skid4.urdf"), "sim:\n",
+                                      "pictures:\n  camera_elevation_deg: 95\nsim:\n");
+  refusal(sc, "scenario.yaml", 29, "pictures.camera_elevation_deg");  // the line after "pictures:" (28)
+}
