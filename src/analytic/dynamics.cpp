@@ -36,7 +36,8 @@ AnalyticCoeffs coefficients(const AnalyticParams& p) {
 RollingLoad rollingLoad(const AnalyticCoeffs& c, double v, double w, double eps) {
   if (!c.roll_per_side) return {c.F_roll_N, 0.0};
   const double b = 0.5 * c.L_m;
-  auto sign = [eps](double x) { return eps > 0 ? std::clamp(x / eps, -1.0, 1.0) : sgn(x); };
+  const double inv_eps = eps > 0 ? 1.0 / eps : 0.0;  // folded when eps is the constant
+  auto sign = [inv_eps](double x) { return inv_eps > 0 ? std::clamp(x * inv_eps, -1.0, 1.0) : sgn(x); };
   const double sr = sign(v + w * b), sl = sign(v - w * b), half = 0.5 * c.F_roll_N;
   return {half * (sr + sl), half * (sr - sl) * b};
 }
@@ -56,23 +57,29 @@ InverseResult inverseDynamics(const AnalyticCoeffs& c, double v, double w, doubl
 namespace {
 // M·dx/dt = drive − c·x − Fc·sgn(x), one step: implicit in the viscous term; the Coulomb term
 // holds x at zero while |drive| <= Fc, and a step that would cross zero stops at zero.
-double coulombAxisStep(double x, double M, double drive, double c, double Fc, double dt) {
+double coulombAxisStep(double x, double gain, double decay, double drive, double Fc) {
   if (x == 0.0 && std::abs(drive) <= Fc) return 0.0;
   const double s = x != 0.0 ? sgn(x) : sgn(drive);
-  const double next = (x + dt * (drive - Fc * s) / M) / (1.0 + dt * c / M);
+  const double next = (x + gain * (drive - Fc * s)) * decay;
   if (Fc > 0.0 && x != 0.0 && sgn(next) != sgn(x)) return 0.0;
   return next;
 }
 }  // namespace
 
-BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tl, double tr,
-                         double dt) {
+ForwardStepper::ForwardStepper(const AnalyticCoeffs& c, double dt)
+    : c_(c),
+      v_{dt / c.m_eff_kg, 1.0 / (1.0 + dt * c.c_lin_N_s_per_m / c.m_eff_kg)},
+      w_{dt / c.Iz_eff_kgm2, 1.0 / (1.0 + dt * c.c_rot_Nm_s / c.Iz_eff_kgm2)},
+      inv_R_(1.0 / c.R_m),
+      turn_arm_(0.5 * c.L_m / c.R_m) {}
+
+BodyVelocity ForwardStepper::step(const BodyVelocity& s, double tl, double tr) const {
   BodyVelocity n;
-  const RollingLoad roll = rollingLoad(c, s.v_m_s, s.w_rad_s, kRollingSignEps_m_s);
-  const double push = (tl + tr) / c.R_m;  // (14): (τl + τr)/R
-  n.v_m_s = coulombAxisStep(s.v_m_s, c.m_eff_kg, push - roll.F_N, c.c_lin_N_s_per_m, 0.0, dt);
-  const double turn = 0.5 * c.L_m / c.R_m * (tr - tl);  // (15): (L/2R)(τr − τl)
-  n.w_rad_s = coulombAxisStep(s.w_rad_s, c.Iz_eff_kgm2, turn - roll.M_Nm, c.c_rot_Nm_s, c.M_slide_Nm, dt);
+  const RollingLoad roll = rollingLoad(c_, s.v_m_s, s.w_rad_s, kRollingSignEps_m_s);
+  const double push = (tl + tr) * inv_R_;  // (14): (τl + τr)/R
+  n.v_m_s = coulombAxisStep(s.v_m_s, v_.gain, v_.decay, push - roll.F_N, 0.0);
+  const double turn = turn_arm_ * (tr - tl);  // (15): (L/2R)(τr − τl)
+  n.w_rad_s = coulombAxisStep(s.w_rad_s, w_.gain, w_.decay, turn - roll.M_Nm, c_.M_slide_Nm);
   return n;
 }
 

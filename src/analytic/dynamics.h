@@ -80,9 +80,27 @@ struct BodyVelocity {
   double v_m_s = 0, w_rad_s = 0;
 };
 
-// One step of (14)-(15) under side torques τl, τr held over dt: semi-implicit, viscous implicit,
-// Coulomb terms stick-slip.
-BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tau_left,
-                         double tau_right, double dt);
+// Steps of (14)-(15) under side torques τl, τr held over dt: semi-implicit, viscous implicit,
+// Coulomb terms stick-slip. The divisions are done once, at construction: they sit on the
+// step-to-step dependency chain that bounds the analytic backend's speed.
+class ForwardStepper {
+ public:
+  ForwardStepper(const AnalyticCoeffs& c, double dt);
+  BodyVelocity step(const BodyVelocity& s, double tau_left, double tau_right) const;
+
+ private:
+  struct Axis {
+    double gain;   // dt/M
+    double decay;  // 1/(1 + dt·c/M): the implicit viscous term
+  };
+  AnalyticCoeffs c_;
+  Axis v_, w_;
+  double inv_R_, turn_arm_;  // 1/R and L/(2R)
+};
+
+inline BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tau_left,
+                                double tau_right, double dt) {
+  return ForwardStepper(c, dt).step(s, tau_left, tau_right);
+}
 
 }  // namespace amr

@@ -25,17 +25,17 @@ inline void bodySpeedsFrom(const SideSpeeds& s, double R, double L, double& v, d
   w = R * (s.right_rad_s - s.left_rad_s) / L;
 }
 
-// cos and sin of a small angle by their Taylor series (|x| <= 0.1 rad: the first omitted term is
-// below 1e-20), else by the library.
+// cos and sin of a small angle by their Taylor series (|x| <= 0.01 rad, half a 1 ms step at
+// 20 rad/s: the first omitted term, x^8/8!, is below 3e-21), else by the library.
 inline void sinCosSmall(double x, double& c, double& s) {
-  if (std::abs(x) > 0.1) {
+  if (std::abs(x) > 0.01) {
     c = std::cos(x);
     s = std::sin(x);
     return;
   }
   const double x2 = x * x;
-  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
-  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72 * (1 - x2 / 110)))));
+  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
 }
 
 // (1)-(3) step by step with v, ω at each step's midpoint (second order). It carries cos θ and

@@ -16,7 +16,7 @@ struct ControllerGains {
 class WheelSpeedController {
  public:
   // target and measured wheel speeds [rad/s]; tau_ff [N·m] the feed-forward output torque.
-  VoltageCommand update(const MotorParams& motor, const DriverLimits& driver,
+  VoltageCommand update(const MotorIntegrator& motor, const DriverLimits& driver,
                         const ControllerGains& gains, double w_target, double w_measured,
                         double tau_ff, double dt);
   double integral() const { return integral_rad_; }

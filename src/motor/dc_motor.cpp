@@ -5,22 +5,24 @@
 
 namespace amr {
 
-double frictionSign(const MotorParams& p, double w) {
-  return std::clamp(w / p.friction_speed_eps_rad_s, -1.0, 1.0);
+TorqueLaw::TorqueLaw(const MotorParams& p)
+    : k_drive_(p.efficiency * p.Ke_V_s_per_rad),
+      k_regen_(p.Ke_V_s_per_rad / p.efficiency),
+      tau_f_(p.friction_torque_Nm),
+      inv_eps_(1.0 / p.friction_speed_eps_rad_s) {}
+
+double TorqueLaw::frictionSign(double w) const { return std::clamp(w * inv_eps_, -1.0, 1.0); }
+
+double TorqueLaw::torque(double i, double w) const {
+  return ((i * w >= 0) ? k_drive_ : k_regen_) * i - tau_f_ * frictionSign(w);
 }
 
-double motorTorque(const MotorParams& p, double i, double w) {
-  const double gain = (i * w >= 0) ? p.efficiency : 1.0 / p.efficiency;
-  return gain * p.Ke_V_s_per_rad * i - p.friction_torque_Nm * frictionSign(p, w);
+double TorqueLaw::current(double torque, double w) const {
+  const double electromagnetic = torque + tau_f_ * frictionSign(w);
+  return electromagnetic / ((electromagnetic * w >= 0) ? k_drive_ : k_regen_);
 }
 
-double currentForTorque(const MotorParams& p, double torque, double w) {
-  const double electromagnetic = torque + p.friction_torque_Nm * frictionSign(p, w);
-  const double gain = (electromagnetic * w >= 0) ? p.efficiency : 1.0 / p.efficiency;
-  return electromagnetic / (gain * p.Ke_V_s_per_rad);
-}
-
-MotorIntegrator::MotorIntegrator(const MotorParams& p, double dt) : p_(p), dt_(dt) {
+MotorIntegrator::MotorIntegrator(const MotorParams& p, double dt) : p_(p), law_(p), dt_(dt) {
   if (p.La_H > 0) {
     const double tau_e = p.La_H / p.Ra_ohm;
     decay_ = std::exp(-dt / tau_e);
@@ -38,7 +40,7 @@ MotorIntegrator::Step MotorIntegrator::step(double i0, double V, double w) const
   s.i_end_A = i_ss + d0 * decay_;
   s.i_mean_A = i_ss + d0 * f1_;
   s.i2_mean_A2 = i_ss * i_ss + 2.0 * i_ss * d0 * f1_ + d0 * d0 * f2_;
-  s.torque_Nm = motorTorque(p_, s.i_mean_A, w);
+  s.torque_Nm = law_.torque(s.i_mean_A, w);
   return s;
 }
 

@@ -27,14 +27,29 @@ struct DriverLimits {
   double current_limit_A = 1e300;  // "none" unless the scenario sets one
 };
 
-// Regularised sign of ω, in [−1, 1].
-double frictionSign(const MotorParams& p, double omega_rad_s);
+// The torque law above with its constants computed once (η·Ke, Ke/η, 1/ε): it is evaluated
+// several times a step.
+class TorqueLaw {
+ public:
+  explicit TorqueLaw(const MotorParams& p);
+  // Regularised sign of ω, in [−1, 1].
+  double frictionSign(double omega_rad_s) const;
+  // Output torque [N·m] at current i [A] and shaft speed ω [rad/s].
+  double torque(double i_A, double omega_rad_s) const;
+  // The current [A] that produces output torque τ at speed ω (the law inverted).
+  double current(double torque_Nm, double omega_rad_s) const;
 
-// Output torque [N·m] at current i [A] and shaft speed ω [rad/s] (the torque law above).
-double motorTorque(const MotorParams& p, double i_A, double omega_rad_s);
+ private:
+  double k_drive_, k_regen_;   // η·Ke, Ke/η  [N·m/A]
+  double tau_f_, inv_eps_;
+};
 
-// The current [A] that produces output torque τ at speed ω (the torque law inverted).
-double currentForTorque(const MotorParams& p, double torque_Nm, double omega_rad_s);
+inline double motorTorque(const MotorParams& p, double i_A, double omega_rad_s) {
+  return TorqueLaw(p).torque(i_A, omega_rad_s);
+}
+inline double currentForTorque(const MotorParams& p, double torque_Nm, double omega_rad_s) {
+  return TorqueLaw(p).current(torque_Nm, omega_rad_s);
+}
 
 // The exact solution of (13) over one step with V and ω held constant:
 //   i(t) = i_ss + (i0 − i_ss)·exp(−t·Ra/La),  i_ss = (V − Ke·ω)/Ra.
@@ -51,9 +66,12 @@ class MotorIntegrator {
   };
   Step step(double i0_A, double V, double omega_rad_s) const;
   double dt() const { return dt_; }
+  const MotorParams& params() const { return p_; }
+  const TorqueLaw& law() const { return law_; }
 
  private:
   MotorParams p_;
+  TorqueLaw law_;
   double dt_;
   double decay_;   // exp(−dt·Ra/La)
   double f1_;      // (τe/dt)·(1 − decay): weight of (i0 − i_ss) in the mean current

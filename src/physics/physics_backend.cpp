@@ -38,7 +38,7 @@ BackendResult runPhysics(const RunConfig& cfg) {
       WheelStep& ws = wheels[k];
       ws.w_rad_s = w;
       ws.i0_A = current[k];
-      ws.command = controllers[k].update(cfg.motor, cfg.driver, cfg.gains,
+      ws.command = controllers[k].update(motor, cfg.driver, cfg.gains,
                                          left ? target.left_rad_s : target.right_rad_s, w,
                                          0.5 * (left ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
       ws.motor = motor.step(current[k], ws.command.V, w);

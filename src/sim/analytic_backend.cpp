@@ -23,6 +23,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
   // Model-matched feed-forward: each variant's controller inverts that variant (16)-(21).
   const AnalyticCoeffs& ff = plant;
   const MotorIntegrator motor(cfg.motor, cfg.dt_s);
+  const ForwardStepper plant_step(plant, cfg.dt_s);
   RunAccumulator acc(cfg, std::string("analytic:") + variantName(cfg.analytic.variant));
   // The plant ties a side's front and rear wheels to one speed, so their controllers and motors
   // see identical inputs and hold identical states: each side is computed once, for both wheels.
@@ -54,7 +55,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
       WheelStep& ws = wheels[kSideWheel[side]];
       ws.w_rad_s = w_wheel;
       ws.i0_A = current[side];
-      ws.command = controllers[side].update(cfg.motor, cfg.driver, cfg.gains, w_target, w_wheel,
+      ws.command = controllers[side].update(motor, cfg.driver, cfg.gains, w_target, w_wheel,
                                             tau_ff[side], dt);
       ws.motor = motor.step(current[side], ws.command.V, w_wheel);
       current[side] = ws.motor.i_end_A;
@@ -62,7 +63,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     }
     wheels[kRearLeft] = wheels[kFrontLeft];
     wheels[kRearRight] = wheels[kFrontRight];
-    const BodyVelocity next = forwardStep(plant, body, side_torque[0], side_torque[1], dt);
+    const BodyVelocity next = plant_step.step(body, side_torque[0], side_torque[1]);
     const double v_mid = 0.5 * (body.v_m_s + next.v_m_s), w_mid = 0.5 * (body.w_rad_s + next.w_rad_s);
     pose.step(v_mid, w_mid, dt);
     const Command cmd_mid = cursor.at(t + 0.5 * dt);

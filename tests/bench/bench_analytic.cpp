@@ -1,7 +1,8 @@
-// Benchmark (not a test): analytic-backend steps per second on one core, logging decimated to
-// 10 ms. A "step" is one 1 ms step of the whole loop: profile, four wheel controllers with the
-// inverse-model feed-forward, four exact motor integrations, eqs (14)-(15), kinematics and the
-// energy ledger. Run: build/amrtwin_bench [seconds-of-route-repeats]
+// Benchmark (not a test): analytic-backend steps per second on one core. A "step" is one 1 ms
+// step of the whole loop: profile, four wheel controllers with the inverse-model feed-forward,
+// four exact motor integrations, eqs (14)-(15), kinematics, the energy ledger and the log. The log
+// is decimated to 1 s (a shift's worth of rows) and, for comparison, to the scenarios' 10 ms.
+// Run: build/amrtwin_bench [laps of the square]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,14 +20,16 @@ int main(int argc, char** argv) {
     for (size_t w = 1; w < sc.route.waypoints_m.size(); ++w) route.waypoints_m.push_back(sc.route.waypoints_m[w]);
   sc.run.profile = amr::buildProfile(route, sc.limits);
   const long steps = std::lround(sc.run.profile.duration() / sc.run.dt_s);
+  for (double log_s : {1.0, 0.01})
   for (amr::Variant v : {amr::Variant::Paper, amr::Variant::Extended}) {
     sc.run.analytic.variant = v;
+    sc.run.log_interval_s = log_s;
     const auto t0 = Clock::now();
     const amr::BackendResult r = amr::runAnalytic(sc.run);
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::printf("analytic:%-9s %ld steps (%.0f s simulated) in %.3f s: %.2f M steps/s, %.0fx real time, "
-                "log %zu rows, charge %.4f Ah\n",
-                amr::variantName(v), steps, sc.run.profile.duration(), s, static_cast<double>(steps) / s / 1e6,
+    std::printf("analytic:%-9s log every %4.2f s: %ld steps (%.0f s simulated) in %.3f s: %.2f M steps/s, "
+                "%.0fx real time, log %zu rows, charge %.4f Ah\n",
+                amr::variantName(v), log_s, steps, sc.run.profile.duration(), s, static_cast<double>(steps) / s / 1e6,
                 sc.run.profile.duration() / s, r.log.size(), r.charge_Ah);
   }
   return 0;
