@@ -19,7 +19,6 @@ class WheelSpeedController {
   VoltageCommand update(const MotorIntegrator& motor, const DriverLimits& driver,
                         const ControllerGains& gains, double w_target, double w_measured,
                         double tau_ff, double dt);
-  double integral() const { return integral_rad_; }
 
  private:
   double integral_rad_ = 0;  // ∫e dt [rad]

@@ -65,7 +65,6 @@ class MotorIntegrator {
     double torque_Nm;   // output torque over the step, from i_mean
   };
   Step step(double i0_A, double V, double omega_rad_s) const;
-  double dt() const { return dt_; }
   const MotorParams& params() const { return p_; }
   const TorqueLaw& law() const { return law_; }
 

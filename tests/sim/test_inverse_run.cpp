@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "../analytic/easy_params.h"
 #include "motor/dc_motor.h"
 #include "sim/inverse_run.h"
 
@@ -15,14 +16,7 @@ TEST_CASE("gradient follows numpy.gradient on a non-uniform grid") {
 }
 
 TEST_CASE("inverse at constant speed: rolling and viscous resistance only, currents by (12)") {
-  AnalyticParams p;
-  p.m_kg = 10;
-  p.Iz_kgm2 = 0.2;
-  p.R_m = 0.1;
-  p.L_m = 0.5;
-  p.mu_r = 0.01;
-  p.mu_v = 0.5;
-  p.g_m_s2 = 10;
+  const AnalyticParams p = test::easy(Variant::Paper);  // ω = 0: sgn(0) = 0, no sliding term
   MotorParams m;
   SampledProfile prof{{0, 0.5, 1.0}, {1, 1, 1}, {0, 0, 0}, {}, {}};
   const InverseOutput out = runInverse(prof, p, m, DriverLimits{}, 0.32);
