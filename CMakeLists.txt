@@ -70,14 +70,16 @@ add_library(amrtwin_urdf STATIC src/urdf/urdf_loader.cpp)
 target_link_libraries(amrtwin_urdf PUBLIC amrtwin_core PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML)
 
 # Pictures: OSMesa for snapshots (link OSMesa, not libGL: both together make glGetString NULL),
-# libpng for encoding.
+# libpng for encoding, Assimp for mesh visuals.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)  # URDF visual meshes
 add_library(amrtwin_render STATIC
   src/render/camera.cpp
+  src/render/mesh_loader.cpp
   src/render/offscreen_renderer.cpp
   src/render/png_writer.cpp)
-target_link_libraries(amrtwin_render PUBLIC amrtwin_core PRIVATE PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(amrtwin_render PUBLIC amrtwin_core PRIVATE PkgConfig::OSMESA PNG::PNG PkgConfig::ASSIMP)
 
 add_library(amrtwin_io STATIC
   src/scenario/scenario_loader.cpp

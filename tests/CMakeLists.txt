@@ -16,6 +16,7 @@ add_executable(amrtwin_tests
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
   render/test_renderer.cpp
+  render/test_mesh_visuals.cpp
   sweep/test_sweep.cpp
   experiments/test_paper_experiments.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_report Catch2::Catch2WithMain PkgConfig::BULLET)

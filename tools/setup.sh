@@ -16,6 +16,7 @@ packages=(
   nlohmann-json3-dev     # summary.json, params
   libyaml-cpp-dev        # worlds/*.yaml, with line numbers in errors
   libpng-dev             # PNG encoding
+  libassimp-dev          # mesh visuals in URDFs (STL, OBJ, DAE)
   libplplot-dev          # charts
   plplot-driver-cairo    # PLplot's anti-aliased PNG output
   fonts-dejavu-core      # the charts' font

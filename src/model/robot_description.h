@@ -21,7 +21,7 @@ struct Shape {
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  // full edge lengths (Box)
   double radius_m = 0;                                   // Cylinder, Sphere
   double length_m = 0;                                   // Cylinder, along its local z
-  std::string mesh_file;                                 // Mesh
+  std::string mesh_file;                                 // Mesh: the file's path (resolved, exists)
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
   Pose origin;                                           // in the link frame
   Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};              // visuals only

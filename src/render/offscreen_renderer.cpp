@@ -5,7 +5,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
+
+#include "render/mesh_loader.h"
 
 namespace amr {
 namespace {
@@ -70,6 +73,28 @@ void sphere(double r) {
   }
 }
 
+// Meshes are read once per renderer, on first use.
+class MeshCache {
+ public:
+  const TriangleMesh& get(const std::string& path) {
+    auto it = meshes_.find(path);
+    if (it == meshes_.end()) it = meshes_.emplace(path, loadMesh(path)).first;
+    return it->second;
+  }
+
+ private:
+  std::map<std::string, TriangleMesh> meshes_;
+};
+
+void mesh(const TriangleMesh& m, const Eigen::Vector3d& scale) {
+  glBegin(GL_TRIANGLES);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    glNormal3d(m.normals[i].x() / scale.x(), m.normals[i].y() / scale.y(), m.normals[i].z() / scale.z());
+    glVertex3d(m.positions[i].x() * scale.x(), m.positions[i].y() * scale.y(), m.positions[i].z() * scale.z());
+  }
+  glEnd();
+}
+
 void multiply(const Eigen::Isometry3d& X) {
   const Eigen::Matrix4d M = X.matrix();
   glMultMatrixd(M.data());
@@ -82,7 +107,7 @@ Eigen::Isometry3d isometry(const Pose& p) {
   return X;
 }
 
-void drawRobot(const RobotModel& robot, const RobotPose& pose) {
+void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes) {
   const RobotDescription& d = robot.description;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(pose.x_m, pose.y_m, robot.wheel_radius_m - robot.wheels[0].p_B_m.z());
@@ -100,7 +125,7 @@ void drawRobot(const RobotModel& robot, const RobotPose& pose) {
         case ShapeType::Box: box(s.box_size_m); break;
         case ShapeType::Cylinder: cylinder(s.radius_m, s.length_m, s.rgba); break;
         case ShapeType::Sphere: sphere(s.radius_m); break;
-        case ShapeType::Mesh: break;  // mesh files are not loaded: see the README's limits
+        case ShapeType::Mesh: mesh(meshes.get(s.mesh_file), s.mesh_scale); break;
       }
       glPopMatrix();
     }
@@ -154,6 +179,7 @@ struct OffscreenRenderer::Impl {
   int width = 0, height = 0;  // of the bound buffer
   std::vector<unsigned char> buffer;
   std::vector<int> accumulator;  // one output row of sums
+  MeshCache meshes;
 };
 
 OffscreenRenderer::OffscreenRenderer(int supersample) : impl_(std::make_unique<Impl>()) {
@@ -206,11 +232,12 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glEnable(GL_NORMALIZE);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);  // meshes wound either way are lit on their visible side
   glShadeModel(GL_SMOOTH);
 
   drawFloor(scene, ss);
   if (scene.robot)
-    for (const RobotPose& r : scene.robots) drawRobot(*scene.robot, r);
+    for (const RobotPose& r : scene.robots) drawRobot(*scene.robot, r, impl_->meshes);
   glFinish();
 
   // Box filter ss×ss blocks, row by row over contiguous memory; GL rows run bottom-up, image rows

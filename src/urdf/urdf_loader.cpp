@@ -4,6 +4,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -15,6 +16,18 @@ namespace {
 // because urdfdom neither reports lines nor rejects NaN or a negative mass.
 struct XmlChecker {
   const std::string& source;
+
+  // A mesh's file: file:// or a path relative to the URDF's folder; "" for what cannot be found
+  // without ROS (package://) or for a URDF that is not a file on disk.
+  std::string meshPath(const std::string& name) const {
+    const std::string file_uri = "file://";
+    if (name.rfind(file_uri, 0) == 0) return name.substr(file_uri.size());
+    if (name.find("://") != std::string::npos) return "";
+    const std::filesystem::path p(name);
+    if (p.is_absolute()) return name;
+    if (source.rfind("<embedded>", 0) == 0) return "";
+    return (std::filesystem::path(source).parent_path() / p).lexically_normal().string();
+  }
 
   InputLocation at(const TiXmlElement* e, const std::string& attr) const {
     return {source, e->Row(), "<" + std::string(e->Value()) + " " + attr + "=...>"};
@@ -64,6 +77,14 @@ struct XmlChecker {
         positive(e, "length", "length [m]");
       } else if (tag == "sphere") {
         positive(e, "radius", "radius [m]");
+      } else if (tag == "mesh") {
+        numbers(e, "scale", 3);
+        const char* file = e->Attribute("filename");
+        if (!file || meshPath(file).empty() || !std::filesystem::is_regular_file(meshPath(file)))
+          throw InputError(at(e, "filename"),
+                           "a mesh file that exists, as a path relative to the URDF or file:// "
+                           "(package:// needs a ROS workspace)",
+                           file ? std::string("'") + file + "'" : "nothing");
       } else if (tag == "lateral_friction" || tag == "rolling_friction" ||
                  tag == "spinning_friction") {
         nonNegative(e, "value", "friction coefficient");
@@ -80,7 +101,7 @@ Pose toPose(const urdf::Pose& p) {
   return out;
 }
 
-Shape toShape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin) {
+Shape toShape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const XmlChecker& check) {
   Shape s;
   s.origin = toPose(origin);
   switch (g->type) {
@@ -105,7 +126,7 @@ Shape toShape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin) {
     case urdf::Geometry::MESH: {
       auto m = std::static_pointer_cast<urdf::Mesh>(g);
       s.type = ShapeType::Mesh;
-      s.mesh_file = m->filename;
+      s.mesh_file = check.meshPath(m->filename);  // checked to exist
       s.mesh_scale = {m->scale.x, m->scale.y, m->scale.z};
       break;
     }
@@ -158,12 +179,12 @@ RobotDescription loadUrdf(const std::string& xml, const std::string& source) {
       ld.inertia_kgm2 << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
     }
     for (const auto& v : l->visual_array) {
-      Shape s = toShape(v->geometry, v->origin);
+      Shape s = toShape(v->geometry, v->origin, check);
       if (v->material) s.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
                                  v->material->color.a};
       ld.visuals.push_back(s);
     }
-    for (const auto& c : l->collision_array) ld.collisions.push_back(toShape(c->geometry, c->origin));
+    for (const auto& c : l->collision_array) ld.collisions.push_back(toShape(c->geometry, c->origin, check));
     if (const TiXmlElement* ce = le->FirstChildElement("contact")) {
       ld.contact = readContact(ce, check);
       ld.has_contact = true;
