@@ -18,12 +18,13 @@ TEST_CASE("soft contacts: the four wheels share the load evenly (rigid contact s
   for (const auto& w : r.wheel_contact) CHECK(w.mean_normal_force_N == Approx(quarter).epsilon(0.03));
 }
 
-TEST_CASE("no hidden damping: coasting loses speed only to rolling resistance and drag") {
+TEST_CASE("no hidden damping, sphere wheels: cruising costs exactly rolling resistance and drag") {
   RunConfig c = test::defaultRun();
   c.profile = test::straight(0.3, 0.5, 1.0);
   const BackendResult r = runPhysics(c);
-  // Bullet's default 0.04 link damping would add ~23 % to this torque (see the straight-line test
-  // for the exact value); here the cruise torque is within 2 % of rolling + viscous.
+  // Bullet's default 0.04 link damping would add ~23 % to this torque; cylinder wheels under-apply
+  // the rolling friction (measured: 0.0141 instead of 0.0186 N·m, -24 %). Within 2 % of rolling +
+  // viscous, neither trap is present.
   const AnalyticParams& a = c.analytic;
   const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;
   CHECK(mean(r, 0.8, 1.5, [](const LogRow& x) { return x.torque_Nm[0]; }) == Approx(expected).epsilon(0.02));
@@ -36,4 +37,15 @@ TEST_CASE("joint speeds above Bullet's default 100 rad/s clamp are reachable") {
   // slipping, past 100 rad/s within a second unless Bullet clamps them.
   for (int s = 0; s < 1000; ++s) robot.step({2.0, 2.0, 2.0, 2.0});
   for (int k = 0; k < kWheels; ++k) CHECK(robot.wheelSpeed(k) > 105.0);
+}
+
+TEST_CASE("the in-place turn has converged in the time step: 1 ms and 0.5 ms agree") {
+  RunConfig coarse = test::defaultRun(), fine = coarse;
+  fine.dt_s = 0.5e-3;
+  coarse.profile = fine.profile = test::turnInPlace(2.0, 6.0, 2.0);
+  const BackendResult a = runPhysics(coarse), b = runPhysics(fine);
+  auto yaw = [](const BackendResult& r) { return mean(r, 0.8, 2.2, [](const LogRow& x) { return x.w_rad_s; }); };
+  auto torque = [](const BackendResult& r) { return mean(r, 0.8, 2.2, [](const LogRow& x) { return x.torque_Nm[kFrontRight]; }); };
+  CHECK(yaw(b) == Approx(yaw(a)).epsilon(1e-3));
+  CHECK(torque(b) == Approx(torque(a)).epsilon(0.01));
 }
