@@ -94,7 +94,7 @@ nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>&
           {"peak_motor_current_A", p.peak_motor_current_A - a.peak_motor_current_A},
           {"paper_integrated_torque_relative", rel(p.paper_integrated_torque_Nms, a.paper_integrated_torque_Nms)},
           {"final_pose_distance_m", std::hypot(p.final_pose.x_m - a.final_pose.x_m, p.final_pose.y_m - a.final_pose.y_m)},
-          {"path_deviation_rms_m", {{"first", p.path_deviation_rms_m}, {"second", a.path_deviation_rms_m}}},
+          {"path_deviation_rms_m", {{p.backend, p.path_deviation_rms_m}, {a.backend, a.path_deviation_rms_m}}},
       };
     }
   }

@@ -97,6 +97,17 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
     h << "<tr><td>residual</td>";
     for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
     h << "</tr></table>\n";
+    if (s.run->summary.contains("differences")) {
+      h << "<table><tr><th>contact physics against</th><th>charge</th><th>energy</th><th>peak motor current [A]</th>"
+           "<th>paper &int;|&tau;|</th><th>final poses apart [mm]</th></tr>\n";
+      for (const auto& [pair, d] : s.run->summary["differences"].items())
+        h << "<tr><td>" << esc(pair) << "</td><td>" << num(100 * d["charge_relative"].get<double>(), "%+.1f %%")
+          << "</td><td>" << num(100 * d["energy_relative"].get<double>(), "%+.1f %%") << "</td><td>"
+          << num(d["peak_motor_current_A"].get<double>(), "%+.3f") << "</td><td>"
+          << num(100 * d["paper_integrated_torque_relative"].get<double>(), "%+.1f %%") << "</td><td>"
+          << num(1e3 * d["final_pose_distance_m"].get<double>(), "%.1f") << "</td></tr>\n";
+      h << "</table>\n";
+    }
     if (s.run->summary.contains("feasibility")) {
       const auto& f = s.run->summary["feasibility"];
       h << "<p><b>Motor limits.</b> As given, the extended model " << (f["saturates_as_given"].get<bool>() ? "<span class=\"sat\">saturates a motor</span>" : "stays within the motors' limits") << ". ";
