@@ -83,7 +83,8 @@ nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>&
   for (const auto& p : results) {
     if (p.backend.rfind("physics", 0) != 0) continue;
     for (const auto& a : results) {
-      if (&a == &p) continue;
+      // Each pair once: the tracked physics run against open-loop physics, not the reverse too.
+      if (&a == &p || (p.backend == "physics" && a.backend.rfind("physics", 0) == 0)) continue;
       auto rel = [](double x, double ref) { return ref != 0 ? (x - ref) / ref : 0.0; };
       j["differences"][p.backend + " vs " + a.backend] = {
           {"duration_s", p.duration_s - a.duration_s},
