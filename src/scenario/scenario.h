@@ -3,7 +3,8 @@
 //   route {strategy: sharp|smooth, waypoints_m, corner_radius_m}, limits {v_max_m_s, a_max_m_s2,
 //   w_max_rad_s, alpha_max_rad_s2}, driver {supply_V, current_limit_A}, battery
 //   {accepts_regeneration}, controller {Kp_V_per_rad_s, Ki_V_per_rad, feedforward:
-//   paper|extended|none, pose_tracking {k_x_per_s, k_y_per_m2, k_theta_per_m}}, physics
+//   paper|extended|none, pose_tracking {k_x_per_s, k_y_per_m2, k_theta_per_m,
+//   deadband_m, deadband_rad}}, physics
 //   {contact_stiffness_N_per_m, contact_damping_N_s_per_m, solver_iterations, settle_s},
 //   pictures {width_px, height_px, times_s: [..], camera_distance_m, camera_elevation_deg,
 //   camera_azimuth_deg, fov_deg}, sim {dt_s, log_interval_s, gravity_m_s2}.

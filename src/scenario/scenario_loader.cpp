@@ -64,6 +64,8 @@ Scenario loadScenario(const std::string& path) {
   run.tracking.k_x_per_s = trk.nonNegative("k_x_per_s", run.tracking.k_x_per_s);
   run.tracking.k_y_per_m2 = trk.nonNegative("k_y_per_m2", run.tracking.k_y_per_m2);
   run.tracking.k_theta_per_m = trk.nonNegative("k_theta_per_m", run.tracking.k_theta_per_m);
+  run.tracking.deadband_m = trk.nonNegative("deadband_m", run.tracking.deadband_m);
+  run.tracking.deadband_rad = trk.nonNegative("deadband_rad", run.tracking.deadband_rad);
   trk.finish();
   ctl.finish();
 
