@@ -94,8 +94,8 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
 
     WheelContactRecord r;
     r.wheel = wheel;
-    r.point_on_wheel = wheel_is_a ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
-    r.lever_arm = r.point_on_wheel - wheel_col->getWorldTransform().getOrigin();
+    r.lever_arm = (wheel_is_a ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB()) -
+                  wheel_col->getWorldTransform().getOrigin();
     r.normal_on_wheel = wheel_is_a ? n : -n;
     r.dir_rolling = cp.m_lateralFrictionDir1;
     r.dir_axle = across;

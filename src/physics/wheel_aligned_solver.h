@@ -21,8 +21,7 @@ namespace amr {
 
 struct WheelContactRecord {
   int wheel = -1;                 // amrtwin wheel index
-  btVector3 point_on_wheel;       // [m] world, when the contact was found
-  btVector3 lever_arm;            // [m] from the wheel centre to that point, world axes
+  btVector3 lever_arm;            // [m] wheel centre to the contact point when found, world axes
   btVector3 normal_on_wheel;      // unit, from the floor into the wheel
   btVector3 dir_rolling, dir_axle;  // unit friction directions, world
   double normal_impulse_N_s = 0;  // along normal_on_wheel

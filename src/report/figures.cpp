@@ -27,16 +27,8 @@ std::vector<Eigen::Vector2d> pathOf(const BackendResult& r) {
 std::vector<Eigen::Vector2d> commandedPath(const ScenarioRun& run) {
   const RunConfig& c = run.scenario->run;
   std::vector<Eigen::Vector2d> p;
-  ProfileCursor cursor(c.profile);
-  PoseIntegrator pose(c.start);
-  const long n = std::lround(c.profile.duration() / c.dt_s);
-  const long every = std::max(1L, std::lround(c.log_interval_s / c.dt_s));
-  p.emplace_back(c.start.x_m, c.start.y_m);
-  for (long s = 0; s < n; ++s) {
-    const Command cmd = cursor.at((static_cast<double>(s) + 0.5) * c.dt_s);
-    pose.step(cmd.v_m_s, cmd.w_rad_s, c.dt_s);
-    if ((s + 1) % every == 0) p.emplace_back(pose.pose().x_m, pose.pose().y_m);
-  }
+  for (const Pose2& q : amr::commandedPath(c.profile, c.start, c.dt_s, std::max(1L, std::lround(c.log_interval_s / c.dt_s))))
+    p.emplace_back(q.x_m, q.y_m);
   return p;
 }
 

@@ -4,6 +4,8 @@
 // own inverse (model-matched); `RunConfig::feedforward` is the physics backend's choice.
 #pragma once
 
+#include <vector>
+
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
@@ -11,7 +13,10 @@ namespace amr {
 
 BackendResult runAnalytic(const RunConfig& cfg);
 
-// The commanded pose trajectory: (1)-(3) integrated along the profile at the run's step.
+// The commanded pose trajectory: (1)-(3) integrated along the profile at step dt, the pose kept
+// every `every` steps (and at the start and the end).
+std::vector<Pose2> commandedPath(const Profile& profile, const Pose2& start, double dt_s, long every);
+// Its end pose.
 Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt_s);
 
 }  // namespace amr

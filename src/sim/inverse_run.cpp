@@ -48,6 +48,7 @@ InverseOutput runInverse(const SampledProfile& prof, const AnalyticParams& p, co
   const bool exact = prof.dv_m_s2.size() == n && prof.dw_rad_s2.size() == n;
   const std::vector<double> dv = exact ? prof.dv_m_s2 : gradient(prof.v_m_s, t);
   const std::vector<double> dw = exact ? prof.dw_rad_s2 : gradient(prof.w_rad_s, t);
+  const AnalyticCoeffs coeffs = coefficients(p);
   InverseOutput out;
   out.rows.resize(n);
   std::vector<double> iL(n), iR(n);
@@ -58,7 +59,7 @@ InverseOutput runInverse(const SampledProfile& prof, const AnalyticParams& p, co
     r.w_rad_s = prof.w_rad_s[k];
     r.dv_m_s2 = dv[k];
     r.dw_rad_s2 = dw[k];
-    r.dyn = inverseDynamics(p, r.v_m_s, r.w_rad_s, r.dv_m_s2, r.dw_rad_s2);
+    r.dyn = inverseDynamics(coeffs, r.v_m_s, r.w_rad_s, r.dv_m_s2, r.dw_rad_s2);
     const SideSpeeds s = wheelSpeedsFor(r.v_m_s, r.w_rad_s, p.R_m, p.L_m);
     r.wheel_left_rad_s = s.left_rad_s;
     r.wheel_right_rad_s = s.right_rad_s;

@@ -50,8 +50,8 @@ void RunAccumulator::step(double t, const Command& cmd, const Pose2& cmd_pose, c
     if (s.command.voltage_saturated || open_voltage_[k]) track(k, s.command.voltage_saturated, "voltage", open_voltage_, t);
     if (s.command.current_limited || open_current_[k]) track(k, s.command.current_limited, "current", open_current_, t);
   }
-  // The driver is an ideal PWM stage: battery current = bus power / supply voltage.
   r_.peak_motor_current_A = peak_A;
+  // The driver is an ideal PWM stage: battery current = bus power / supply voltage.
   const double Vs = cfg_.driver.supply_V;
   if (bus_W >= 0) L.battery_drawn_J += bus_W * dt_;
   else L.regenerated_J += -bus_W * dt_;
