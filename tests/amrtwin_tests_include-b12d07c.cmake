@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/tests/amrtwin_tests_tests-b12d07c.cmake")
-  include("/work/main/tests/amrtwin_tests_tests-b12d07c.cmake")
-else()
-  add_test(amrtwin_tests_NOT_BUILT-b12d07c amrtwin_tests_NOT_BUILT-b12d07c)
-endif()
