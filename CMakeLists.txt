@@ -43,6 +43,7 @@ add_custom_command(
 # The core: model, motor, analytic model, trajectories, control, ledger. No third-party adapters.
 add_library(amrtwin_core STATIC
   src/common/input_error.cpp
+  src/common/interrupt.cpp
   src/model/robot_model.cpp
   src/motor/datasheet.cpp
   src/motor/dc_motor.cpp
@@ -83,16 +84,22 @@ target_link_libraries(amrtwin_render PUBLIC amrtwin_core PRIVATE PkgConfig::OSME
 
 add_library(amrtwin_io STATIC
   src/scenario/scenario_loader.cpp
+  src/scenario/scenario_inputs.cpp
   src/scenario/yaml_reader.cpp
   src/motor/datasheet_loader.cpp
   src/io/embedded.cpp
   src/io/output_dir.cpp
+  src/io/output_file.cpp
+  src/io/output_target.cpp
+  src/io/result_marker.cpp
+  src/io/staging_names.cpp
   src/io/profile_csv.cpp
   src/io/summary_json.cpp
   src/io/timeseries_csv.cpp
   src/io/params_json.cpp
   src/io/run_writer.cpp
   ${EMBED_CPP})
+target_compile_definitions(amrtwin_io PRIVATE AMRTWIN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp)
 

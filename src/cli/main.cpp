@@ -5,7 +5,9 @@
 
 #include "common/input_error.h"
 #include "io/embedded.h"
-#include "io/output_dir.h"
+#include "common/interrupt.h"
+#include "io/output_file.h"
+#include "io/output_target.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
 #include "cli/sweep_commands.h"
@@ -31,12 +33,26 @@ std::vector<amr::Variant> variantsFrom(const std::string& v) {
   return {amr::Variant::Paper, amr::Variant::Extended};
 }
 
+// Scenarios of one run write into folders named after them: two with one name would collide.
+void requireUniqueNames(const std::vector<amr::Scenario>& loaded) {
+  for (size_t i = 0; i < loaded.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (loaded[i].run.name == loaded[j].run.name)
+        throw amr::InputError({loaded[i].source, 0, "name"}, "a name no other scenario of this run has",
+                              "'" + loaded[i].run.name + "', also the name in " + loaded[j].source);
+}
+
 int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const std::string& variant,
            const std::string& tracking, const std::string& out, const amr::PictureOverrides& pictures,
-           bool feasibility) {
+           bool feasibility, const std::string& command) {
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
   for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s));
+  if (loaded.size() > 1) requireUniqueNames(loaded);
+  amr::OutputTarget target{out, {}, command};
+  for (const auto& sc : loaded)
+    for (auto& f : amr::inputFiles(sc)) target.inputs.push_back(std::move(f));
+  amr::checkFolderTarget(target);  // before the work: a refusal costs nothing
   amr::RunOptions opt;
   opt.analytic_variants = backend == "physics" ? std::vector<amr::Variant>{} : variantsFrom(variant);
   opt.physics = backend != "analytic" && tracking != "on";
@@ -47,21 +63,22 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
     runs.push_back(amr::runScenario(sc, opt));
     if (feasibility) runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
   }
-  amr::writeRunFolder(runs, out, pictures, stderr);
+  amr::writeRunFolder(runs, target, pictures, stderr);
   std::cout << amr::comparisonTable(runs) << "wrote " << out << "/\n";
   return 0;
 }
 
 int cmdInverse(const std::string& profile_path, const std::string& scenario, const std::string& out,
-               const std::string& variant) {
+               const std::string& variant, bool overwrite, const std::string& command) {
   const amr::Scenario sc = amr::loadScenario(scenario);
+  amr::OutputTarget target{out, amr::inputFiles(sc), command};
+  target.inputs.push_back(profile_path);
+  amr::OutputFile file(target, {amr::inverseCsvHeader(), overwrite});  // checked before the work
   const amr::SampledProfile prof = amr::readProfileCsv(profile_path);
   const amr::InverseOutput res =
       amr::runInverse(prof, sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended),
                       sc.run.motor, sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
-  const std::string tmp = out + ".partial";
-  amr::writeTextFile(tmp, amr::inverseCsv(res));
-  if (std::rename(tmp.c_str(), out.c_str()) != 0) throw std::runtime_error("cannot write '" + out + "'");
+  file.commit(amr::inverseCsv(res));
   std::cout << amr::inverseTotalsJson(res.totals).dump(2) << "\n";
   return 0;
 }
@@ -116,7 +133,9 @@ int main(int argc, char** argv) {
   std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
   CLI::App* inv = app.add_subcommand("inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");
   inv->add_option("profile", profile, "profile CSV with header t,v,w")->required();
+  bool overwrite = false;
   inv->add_option("--out", inv_out, "output CSV");
+  inv->add_flag("--overwrite", overwrite, "replace --out even if it is a file amrtwin did not write");
   inv->add_option("--scenario", scenario, "scenario whose robot, motor and floor to use");
   inv->add_option("--variant", inv_variant, "paper (eqs 16-21 as written) or extended")
       ->check(CLI::IsMember({"paper", "extended"}));
@@ -146,9 +165,15 @@ int main(int argc, char** argv) {
   merge->add_option("files", shard_files, "sweep.csv of every shard")->required();
   merge->add_option("--out", merged, "output folder");
 
-  CLI11_PARSE(app, argc, argv);
   try {
-    if (*inv) return cmdInverse(profile, scenario, inv_out, inv_variant);
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad flag or value is bad input
+  }
+  const std::string command = amr::commandLine(argc, argv);
+  amr::installInterruptHandlers();
+  try {
+    if (*inv) return cmdInverse(profile, scenario, inv_out, inv_variant, overwrite, command);
     if (*params) {
       std::cout << amr::paramsJson(amr::loadScenario(params_scenario)).dump(2) << "\n";
       return 0;
@@ -157,11 +182,14 @@ int main(int argc, char** argv) {
     if (*sweep) {
       if (sw.param2.empty() != sw.values2.empty())
         throw std::invalid_argument("--param2 and --values2 go together");
-      return amr::cli::runSweepCommand(sw);
+      return amr::cli::runSweepCommand(sw, command);
     }
-    if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged);
+    if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged, command);
     pictures.enabled = !no_pictures;
-    return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility);  // `run`, or no subcommand at all
+    return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility, command);  // `run`, or none
+  } catch (const amr::Interrupted& e) {
+    std::cerr << "amrtwin: " << e.what() << ": nothing was written; an earlier result is unchanged\n";
+    return e.exitStatus();
   } catch (const amr::InputError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
@@ -169,7 +197,7 @@ int main(int argc, char** argv) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "amrtwin: failed: " << e.what() << "\n";
+    std::cerr << "amrtwin: failed: " << e.what() << "; no result was written, an earlier one is unchanged\n";
     return 1;
   }
 }

@@ -14,8 +14,8 @@
 namespace amr::cli {
 namespace {
 
-void writeOutputs(const SweepTable& t, const std::string& out_dir) {
-  OutputDir out(out_dir);
+void writeOutputs(const SweepTable& t, const OutputTarget& target) {
+  OutputDir out(target);
   writeTextFile(out.path("sweep.csv"), sweepTableCsv(t));
   nlohmann::json j;
   j["cases"] = t.rows.size();
@@ -35,13 +35,15 @@ void writeOutputs(const SweepTable& t, const std::string& out_dir) {
   writeTextFile(out.path("sweep.json"), j.dump(2) + "\n");
   writeSweepChart(out.path("sweep.png"), t);
   out.commit();
-  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png)\n", j["optimum"].dump(2).c_str(), out_dir.c_str());
+  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png)\n", j["optimum"].dump(2).c_str(), target.path.c_str());
 }
 
 }  // namespace
 
-int runSweepCommand(const SweepArgs& a) {
+int runSweepCommand(const SweepArgs& a, const std::string& command) {
   const Scenario base = loadScenario(a.scenario);
+  const OutputTarget target{a.out, inputFiles(base), command};
+  checkFolderTarget(target);  // before the work: a refusal costs nothing
   std::vector<SweepAxis> axes{{sweepParamFrom(a.param), parseValues(a.values)}};
   if (!a.param2.empty()) axes.push_back({sweepParamFrom(a.param2), parseValues(a.values2)});
   std::vector<SweepCase> cases = sweepCases(axes);
@@ -63,17 +65,19 @@ int runSweepCommand(const SweepArgs& a) {
     std::fprintf(stderr, "\r[%3d/%3d] case %d done%s", done, total, r.c.index, done == total ? "\n" : "   ");
     std::fflush(stderr);
   });
-  writeOutputs(parseSweepCsv(sweepCsv(axes, rows), "<sweep>"), a.out);
+  writeOutputs(parseSweepCsv(sweepCsv(axes, rows), "<sweep>"), target);
   return 0;
 }
 
-int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out) {
+int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out, const std::string& command) {
+  const OutputTarget target{out, files, command};
+  checkFolderTarget(target);
   std::vector<std::pair<std::string, SweepTable>> shards;
   for (const auto& f : files) {
     const TextFile t = readText(f);
     shards.emplace_back(t.name, parseSweepCsv(t.text, t.name));
   }
-  writeOutputs(mergeSweeps(shards), out);
+  writeOutputs(mergeSweeps(shards), target);
   return 0;
 }
 

@@ -15,7 +15,8 @@ struct SweepArgs {
   std::string out = "sweep";
 };
 
-int runSweepCommand(const SweepArgs& a);
-int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out);
+// `command` is the command line, recorded in the output folder's marker.
+int runSweepCommand(const SweepArgs& a, const std::string& command);
+int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out, const std::string& command);
 
 }  // namespace amr::cli

@@ -1,29 +1,36 @@
-// A run folder that appears whole or not at all: files are written into a sibling staging folder
-// that is renamed into place by commit(); if anything fails first, the staging folder is removed
-// and no earlier result at the destination is touched.
+// A run folder that appears whole or not at all, and that replaces only amrtwin's own results.
+// Files are written into a staging folder beside the destination (`.NAME.amrtwin-staging-PID`,
+// marked from its first moment). commit() checks the destination again, sets the earlier result
+// aside, renames the new one in, and only then removes the earlier one; if any step fails, the
+// earlier result is back in place, whole. An uncommitted OutputDir removes its staging folder; the
+// next OutputDir into the same destination removes what a killed run left (marked, its process gone).
 #pragma once
 
+#include <filesystem>
 #include <string>
+
+#include "io/output_target.h"
 
 namespace amr {
 
 class OutputDir {
  public:
-  explicit OutputDir(std::string destination);
+  explicit OutputDir(OutputTarget target);  // checks the target (InputError) and stages
   ~OutputDir();
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
   // Where to write `file` (or a folder) now; creates its parent folders.
   std::string path(const std::string& file) const;
-  void commit();  // replaces the destination with what was written
+  void commit();
 
  private:
-  std::string destination_, staging_;
+  OutputTarget target_;
+  std::filesystem::path destination_, staging_;
   bool committed_ = false;
 };
 
-// Writes a whole text file or throws std::runtime_error naming it.
+// Writes a whole text file or throws std::runtime_error naming it (a full disk included).
 void writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace amr

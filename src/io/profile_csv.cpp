@@ -47,11 +47,14 @@ SampledProfile readProfileCsv(const std::string& path) {
   return p;
 }
 
+std::string inverseCsvHeader() {
+  return "t,v,w,dv_dt,dw_dt,F_total_N,tau_total_Nm,F_left_N,F_right_N,tau_left,tau_right,"
+         "wheel_speed_left_rad_s,wheel_speed_right_rad_s,current_left_A,current_right_A,"
+         "voltage_left_V,voltage_right_V,bus_power_W";
+}
+
 std::string inverseCsv(const InverseOutput& out) {
-  std::string s =
-      "t,v,w,dv_dt,dw_dt,F_total_N,tau_total_Nm,F_left_N,F_right_N,tau_left,tau_right,"
-      "wheel_speed_left_rad_s,wheel_speed_right_rad_s,current_left_A,current_right_A,"
-      "voltage_left_V,voltage_right_V,bus_power_W\n";
+  std::string s = inverseCsvHeader() + "\n";
   for (const auto& r : out.rows) {
     std::string line;
     for (double x : {r.t_s, r.v_m_s, r.w_rad_s, r.dv_m_s2, r.dw_rad_s2, r.dyn.F_total_N,

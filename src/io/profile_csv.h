@@ -12,5 +12,7 @@ namespace amr {
 SampledProfile readProfileCsv(const std::string& path);
 
 std::string inverseCsv(const InverseOutput& out);
+// The first line of every CSV inverseCsv writes (how amrtwin recognises its own files).
+std::string inverseCsvHeader();
 
 }  // namespace amr

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/interrupt.h"
 #include "physics/bullet_robot.h"
 #include "sim/run_accumulator.h"
 
@@ -50,7 +51,10 @@ BackendResult runPhysics(const RunConfig& cfg) {
 
   // Let the soft contacts settle under the motors holding still; not part of the run.
   const long settle = std::lround(cfg.physics.settle_s / dt);
-  for (long s = 0; s < settle; ++s) control(Command{}, Command{});
+  for (long s = 0; s < settle; ++s) {
+    throwIfInterrupted();
+    control(Command{}, Command{});
+  }
   const double E_kin0 = robot.kineticEnergy(), E_pot0 = robot.potentialEnergy();
 
   EnergyLedger& Lg = acc.result().ledger;
@@ -59,6 +63,7 @@ BackendResult runPhysics(const RunConfig& cfg) {
   PoseIntegrator cmd_pose(cfg.start);
   const long n = std::lround(cfg.profile.duration() / dt);
   for (long s = 0; s < n; ++s) {
+    throwIfInterrupted();
     const double t = static_cast<double>(s) * dt;
     const Command cmd = cursor.at(t);
     control(cfg.pose_tracking ? trackPose(cmd, cmd_pose.pose(), robot.pose(), cfg.tracking) : cmd, cmd);

@@ -1,6 +1,8 @@
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -31,6 +33,9 @@ void writePng(const Image& img, const std::string& path) {
     png_write_row(png, const_cast<png_bytep>(img.at(0, y)));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+  // fwrite only fills the buffer: a full disk shows at the flush and the close.
+  if (std::fflush(f.get()) != 0 || std::ferror(f.get()) || std::fclose(f.release()) != 0)
+    throw std::runtime_error("cannot write '" + path + "' (" + std::strerror(errno) + ")");
 }
 
 }  // namespace amr

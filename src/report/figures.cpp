@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/interrupt.h"
 #include "render/offscreen_renderer.h"
 #include "report/plot.h"
 #include "sim/analytic_backend.h"
@@ -103,6 +104,7 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
   for (double t : opt.extra_times_s) moments.push_back({t, "t = " + std::to_string(t) + " s"});
   int k = 0;
   for (const auto& e : moments) {
+    throwIfInterrupted();
     const RobotPose p = poseAt(shown, e.t_s);
     scene.robots = {p};
     char name[64];

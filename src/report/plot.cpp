@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -52,8 +52,16 @@ void legend(plstream& pls, const std::vector<std::string>& labels, const std::ve
              w.data(), col.data(), sty.data(), w.data(), nullptr, nullptr, nullptr, nullptr);
 }
 
+// PLplot's cairo driver reports no write errors: a chart is written when its file ends with the
+// PNG end chunk (a full disk leaves it short).
 void requireWritten(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("PLplot could not write '" + path + "'");
+  static const char kIend[] = {'I', 'E', 'N', 'D', '\xAE', '\x42', '\x60', '\x82'};
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  char tail[sizeof kIend] = {};
+  const bool whole = in && in.tellg() >= static_cast<std::streamoff>(sizeof kIend) &&
+                     in.seekg(-static_cast<std::streamoff>(sizeof kIend), std::ios::end) && in.read(tail, sizeof tail) &&
+                     std::equal(tail, tail + sizeof tail, kIend);
+  if (!whole) throw std::runtime_error("PLplot could not write '" + path + "' whole (a full disk?)");
 }
 
 }  // namespace

@@ -2,13 +2,14 @@
 
 #include <cstdio>
 
+#include "common/interrupt.h"
 #include "io/output_dir.h"
 #include "report/figures.h"
 #include "report/html_report.h"
 
 namespace amr {
 
-void writeRunFolder(const std::vector<ScenarioRun>& runs, const std::string& out_dir, const PictureOverrides& pic,
+void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& out_dir, const PictureOverrides& pic,
                     std::FILE* progress) {
   OutputDir out(out_dir);
   writeRunData(runs, out);
@@ -16,6 +17,7 @@ void writeRunFolder(const std::vector<ScenarioRun>& runs, const std::string& out
     std::vector<ReportSection> sections;
     for (const auto& r : runs) {
       const std::string dir = scenarioFolder(runs, r);
+      throwIfInterrupted();
       if (progress) std::fprintf(progress, "pictures: %s\n", r.scenario->run.name.c_str());
       const PictureOptions opt = pic.applyTo(r.scenario->pictures);
       ReportSection s{&r, writeScenarioCharts(r, out.path(dir + "charts"), dir + "charts/"),

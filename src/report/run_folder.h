@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/output_target.h"
 #include "io/run_writer.h"
 #include "report/picture_options.h"
 
@@ -12,7 +13,7 @@ namespace amr {
 
 // Each scenario's `pictures` settings apply, with `pictures` from the command line over them.
 // Progress lines go to `progress` (null: silent).
-void writeRunFolder(const std::vector<ScenarioRun>& runs, const std::string& out_dir,
+void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& out_dir,
                     const PictureOverrides& pictures, std::FILE* progress);
 
 }  // namespace amr

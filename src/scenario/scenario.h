@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "motor/datasheet.h"
 #include "report/picture_options.h"
@@ -36,5 +37,7 @@ struct Scenario {
 constexpr const char* kDefaultScenario = "<embedded>/worlds/square_sharp_corners.yaml";
 
 Scenario loadScenario(const std::string& path);
+// Every file the scenario was read from: itself, the URDF, the motor datasheet, mesh files.
+std::vector<std::string> inputFiles(const Scenario& sc);
 
 }  // namespace amr

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/interrupt.h"
 #include "sim/run_accumulator.h"
 
 namespace amr {
@@ -45,6 +46,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
   const double dt = cfg.dt_s;
   const long n = std::lround(cfg.profile.duration() / dt);
   for (long s = 0; s < n; ++s) {
+    if ((s & 1023) == 0) throwIfInterrupted();
     const double t = static_cast<double>(s) * dt;
     const Command cmd = cursor.at(t);
     const SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, plant.R_m, plant.L_m);

@@ -16,7 +16,7 @@ expect_refusal() {  # name, expected message part, output path that must not app
   if ! grep -qF -- "$want" "$work/stderr"; then
     echo "FAIL $name: stderr lacks '$want':"; cat "$work/stderr"; fail=1
   fi
-  if [[ -e $out ]] || compgen -G "$(dirname "$out")/.$(basename "$out").partial-*" >/dev/null; then
+  if [[ -e $out ]] || compgen -G "$(dirname "$out")/.$(basename "$out").amrtwin-*" >/dev/null; then
     echo "FAIL $name: '$out' (or its staging folder) exists"; fail=1
   fi
   ((fail)) || echo "ok   $name"

@@ -25,7 +25,8 @@ for page in "$work/out/report.html" "$work/out"/*/report.html; do
   done
 done
 test "$(ls "$work/out/square_sharp_corners/snapshots" | wc -l)" -ge 6
-# Same inputs, same bytes.
+# Same inputs, same bytes (the marker records the command line, which names the other folder).
+grep -q '"kind": "result"' "$work/out/.amrtwin-result"
 "$amrtwin" run --out "$work/again" >/dev/null
-diff -r "$work/out" "$work/again"
+diff -r -x .amrtwin-result "$work/out" "$work/again"
 echo "ok"

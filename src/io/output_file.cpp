@@ -1,0 +1,53 @@
+#include "io/output_file.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "common/interrupt.h"
+#include "io/output_dir.h"
+#include "io/staging_names.h"
+
+namespace amr {
+
+namespace fs = std::filesystem;
+
+namespace {
+// A partial file is amrtwin's when it is empty or starts as amrtwin's files there do.
+bool isOwnPartial(const fs::path& p, const std::string& first_line) {
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(p, ec))) return false;
+  std::ifstream in(p, std::ios::binary);
+  std::string first;
+  return !std::getline(in, first) || first.empty() || first == first_line || first_line.rfind(first, 0) == 0;
+}
+}  // namespace
+
+OutputFile::OutputFile(OutputTarget target, FileTargetRules rules)
+    : target_(std::move(target)), rules_(std::move(rules)) {
+  checkFileTarget(target_, rules_);
+  destination_ = fs::absolute(target_.path).lexically_normal();
+  std::error_code ec;
+  fs::create_directories(destination_.parent_path(), ec);
+  if (ec) throw std::runtime_error("cannot create '" + destination_.parent_path().string() + "': " + ec.message());
+  for (const fs::path& p : staleSiblings(destination_, "partial"))
+    if (isOwnPartial(p, rules_.own_first_line)) fs::remove(p, ec);
+  partial_ = siblingPath(destination_, "partial");
+}
+
+OutputFile::~OutputFile() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove(partial_, ec);
+}
+
+void OutputFile::commit(const std::string& text) {
+  throwIfInterrupted();
+  writeTextFile(partial_.string(), text);
+  checkFileTarget(target_, rules_);  // the destination may have changed while the command ran
+  std::error_code ec;
+  fs::rename(partial_, destination_, ec);
+  if (ec) throw std::runtime_error("cannot write '" + destination_.string() + "' (" + ec.message() + ")");
+  committed_ = true;
+}
+
+}  // namespace amr

@@ -1,0 +1,31 @@
+// One output file that appears whole or not at all (inverse --out): written to a hidden sibling
+// (`.NAME.amrtwin-partial-PID`) and renamed over the destination by commit(). The destination is
+// checked (checkFileTarget) before the work and again before the rename; an uncommitted
+// OutputFile removes its partial file, and the next one into the same destination removes the
+// partial files of processes that no longer run.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "io/output_target.h"
+
+namespace amr {
+
+class OutputFile {
+ public:
+  OutputFile(OutputTarget target, FileTargetRules rules);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  void commit(const std::string& text);
+
+ private:
+  OutputTarget target_;
+  FileTargetRules rules_;
+  std::filesystem::path destination_, partial_;
+  bool committed_ = false;
+};
+
+}  // namespace amr

@@ -1,0 +1,75 @@
+#include "io/result_marker.h"
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace amr {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kWriter = "amrtwin";
+constexpr std::uintmax_t kMaxMarkerBytes = 16 << 20;  // a marker lists at most a few thousand names
+}  // namespace
+
+std::string markerText(const ResultMarker& m) {
+  nlohmann::json j;
+  j["written_by"] = kWriter;
+  j["version"] = AMRTWIN_VERSION;
+  j["kind"] = m.kind == ResultMarker::Kind::Result ? "result" : "staging";
+  j["command"] = m.command;
+  j["entries"] = m.entries;
+  return j.dump(1) + "\n";
+}
+
+std::optional<ResultMarker> readMarker(const fs::path& folder) {
+  const fs::path p = folder / kMarkerFile;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(p, ec)) || fs::file_size(p, ec) > kMaxMarkerBytes || ec)
+    return std::nullopt;
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  if (!j.is_object() || j.value("written_by", "") != kWriter || !j.contains("entries") ||
+      !j["entries"].is_array() || !j.contains("kind") || !j["kind"].is_string())
+    return std::nullopt;
+  ResultMarker m;
+  const std::string kind = j["kind"];
+  if (kind != "result" && kind != "staging") return std::nullopt;
+  m.kind = kind == "result" ? ResultMarker::Kind::Result : ResultMarker::Kind::Staging;
+  m.command = j.value("command", "");
+  for (const auto& e : j["entries"]) {
+    if (!e.is_string()) return std::nullopt;
+    m.entries.push_back(e);
+  }
+  return m;
+}
+
+std::vector<std::string> listEntries(const fs::path& folder) {
+  std::vector<std::string> out;
+  for (auto it = fs::recursive_directory_iterator(folder); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string rel = it->path().lexically_relative(folder).generic_string();
+    if (rel == kMarkerFile) continue;
+    const fs::file_status st = it->symlink_status();
+    if (fs::is_directory(st))
+      out.push_back(rel + "/");
+    else if (fs::is_regular_file(st))
+      out.push_back(rel);
+    else
+      out.push_back(rel + "@");
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> foreignEntries(const fs::path& folder, const ResultMarker& marker) {
+  std::vector<std::string> listed = marker.entries, found = listEntries(folder), foreign;
+  std::sort(listed.begin(), listed.end());
+  std::set_difference(found.begin(), found.end(), listed.begin(), listed.end(), std::back_inserter(foreign));
+  return foreign;
+}
+
+}  // namespace amr

@@ -1,0 +1,32 @@
+// The marker file every output folder amrtwin writes carries (`.amrtwin-result`): who wrote the
+// folder, with which command, and every file and folder in it. A folder is amrtwin's to replace
+// only when its marker is valid and it holds nothing the marker does not list. Staging folders
+// carry a marker from their first moment, so a killed run's leftovers are recognisable as such.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace amr {
+
+constexpr const char* kMarkerFile = ".amrtwin-result";
+
+struct ResultMarker {
+  enum class Kind { Result, Staging };
+  Kind kind = Kind::Result;
+  std::string command;               // the command line that wrote it
+  std::vector<std::string> entries;  // relative paths, sorted; folders end in '/'; marker excluded
+};
+
+std::string markerText(const ResultMarker& m);
+// The folder's marker, or nothing when it has none, it is not a regular file, or not amrtwin's.
+std::optional<ResultMarker> readMarker(const std::filesystem::path& folder);
+// Every entry below `folder` as a marker lists it (symbolic links and special files are listed
+// with a trailing '@', so they never match a marker: amrtwin writes neither).
+std::vector<std::string> listEntries(const std::filesystem::path& folder);
+// Entries below `folder` that `marker` does not list (what amrtwin did not write).
+std::vector<std::string> foreignEntries(const std::filesystem::path& folder, const ResultMarker& marker);
+
+}  // namespace amr
