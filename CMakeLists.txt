@@ -4,10 +4,22 @@ project(amrtwin VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-# Whole-program optimisation: the per-step loop crosses small files (motor, controller, model).
-set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Checked builds (tools/check_sanitizers.sh, tools/fuzz.sh): ASan + UBSan, every UB report fatal.
+option(AMRTWIN_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AMRTWIN_FUZZ "build the libFuzzer targets in tests/fuzz (clang), sanitizers on" OFF)
+if(AMRTWIN_SANITIZE OR AMRTWIN_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  if(AMRTWIN_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+else()
+  # Whole-program optimisation: the per-step loop crosses small files (motor, controller, model).
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 endif()
 
 # Determinism: no fused multiply-add contraction, so the same inputs give the same bits.
@@ -131,4 +143,7 @@ target_link_libraries(amrtwin_bench_physics PRIVATE amrtwin_io PkgConfig::BULLET
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(AMRTWIN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "amrtwin: failed: " << e.what() << "; no result was written, an earlier one is unchanged\n";
+    std::cerr << "amrtwin: failed: " << e.what() << "; no result was written\n";
     return 1;
   }
 }

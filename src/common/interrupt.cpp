@@ -12,7 +12,11 @@ namespace {
 std::atomic<int> g_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the signal flag must be lock-free");
 
-extern "C" void recordSignal(int sig) { g_signal.store(sig, std::memory_order_relaxed); }
+extern "C" void recordSignal(int sig) {
+  g_signal.store(sig, std::memory_order_relaxed);
+  std::signal(SIGINT, SIG_DFL);  // the next signal of either kind takes the default action
+  std::signal(SIGTERM, SIG_DFL);
+}
 
 }  // namespace
 
@@ -24,7 +28,6 @@ void installInterruptHandlers() {
   struct sigaction sa;
   std::memset(&sa, 0, sizeof sa);
   sa.sa_handler = recordSignal;
-  sa.sa_flags = SA_RESETHAND;  // the second signal takes the default action
   sigemptyset(&sa.sa_mask);
   for (int sig : {SIGINT, SIGTERM}) {
     struct sigaction before;

@@ -15,28 +15,48 @@ namespace amr {
 namespace fs = std::filesystem;
 
 namespace {
-// Removes a killed run's staging and set-aside folders, when they carry amrtwin's marker.
-void removeStale(const fs::path& dest) {
-  for (const char* tag : {"staging", "old"})
+
+void warn(const std::string& what) { std::fprintf(stderr, "amrtwin: warning: %s\n", what.c_str()); }
+
+// What a killed run left beside `dest`, when it carries amrtwin's marker: a staging folder is
+// removed; an earlier result it had set aside is put back when `dest` is missing (the run died
+// between its two renames), and removed otherwise.
+void recoverStale(const fs::path& dest) {
+  std::error_code ec;
+  for (const char* tag : {"old", "staging"})
     for (const fs::path& p : staleSiblings(dest, tag)) {
-      std::error_code ec;
-      if (fs::is_directory(fs::symlink_status(p, ec)) && readMarker(p)) fs::remove_all(p, ec);
+      if (!fs::is_directory(fs::symlink_status(p, ec)) || !readMarker(p)) continue;
+      if (std::string(tag) == "old" && !fs::exists(fs::symlink_status(dest, ec))) {
+        fs::rename(p, dest, ec);
+        if (!ec) warn("put back the earlier result '" + dest.string() + "' that a killed run had set aside");
+        continue;
+      }
+      fs::remove_all(p, ec);
+      if (ec) warn("could not remove '" + p.string() + "', left by a killed run (" + ec.message() + ")");
     }
 }
+
+// The new result keeps the permissions of the folder it replaces (setgid and sticky bits too).
+void keepPermissions(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::permissions(to, fs::status(from, ec).permissions(), ec);
+}
+
 }  // namespace
 
 OutputDir::OutputDir(OutputTarget target) : target_(std::move(target)) {
   checkFolderTarget(target_);
   destination_ = fs::absolute(target_.path).lexically_normal();
   if (destination_.filename().empty()) destination_ = destination_.parent_path();
-  std::error_code ec;
-  fs::create_directories(destination_.parent_path(), ec);
-  if (ec) throw std::runtime_error("cannot create '" + destination_.parent_path().string() + "': " + ec.message());
-  removeStale(destination_);
+  created_ = createFolders(destination_.parent_path());
+  recoverStale(destination_);
   staging_ = siblingPath(destination_, "staging");
-  if (fs::exists(fs::symlink_status(staging_, ec)) || !fs::create_directory(staging_, ec) || ec)
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(staging_, ec)) || !fs::create_directory(staging_, ec) || ec) {
+    removeEmptyFolders(created_);
     throw std::runtime_error("cannot create the staging folder '" + staging_.string() + "': " +
                              (ec ? ec.message() : "it exists"));
+  }
   ResultMarker m;
   m.kind = ResultMarker::Kind::Staging;
   m.command = target_.command;
@@ -44,6 +64,7 @@ OutputDir::OutputDir(OutputTarget target) : target_(std::move(target)) {
     writeTextFile((staging_ / kMarkerFile).string(), markerText(m));
   } catch (...) {
     fs::remove_all(staging_, ec);
+    removeEmptyFolders(created_);
     throw;
   }
 }
@@ -52,6 +73,7 @@ OutputDir::~OutputDir() {
   if (committed_) return;
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  removeEmptyFolders(created_);
 }
 
 std::string OutputDir::path(const std::string& file) const {
@@ -71,6 +93,7 @@ void OutputDir::commit() {
   const bool earlier = fs::exists(fs::symlink_status(destination_, ec));
   const fs::path aside = siblingPath(destination_, "old");
   if (earlier) {
+    keepPermissions(destination_, staging_);
     fs::rename(destination_, aside, ec);
     if (ec) throw std::runtime_error("cannot set the earlier result '" + destination_.string() + "' aside (" +
                                      ec.message() + "); it is unchanged");
@@ -80,16 +103,26 @@ void OutputDir::commit() {
     std::error_code back;
     if (earlier) fs::rename(aside, destination_, back);
     throw std::runtime_error("cannot move the results into '" + destination_.string() + "' (" + ec.message() + ")" +
-                             (!earlier ? "" : back ? "; the earlier result is at '" + aside.string() + "'"
+                             (!earlier ? "" : back ? "; the earlier result is at '" + aside.string() + "', the next run puts it back"
                                                    : "; the earlier result is unchanged"));
   }
   committed_ = true;
-  if (earlier) {
-    fs::remove_all(aside, ec);
-    if (ec)
-      std::fprintf(stderr, "amrtwin: warning: could not remove the earlier result set aside at '%s' (%s)\n",
-                   aside.c_str(), ec.message().c_str());
+  if (!earlier) return;
+  // Something may have been added to the earlier result since the check: then it is kept.
+  const auto old = readMarker(aside);
+  std::vector<std::string> foreign;
+  try {
+    if (old) foreign = foreignEntries(aside, *old);
+  } catch (const fs::filesystem_error& e) {
+    foreign.push_back(e.what());
   }
+  if (!old || !foreign.empty()) {
+    warn("kept the earlier result at '" + aside.string() + "': it now holds '" +
+         (foreign.empty() ? std::string("no marker") : foreign.front()) + "', which amrtwin did not write");
+    return;
+  }
+  fs::remove_all(aside, ec);
+  if (ec) warn("could not remove the earlier result set aside at '" + aside.string() + "' (" + ec.message() + ")");
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {

@@ -3,11 +3,13 @@
 // marked from its first moment). commit() checks the destination again, sets the earlier result
 // aside, renames the new one in, and only then removes the earlier one; if any step fails, the
 // earlier result is back in place, whole. An uncommitted OutputDir removes its staging folder; the
-// next OutputDir into the same destination removes what a killed run left (marked, its process gone).
+// next OutputDir into the same destination removes what a killed run left (marked, its process
+// gone), and puts back an earlier result that a run killed between its two renames had set aside.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/output_target.h"
 
@@ -27,6 +29,7 @@ class OutputDir {
  private:
   OutputTarget target_;
   std::filesystem::path destination_, staging_;
+  std::vector<std::filesystem::path> created_;  // parent folders this writer made
   bool committed_ = false;
 };
 

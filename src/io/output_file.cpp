@@ -26,11 +26,6 @@ OutputFile::OutputFile(OutputTarget target, FileTargetRules rules)
     : target_(std::move(target)), rules_(std::move(rules)) {
   checkFileTarget(target_, rules_);
   destination_ = fs::absolute(target_.path).lexically_normal();
-  std::error_code ec;
-  fs::create_directories(destination_.parent_path(), ec);
-  if (ec) throw std::runtime_error("cannot create '" + destination_.parent_path().string() + "': " + ec.message());
-  for (const fs::path& p : staleSiblings(destination_, "partial"))
-    if (isOwnPartial(p, rules_.own_first_line)) fs::remove(p, ec);
   partial_ = siblingPath(destination_, "partial");
 }
 
@@ -38,13 +33,17 @@ OutputFile::~OutputFile() {
   if (committed_) return;
   std::error_code ec;
   fs::remove(partial_, ec);
+  removeEmptyFolders(created_);
 }
 
 void OutputFile::commit(const std::string& text) {
   throwIfInterrupted();
+  created_ = createFolders(destination_.parent_path());
+  std::error_code ec;
+  for (const fs::path& p : staleSiblings(destination_, "partial"))
+    if (isOwnPartial(p, rules_.own_first_line)) fs::remove(p, ec);
   writeTextFile(partial_.string(), text);
   checkFileTarget(target_, rules_);  // the destination may have changed while the command ran
-  std::error_code ec;
   fs::rename(partial_, destination_, ec);
   if (ec) throw std::runtime_error("cannot write '" + destination_.string() + "' (" + ec.message() + ")");
   committed_ = true;

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/output_target.h"
 
@@ -25,6 +26,7 @@ class OutputFile {
   OutputTarget target_;
   FileTargetRules rules_;
   std::filesystem::path destination_, partial_;
+  std::vector<std::filesystem::path> created_;  // parent folders made at commit
   bool committed_ = false;
 };
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "common/input_error.h"
 #include "io/embedded.h"
@@ -29,14 +30,18 @@ fs::path resolved(const fs::path& p) {
   return ec ? fs::absolute(p).lexically_normal() : r;
 }
 
-// Whether `inner` is `outer` or lies below it (both resolved).
-bool within(const fs::path& inner, const fs::path& outer) {
-  auto i = inner.begin();
-  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
-    if (o->empty()) continue;  // a trailing separator
-    if (i == inner.end() || *i != *o) return false;
+// One file or folder under two names (links, bind mounts, hard links): the same device and inode.
+bool same(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec) && !ec;
+}
+
+// Whether `inner` is `folder` or lies below it, by path or by identity of one of its folders.
+bool holds(const fs::path& folder, const fs::path& inner) {
+  for (fs::path p = resolved(inner);; p = p.parent_path()) {
+    if (p == folder || same(p, folder)) return true;
+    if (p == p.root_path() || p.empty()) return false;
   }
-  return true;
 }
 
 std::vector<fs::path> homeFolders() {
@@ -62,19 +67,44 @@ void checkCommon(const OutputTarget& t, const fs::path& dest, bool folder) {
   const fs::path real = resolved(dest);
   for (const auto& in : t.inputs) {
     if (in.rfind(kEmbeddedPrefix, 0) == 0) continue;
-    const fs::path input = resolved(in);
-    if (folder ? within(input, real) : input == real)
-      refuse(t, folder ? "a folder that holds none of the command's inputs" : "a file that is not an input",
-             folder ? "a folder holding the input '" + in + "'" : "the input '" + in + "' itself");
+    if (resolved(in) == real || same(in, dest))
+      refuse(t, folder ? "a folder, not one of the command's inputs" : "a file that is not an input",
+             "the input '" + in + "' itself");
+    if (folder && holds(dest, in))
+      refuse(t, "a folder that holds none of the command's inputs", "a folder holding the input '" + in + "'");
   }
   fs::path up = dest.parent_path();
   while (!fs::exists(fs::status(up, ec)) && up != up.root_path()) up = up.parent_path();
   if (!fs::is_directory(fs::status(up, ec))) refuse(t, "a path below folders", "'" + up.string() + "', which is not a folder");
 }
 
+// /proc/self/mountinfo escapes blanks and backslashes in octal (\040).
+std::string unescapeMountPath(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\\' && i + 3 < s.size() && s.find_first_not_of("01234567", i + 1) >= i + 4) {
+      out += static_cast<char>(std::stoi(s.substr(i + 1, 3), nullptr, 8));
+      i += 3;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+// A mount point cannot be renamed: another device below it, or a bind mount of the same device.
 bool isMountPoint(const fs::path& p) {
   struct stat self {}, parent {};
-  return ::stat(p.c_str(), &self) == 0 && ::stat(p.parent_path().c_str(), &parent) == 0 && self.st_dev != parent.st_dev;
+  if (::stat(p.c_str(), &self) == 0 && ::stat(p.parent_path().c_str(), &parent) == 0 && self.st_dev != parent.st_dev)
+    return true;
+  std::ifstream info("/proc/self/mountinfo");
+  const std::string real = resolved(p).string();
+  for (std::string line; std::getline(info, line);) {
+    std::istringstream fields(line);
+    std::string id, parent_id, devno, root, mount_point;
+    if (fields >> id >> parent_id >> devno >> root >> mount_point && unescapeMountPath(mount_point) == real) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -82,14 +112,14 @@ bool isMountPoint(const fs::path& p) {
 void checkFolderTarget(const OutputTarget& t) {
   const fs::path dest = destinationOf(t);
   const fs::path real = resolved(dest);
-  if (real == real.root_path()) refuse(t, "a folder below the root", "the root folder");
+  if (real == real.root_path() || same(real, "/")) refuse(t, "a folder below the root", "the root folder");
   for (const auto& home : homeFolders())
-    if (real == home) refuse(t, "a folder below your home folder", "the home folder itself");
+    if (real == home || same(real, home)) refuse(t, "a folder below your home folder", "the home folder itself");
   std::error_code ec;
   const fs::path cwd = resolved(fs::current_path(ec));
-  if (!ec && within(cwd, real))
+  if (!ec && holds(dest, cwd))
     refuse(t, "a folder that is not the current folder and does not contain it",
-           real == cwd ? "the current folder" : "a folder containing the current folder");
+           real == cwd || same(real, cwd) ? "the current folder" : "a folder containing the current folder");
   checkCommon(t, dest, true);
   const fs::file_status st = fs::symlink_status(dest, ec);
   if (!fs::exists(st)) return;
@@ -104,15 +134,22 @@ void checkFolderTarget(const OutputTarget& t) {
   try {
     foreign = foreignEntries(dest, *marker);
   } catch (const fs::filesystem_error& e) {
-    refuse(t, "an earlier amrtwin result that can be read in full", e.code().message() + " at '" + e.path1().string() + "'");
+    refuse(t, "an earlier amrtwin result that can be read in full",
+           e.code().message() + " in '" + (e.path1().empty() ? dest : e.path1()).string() + "'");
   }
-  if (!foreign.empty())
+  if (!foreign.empty()) {
+    std::string first = foreign.front();
+    const bool odd = first.back() == '@';  // a link or a special file
+    if (odd) first.pop_back();
     refuse(t, "an earlier amrtwin result holding only what amrtwin wrote",
            std::to_string(foreign.size()) + " entr" + (foreign.size() == 1 ? "y" : "ies") +
-               " amrtwin did not write, e.g. '" + (dest / foreign.front()).string() + "'");
+               " amrtwin did not write, e.g. '" + (dest / first).string() + "'" +
+               (odd ? " (a symbolic link or special file)" : ""));
+  }
 }
 
 void checkFileTarget(const OutputTarget& t, const FileTargetRules& rules) {
+  if (!t.path.empty() && t.path.back() == '/') refuse(t, "a file path", "a folder path (it ends in '/')");
   const fs::path dest = destinationOf(t);
   checkCommon(t, dest, false);
   std::error_code ec;

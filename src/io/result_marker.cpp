@@ -33,14 +33,15 @@ std::optional<ResultMarker> readMarker(const fs::path& folder) {
   std::stringstream text;
   text << in.rdbuf();
   const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
-  if (!j.is_object() || j.value("written_by", "") != kWriter || !j.contains("entries") ||
-      !j["entries"].is_array() || !j.contains("kind") || !j["kind"].is_string())
+  auto isString = [&](const char* key) { return j.contains(key) && j[key].is_string(); };
+  if (!j.is_object() || !isString("written_by") || j["written_by"] != kWriter || !isString("kind") ||
+      !isString("command") || !j.contains("entries") || !j["entries"].is_array())
     return std::nullopt;
   ResultMarker m;
   const std::string kind = j["kind"];
   if (kind != "result" && kind != "staging") return std::nullopt;
   m.kind = kind == "result" ? ResultMarker::Kind::Result : ResultMarker::Kind::Staging;
-  m.command = j.value("command", "");
+  m.command = j["command"];
   for (const auto& e : j["entries"]) {
     if (!e.is_string()) return std::nullopt;
     m.entries.push_back(e);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <stdexcept>
 
 namespace amr {
 
@@ -13,7 +14,9 @@ namespace {
 std::string prefix(const fs::path& dest, const std::string& tag) {
   return "." + dest.filename().string() + ".amrtwin-" + tag + "-";
 }
-bool processRuns(long pid) { return pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
+// Called before this process makes its own siblings: one with its pid was left by a process of the
+// same pid in another pid namespace (a container), which has ended.
+bool processRuns(long pid) { return pid != ::getpid() && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 }  // namespace
 
 fs::path siblingPath(const fs::path& dest, const std::string& tag) {
@@ -32,6 +35,29 @@ std::vector<fs::path> staleSiblings(const fs::path& dest, const std::string& tag
     if (!processRuns(std::stol(digits))) out.push_back(it->path());
   }
   return out;
+}
+
+std::vector<fs::path> createFolders(const fs::path& folder) {
+  std::vector<fs::path> missing;
+  std::error_code ec;
+  for (fs::path p = folder; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
+    missing.insert(missing.begin(), p);
+    if (p == p.root_path()) break;
+  }
+  std::vector<fs::path> created;
+  for (const auto& p : missing) {
+    if (!fs::create_directory(p, ec) || ec) {
+      removeEmptyFolders(created);
+      throw std::runtime_error("cannot create the folder '" + p.string() + "': " + ec.message());
+    }
+    created.push_back(p);
+  }
+  return created;
+}
+
+void removeEmptyFolders(const std::vector<fs::path>& created) {
+  std::error_code ec;
+  for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);  // only if empty
 }
 
 }  // namespace amr

@@ -137,7 +137,11 @@ Shape toShape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const 
 ContactParams readContact(const TiXmlElement* contact, const XmlChecker& check) {
   ContactParams c;
   auto value = [&](const char* tag, double& out) {
-    if (const TiXmlElement* e = contact->FirstChildElement(tag)) out = check.numbers(e, "value", 1)[0];
+    const TiXmlElement* e = contact->FirstChildElement(tag);
+    if (!e) return;
+    const std::vector<double> v = check.numbers(e, "value", 1);
+    if (v.empty()) throw InputError(check.at(e, "value"), "a value attribute (one number)", "none");
+    out = v[0];
   };
   value("lateral_friction", c.lateral_friction);
   value("rolling_friction", c.rolling_friction_m);

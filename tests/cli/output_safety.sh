@@ -5,7 +5,10 @@ set -u
 set -m  # job control: background runs receive SIGINT as they would from a terminal
 amrtwin=$(realpath "$1") src=$(realpath "$2")
 work=$(mktemp -d)
-cleanup() { mountpoint -q "$work/disk" 2>/dev/null && umount "$work/disk"; rm -rf "$work"; }
+cleanup() {
+  for m in "$work/disk" "$work/bdst"; do mountpoint -q "$m" 2>/dev/null && umount "$m"; done
+  rm -rf "$work"
+}
 trap cleanup EXIT
 fail=0
 ok() { echo "ok   $1"; }
@@ -95,6 +98,16 @@ mkdir "$work/.res.amrtwin-staging-999999999" && echo "not amrtwin's" >"$work/.re
 if compgen -G "$work/.res.amrtwin-staging-$pid" >/dev/null; then bad "stale staging of $pid kept"; else ok stale-staging-removed; fi
 test -f "$work/.res.amrtwin-staging-999999999/x" && ok unmarked-lookalike-kept || bad unmarked-lookalike-removed
 
+# 6b. A run killed between its two renames left the earlier result set aside and no destination:
+#     the next run puts it back before anything else (then replaces it, as asked).
+mv "$work/res" "$work/.res.amrtwin-old-999999998"
+expect put-back 0 "put back the earlier result" "$amrtwin" run "$scenario" "${quick[@]}" --out "$work/res" &&
+  test -f "$work/res/summary.json" && no_litter "$work/res" && ok put-back-set-aside-result
+
+# 6c. A marker of the wrong shape is not amrtwin's: a refusal, not a failure.
+cp -a "$work/res" "$work/wj" && echo '{"written_by":1,"kind":"result","command":"x","entries":[]}' >"$work/wj/.amrtwin-result"
+expect bad-marker 2 "a folder amrtwin did not write" "$amrtwin" run "$scenario" "${quick[@]}" --out "$work/wj" && ok bad-marker
+
 # 7. A full disk: the earlier result stays whole. A small tmpfs where we may mount one; otherwise a
 #    file-size limit makes the writes fail (EFBIG) as a full disk would (ENOSPC).
 mkdir "$work/disk"
@@ -111,6 +124,18 @@ if ((rc != 0)) && [[ $(fingerprint "$work/disk/res") == "$before" ]] && no_litte
   ok "full-disk ($how, exit $rc)"
 else bad "full-disk ($how): exit $rc"; cat "$work/stderr"; fi
 
+# 7b. A bind mount (same device) is a mount point too: refused before the work.
+mkdir -p "$work/bsrc" "$work/bdst"
+if mount --bind "$work/bsrc" "$work/bdst" 2>/dev/null; then
+  expect bind-mount 2 "mount point" "$amrtwin" run "$scenario" "${quick[@]}" --out "$work/bdst" && ok bind-mount
+  printf 't,v,w\n0,0,0\n0.1,0.1,0\n' >"$work/bsrc/p.csv"
+  expect bind-mount-input 2 "itself" "$amrtwin" inverse "$work/bsrc/p.csv" --out "$work/bdst/p.csv" --overwrite &&
+    grep -q '^t,v,w$' "$work/bsrc/p.csv" && ok inverse-input-through-bind-mount
+  umount "$work/bdst"
+else
+  echo "skip bind-mount: this user cannot mount (the tmpfs case above used its fallback too)"
+fi
+
 # 8. inverse --out FILE: never the input profile; a foreign file only with --overwrite; its own CSV.
 printf 't,v,w\n0,0,0\n0.1,0.1,0\n0.2,0.2,0.1\n' >"$work/prof.csv"
 expect inverse-input 2 "the input" "$amrtwin" inverse "$work/prof.csv" --out "$work/prof.csv" --overwrite &&
@@ -122,6 +147,11 @@ expect inverse-foreign 2 "--overwrite" "$amrtwin" inverse "$work/prof.csv" --out
 "$amrtwin" inverse "$work/prof.csv" --out "$work/notes.txt" --overwrite >/dev/null && grep -q '^t,v,w,dv_dt' "$work/notes.txt" &&
   ok inverse-overwrite || bad inverse-overwrite
 expect inverse-folder 2 "a folder" "$amrtwin" inverse "$work/prof.csv" --out "$work/mine" && ok inverse-folder
+expect inverse-slash 2 "ends in '/'" "$amrtwin" inverse "$work/prof.csv" --out "$work/newf/" && test ! -e "$work/newf" &&
+  ok inverse-folder-path
+printf 't,v,w\n0,0,0\n0,1,0\n' >"$work/badprof.csv"
+expect inverse-no-parents-left 2 "badprof.csv:3" "$amrtwin" inverse "$work/badprof.csv" --out "$work/nd1/nd2/o.csv" &&
+  test ! -e "$work/nd1" && ok inverse-no-parents-left
 
 # 9. sweep and merge-sweeps obey the same rules.
 before=$(fingerprint "$work/mine")
