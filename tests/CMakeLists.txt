@@ -36,3 +36,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.inverse_independent
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/inverse_independent.py
          $<TARGET_FILE:amrtwin>)
+add_test(NAME cli.sweep_manifest COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_manifest.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+# tools/slurm/ on a real single-node Slurm started by the test (installs slurm-wlm and munge as root).
+add_test(NAME cli.slurm_sweep COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.slurm_sweep PROPERTIES LABELS slurm TIMEOUT 180)

@@ -20,6 +20,7 @@ packages=(
   libplplot-dev          # charts
   plplot-driver-cairo    # PLplot's anti-aliased PNG output
   fonts-dejavu-core      # the charts' font
+  slurm-wlm munge        # tools/slurm/ and its test on a single-node Slurm
 )
 
 missing=()

@@ -14,9 +14,12 @@
 namespace amr::cli {
 namespace {
 
-void writeOutputs(const SweepTable& t, const std::string& out_dir) {
+// `manifest`: a shard's shard.json, or empty for a whole sweep.
+void writeOutputs(const SweepTable& t, const std::string& out_dir,
+                  const std::string& manifest = "") {
   OutputDir out(out_dir);
   writeTextFile(out.path("sweep.csv"), sweepTableCsv(t));
+  if (!manifest.empty()) writeTextFile(out.path("shard.json"), manifest);
   nlohmann::json j;
   j["cases"] = t.rows.size();
   j["parameters"] = t.axes();
@@ -35,7 +38,22 @@ void writeOutputs(const SweepTable& t, const std::string& out_dir) {
   writeTextFile(out.path("sweep.json"), j.dump(2) + "\n");
   writeSweepChart(out.path("sweep.png"), t);
   out.commit();
-  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png)\n", j["optimum"].dump(2).c_str(), out_dir.c_str());
+  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png%s)\n", j["optimum"].dump(2).c_str(),
+              out_dir.c_str(), manifest.empty() ? "" : ", shard.json");
+}
+
+// The shards' CSVs with the shard.json beside each, checked to be the parts of one sweep.
+SweepTable mergeShardFiles(const std::vector<std::string>& files) {
+  std::vector<std::pair<std::string, SweepTable>> shards;
+  std::vector<ShardManifest> manifests;
+  for (const auto& f : files) {
+    const TextFile t = readText(f);
+    shards.emplace_back(t.name, parseSweepCsv(t.text, t.name));
+    const TextFile m = readText(resolveRelative(f, "shard.json"));
+    manifests.push_back(parseShardManifest(m.text, m.name));
+  }
+  checkShards(shards, manifests);
+  return mergeSweeps(shards);
 }
 
 }  // namespace
@@ -45,8 +63,8 @@ int runSweepCommand(const SweepArgs& a) {
   std::vector<SweepAxis> axes{{sweepParamFrom(a.param), parseValues(a.values)}};
   if (!a.param2.empty()) axes.push_back({sweepParamFrom(a.param2), parseValues(a.values2)});
   std::vector<SweepCase> cases = sweepCases(axes);
+  int k = 0, n = 0;
   if (!a.shard.empty()) {
-    int k = 0, n = 0;
     char tail = 0;
     if (std::sscanf(a.shard.c_str(), "%d/%d%c", &k, &n, &tail) != 2)
       throw std::invalid_argument("--shard '" + a.shard + "': expected K/N, e.g. 2/8");
@@ -63,17 +81,15 @@ int runSweepCommand(const SweepArgs& a) {
     std::fprintf(stderr, "\r[%3d/%3d] case %d done%s", done, total, r.c.index, done == total ? "\n" : "   ");
     std::fflush(stderr);
   });
-  writeOutputs(parseSweepCsv(sweepCsv(axes, rows), "<sweep>"), a.out);
+  const SweepTable t = parseSweepCsv(sweepCsv(axes, rows), "<sweep>");
+  writeOutputs(
+      t, a.out,
+      a.shard.empty() ? "" : manifestJson(shardManifest(base, axes, k, n, t)).dump(2) + "\n");
   return 0;
 }
 
 int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out) {
-  std::vector<std::pair<std::string, SweepTable>> shards;
-  for (const auto& f : files) {
-    const TextFile t = readText(f);
-    shards.emplace_back(t.name, parseSweepCsv(t.text, t.name));
-  }
-  writeOutputs(mergeSweeps(shards), out);
+  writeOutputs(mergeShardFiles(files), out);
   return 0;
 }
 

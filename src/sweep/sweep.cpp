@@ -87,6 +87,10 @@ std::vector<SweepCase> sweepCases(const std::vector<SweepAxis>& axes) {
 
 std::vector<SweepCase> shardOf(const std::vector<SweepCase>& all, int k, int n) {
   if (n < 1 || k < 1 || k > n) throw std::invalid_argument("shard must be K/N with 1 <= K <= N");
+  if (static_cast<size_t>(n) > all.size())
+    throw std::invalid_argument("shard " + std::to_string(k) + "/" + std::to_string(n) +
+                                ": N must be at most the " + std::to_string(all.size()) +
+                                " cases of the sweep");
   std::vector<SweepCase> out;
   for (const auto& c : all)
     if (c.index % n == k - 1) out.push_back(c);
@@ -148,14 +152,22 @@ SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const
 std::vector<SweepRow> runSweep(const Scenario& base, const std::vector<SweepAxis>& axes,
                                const std::vector<SweepCase>& cases, const SweepBackends& backends, int jobs,
                                const std::function<void(int, int, const SweepRow&)>& progress) {
-  for (const auto& c : cases) applyCase(base, axes, c);  // refuse bad values before any work
+  // Refuse bad values before any work, and start the longest routes first (a case costs about its
+  // duration) so that no thread is left with a long case at the end; rows stay in case order.
+  std::vector<double> duration;
+  for (const auto& c : cases) duration.push_back(applyCase(base, axes, c).run.profile.duration());
+  std::vector<size_t> order(cases.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return duration[a] > duration[b]; });
   std::vector<SweepRow> rows(cases.size());
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
   std::mutex report;
   std::exception_ptr failure;
   auto worker = [&] {
-    for (size_t i; (i = next++) < cases.size();) {
+    for (size_t n; (n = next++) < cases.size();) {
+      const size_t i = order[n];
       try {
         rows[i] = runCase(base, axes, cases[i], backends);
       } catch (...) {

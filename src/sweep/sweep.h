@@ -46,7 +46,8 @@ struct SweepBackends {
   bool analytic = true, physics = true;
 };
 
-// Runs the cases on `jobs` threads; `progress` (nullable) is called after each case finishes.
+// Runs the cases on `jobs` threads, the longest routes first; the rows are in the order of `cases`.
+// `progress` (nullable) is called after each case finishes.
 std::vector<SweepRow> runSweep(const Scenario& base, const std::vector<SweepAxis>& axes,
                                const std::vector<SweepCase>& cases, const SweepBackends& backends, int jobs,
                                const std::function<void(int done, int total, const SweepRow&)>& progress);

@@ -1,17 +1,36 @@
 #include "sweep/sweep_table.h"
 
 #include <algorithm>
+#include <cinttypes>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "common/input_error.h"
 #include "io/csv_format.h"
+#include "io/embedded.h"
 
 namespace amr {
 
 namespace {
 const std::string kSuffix = ".Wh_per_m";
+const std::string kManifestFormat = "amrtwin sweep shard 1";
+
+std::string fnv1a64(const std::string& text) {
+  uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016" PRIx64, h);
+  return hex;
+}
+
+std::string caseList(const std::vector<int>& cases) {
+  std::string s;
+  for (size_t i = 0; i < cases.size() && i < 10; ++i)
+    s += (i ? ", " : "") + std::to_string(cases[i]);
+  return cases.size() > 10 ? s + ", ... (" + std::to_string(cases.size()) + " cases)" : s;
+}
 }  // namespace
 
 int SweepTable::column(const std::string& name) const {
@@ -37,6 +56,9 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& source) {
   SweepTable t;
   std::istringstream in(text);
   std::string line;
+  if (!text.empty() && text.back() != '\n')
+    throw InputError({source, static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1, ""},
+                     "a complete file, every line ending in a newline", "a last line cut short");
   int n = 0;
   while (std::getline(in, line)) {
     ++n;
@@ -93,6 +115,102 @@ std::string sweepTableCsv(const SweepTable& t) {
     s += line + "\n";
   }
   return s;
+}
+
+ShardManifest shardManifest(const Scenario& base, const std::vector<SweepAxis>& axes, int k, int n,
+                            const SweepTable& shard) {
+  ShardManifest m;
+  m.k = k;
+  for (const auto& r : shard.rows) m.cases.push_back(static_cast<int>(r[0]));
+  size_t total = 1;
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& ax : axes) {
+    params.push_back({{"name", sweepParamName(ax.param)}, {"values", ax.values}});
+    total *= ax.values.size();
+  }
+  m.sweep = {{"parameters", params}, {"columns", shard.columns}, {"shards", n}, {"cases", total}};
+  for (const auto& [role, path] : {std::pair<std::string, std::string>{"scenario", base.source},
+                                   {"urdf", base.urdf_path},
+                                   {"motor", base.motor_path}}) {
+    m.files[role] = path;
+    m.sweep[role + "_fnv1a64"] = fnv1a64(readText(path).text);
+  }
+  return m;
+}
+
+nlohmann::json manifestJson(const ShardManifest& m) {
+  return {{"format", kManifestFormat},
+          {"shard", m.k},
+          {"cases", m.cases},
+          {"files", m.files},
+          {"sweep", m.sweep}};
+}
+
+ShardManifest parseShardManifest(const std::string& text, const std::string& source) {
+  ShardManifest m;
+  m.source = source;
+  try {
+    const auto j = nlohmann::json::parse(text);
+    if (j.at("format") != kManifestFormat)
+      throw std::invalid_argument("format " + j.at("format").dump());
+    m.k = j.at("shard").get<int>();
+    m.cases = j.at("cases").get<std::vector<int>>();
+    m.files = j.at("files");
+    m.sweep = j.at("sweep");
+    const int n = m.sweep.at("shards").get<int>();
+    m.sweep.at("columns").get<std::vector<std::string>>();  // the types checkShards relies on
+    if (m.k < 1 || m.k > n || m.sweep.at("cases").get<int>() < 1)
+      throw std::invalid_argument("shard " + std::to_string(m.k) + " of " + std::to_string(n));
+  } catch (const std::exception& e) {
+    throw InputError({source, 0, ""},
+                     "a shard.json written by amrtwin sweep --shard (" + kManifestFormat + ")",
+                     e.what());
+  }
+  return m;
+}
+
+void checkShards(const std::vector<std::pair<std::string, SweepTable>>& csvs,
+                 const std::vector<ShardManifest>& manifests) {
+  const ShardManifest& first = manifests.front();
+  std::map<int, std::string> holder;  // case -> the CSV that has it
+  for (size_t i = 0; i < csvs.size(); ++i) {
+    const auto& [file, t] = csvs[i];
+    const ShardManifest& m = manifests[i];
+    for (const auto& [key, value] : first.sweep.items())
+      if (m.sweep.value(key, nlohmann::json()) != value)
+        throw InputError(
+            {m.source, 0, "sweep." + key},
+            "the sweep of '" + first.source + "' (" + value.dump() + ")",
+            m.sweep.value(key, nlohmann::json()).dump() + ": a shard of a different sweep");
+    std::vector<int> cases;
+    for (const auto& r : t.rows) cases.push_back(static_cast<int>(r[0]));
+    if (t.columns != m.sweep.at("columns").get<std::vector<std::string>>())
+      throw InputError({file, 1, "header"}, "the columns that '" + m.source + "' lists",
+                       "a different header");
+    if (cases != m.cases)
+      throw InputError({file, 0, "case"},
+                       "the cases that '" + m.source + "' lists (" + caseList(m.cases) + ")",
+                       caseList(cases));
+    for (int c : cases)
+      if (!holder.emplace(c, file).second)
+        throw InputError({file, 0, "case"}, "each case in one shard only",
+                         "case " + std::to_string(c) + " in '" + holder[c] + "' too (shard " +
+                             std::to_string(m.k) + " of " + first.sweep.at("shards").dump() +
+                             " given twice?)");
+  }
+  std::vector<int> missing;
+  const int total = first.sweep.at("cases").get<int>();
+  for (int c = 0; c < total; ++c)
+    if (!holder.count(c)) missing.push_back(c);
+  if (!missing.empty()) {
+    std::string given;
+    for (size_t i = 0; i < csvs.size(); ++i)
+      given += (i ? ", " : "") + std::to_string(manifests[i].k) + " (" + csvs[i].first + ")";
+    throw InputError({first.source, 0, "cases"},
+                     "all " + std::to_string(total) + " cases of the sweep",
+                     "no shard with case " + caseList(missing) + " (shards given: " + given +
+                         " of " + first.sweep.at("shards").dump() + ")");
+  }
 }
 
 int optimumRow(const SweepTable& t, const std::string& backend) {

@@ -1,8 +1,12 @@
-// A sweep's CSV as a table: read back for merging shards and for the chart.
+// A sweep's CSV as a table: read back for merging shards and for the chart. And the manifest a
+// shard writes beside its CSV, so that a merge takes only the shards of one sweep, each case once.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "sweep/sweep.h"
 
 namespace amr {
 
@@ -15,11 +19,30 @@ struct SweepTable {
   std::vector<std::string> axes() const;      // the swept parameters' columns
 };
 
-// Throws InputError with the file and line of anything malformed.
+// Throws InputError with the file and line of anything malformed (a file cut short included).
 SweepTable parseSweepCsv(const std::string& text, const std::string& source);
 // Concatenates shards: same columns, no case twice; throws InputError naming the offending file.
 SweepTable mergeSweeps(const std::vector<std::pair<std::string, SweepTable>>& shards);
 std::string sweepTableCsv(const SweepTable& t);
+
+// shard.json: the shard K, its cases, the input files as given, and under "sweep" what the
+// shards of one sweep share: FNV-1a 64 hashes of the scenario, URDF and motor texts, the axes and
+// their values, the CSV columns, N and the number of cases. No times, hosts or absolute paths
+// beyond those the user gave.
+struct ShardManifest {
+  std::string source;  // the shard.json, as errors name it
+  int k = 0;
+  std::vector<int> cases;
+  nlohmann::json files, sweep;
+};
+ShardManifest shardManifest(const Scenario& base, const std::vector<SweepAxis>& axes, int k, int n,
+                            const SweepTable& shard);
+nlohmann::json manifestJson(const ShardManifest& m);
+ShardManifest parseShardManifest(const std::string& text, const std::string& source);
+// Throws InputError naming the file and the problem unless every CSV holds the cases and columns
+// of its manifest, all manifests describe one sweep, and together they hold each case once.
+void checkShards(const std::vector<std::pair<std::string, SweepTable>>& csvs,
+                 const std::vector<ShardManifest>& manifests);
 
 // The case with the lowest Wh per metre for a backend, among those without motor saturation
 // (-1 if none).

@@ -44,6 +44,15 @@ TEST_CASE("threads do not change a sweep's results") {
   CHECK(sweepCsv(axes, one) == sweepCsv(axes, two));
 }
 
+TEST_CASE("cases start longest first but come back in case order") {
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
+  const std::vector<SweepAxis> axes{{SweepParam::CruiseSpeed, {0.5, 0.2, 0.3}}};
+  const auto rows = runSweep(sc, axes, sweepCases(axes), SweepBackends{true, false}, 2, nullptr);
+  REQUIRE(rows.size() == 3);
+  for (int i = 0; i < 3; ++i) CHECK(rows[i].c.index == i);
+  CHECK(rows[1].results[0].duration_s > rows[2].results[0].duration_s);
+}
+
 TEST_CASE("values a scenario cannot take are refused before any case runs") {
   const Scenario sharp = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
   const std::vector<SweepAxis> radius{{SweepParam::CornerRadius, {0.1, 0.2}}};

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Each shard writes shard.json; merge-sweeps refuses (exit 2, naming the file and the problem)
+# shards of different sweeps, missing or repeated cases, a CSV cut short or not matching its
+# manifest; a re-run shard replaces only itself.
+set -eu
+amrtwin=$(realpath "$1") src=$(realpath "$2")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp -r "$src/worlds" "$src/urdf" "$work/"
+args=("$work/worlds/square_rounded_corners.yaml" --param cruise_speed --values 0.2:0.4:3 --param2 payload
+      --values2 0,5 --backend analytic)
+shard() {  # K/N OUT [the sweep's arguments]
+  local k=$1 out=$2
+  shift 2
+  (($#)) || set -- "${args[@]}"
+  "$amrtwin" sweep "$@" --shard "$k" --jobs 1 --out "$work/$out" >/dev/null 2>&1
+}
+refused() {  # MESSAGE SHARD_DIR...: merge-sweeps of these shards exits 2 with MESSAGE
+  local msg=$1 rc=0
+  shift
+  "$amrtwin" merge-sweeps "${@/%//sweep.csv}" --out "$work/bad" >/dev/null 2>"$work/err" || rc=$?
+  if [[ $rc != 2 ]] || ! grep -qF -- "$msg" "$work/err"; then
+    echo "merging $* gave exit $rc and: $(cat "$work/err"); expected exit 2 and: $msg"
+    exit 1
+  fi
+  test ! -e "$work/bad"
+}
+
+"$amrtwin" sweep "${args[@]}" --out "$work/whole" >/dev/null 2>&1
+if shard 7/7 empty; then echo "accepted shard 7/7 of 6 cases"; exit 1; fi
+for k in 1 2 3; do shard "$k/3" "s$k"; done
+test ! -e "$work/whole/shard.json"
+grep -q '"shard": 2' "$work/s2/shard.json"
+grep -q '"cases": 6' "$work/s2/shard.json"
+cd "$work"
+
+refused "s1/shard.json: 'cases': expected all 6 cases of the sweep, got no shard with case 1, 4 (shards given: 1 (s1/sweep.csv), 3 (s3/sweep.csv) of 3)" s1 s3
+cp -r s2 s2again
+refused "s2again/sweep.csv: 'case': expected each case in one shard only, got case 1 in 's2/sweep.csv' too" s1 s2 s2again s3
+shard 2/3 other "${args[@]/#0,5/0,6}"
+refused "other/shard.json: 'sweep.parameters': expected the sweep of 's1/shard.json'" s1 other s3
+shard 2/4 four
+refused "four/shard.json: 'sweep.shards': expected the sweep of 's1/shard.json' (3), got 4" s1 four s3
+echo "# edited" >>urdf/motors/pololu_37d_12v_50to1.yaml
+shard 2/3 motor
+refused "motor/shard.json: 'sweep.motor_fnv1a64': expected the sweep of 's1/shard.json'" s1 motor s3
+
+cp -r s2 cut && head -c 40 s2/sweep.csv >cut/sweep.csv
+refused "cut/sweep.csv:1: expected a complete file, every line ending in a newline, got a last line cut short" s1 cut s3
+cp -r s2 short && head -n 2 s2/sweep.csv >short/sweep.csv
+refused "short/sweep.csv: 'case': expected the cases that 'short/shard.json' lists (1, 4), got 1" s1 short s3
+cp -r s2 bare && rm bare/shard.json
+refused "bare/shard.json: expected an existing, readable file" s1 bare s3
+echo '{"format": "amrtwin sweep shard 1"}' >bare/shard.json
+refused "bare/shard.json: expected a shard.json written by amrtwin sweep --shard" s1 bare s3
+
+# A re-run shard replaces its own folder only; the merge is still the whole sweep.
+cp -r s1 s1.before && cp -r s3 s3.before
+cp "$src/urdf/motors/pololu_37d_12v_50to1.yaml" urdf/motors/
+shard 2/3 s2
+diff -r s1 s1.before && diff -r s3 s3.before
+"$amrtwin" merge-sweeps s{1,2,3}/sweep.csv --out merged >/dev/null
+cmp whole/sweep.csv merged/sweep.csv
+echo ok
