@@ -14,6 +14,7 @@ n=$1 out=$2
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
 amrtwin=$(realpath "${AMRTWIN:-$here/../../build/amrtwin}")
+[[ -x $amrtwin ]] || { echo "no amrtwin at $amrtwin: build it or set AMRTWIN" >&2; exit 2; }
 mkdir -p "$out/logs"
 array=$(sbatch --parsable --array="0-$((n - 1))" --cpus-per-task="${CPUS:-1}" --output="$out/logs/shard-%a.out" \
   "$here/sweep_array.sbatch" "$amrtwin" "$out" "$n" "$@")
