@@ -119,6 +119,7 @@ target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physic
 find_package(Threads REQUIRED)
 add_library(amrtwin_sweep STATIC src/sweep/sweep.cpp src/sweep/sweep_table.cpp src/sweep/feasibility.cpp)
 target_link_libraries(amrtwin_sweep PUBLIC amrtwin_io Threads::Threads)
+target_compile_definitions(amrtwin_sweep PRIVATE AMRTWIN_VERSION="${PROJECT_VERSION}")
 
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)

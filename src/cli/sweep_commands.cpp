@@ -14,9 +14,11 @@
 namespace amr::cli {
 namespace {
 
-void writeOutputs(const SweepTable& t, const OutputTarget& target) {
+// `manifest`: a shard's shard.json, or empty for a whole sweep.
+void writeOutputs(const SweepTable& t, const OutputTarget& target, const std::string& manifest = "") {
   OutputDir out(target);
   writeTextFile(out.path("sweep.csv"), sweepTableCsv(t));
+  if (!manifest.empty()) writeTextFile(out.path("shard.json"), manifest);
   nlohmann::json j;
   j["cases"] = t.rows.size();
   j["parameters"] = t.axes();
@@ -35,7 +37,25 @@ void writeOutputs(const SweepTable& t, const OutputTarget& target) {
   writeTextFile(out.path("sweep.json"), j.dump(2) + "\n");
   writeSweepChart(out.path("sweep.png"), t);
   out.commit();
-  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png)\n", j["optimum"].dump(2).c_str(), target.path.c_str());
+  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png%s)\n", j["optimum"].dump(2).c_str(),
+              target.path.c_str(), manifest.empty() ? "" : ", shard.json");
+}
+
+// The shard.json beside a shard's sweep.csv.
+std::string manifestPathOf(const std::string& csv) { return resolveRelative(csv, "shard.json"); }
+
+// The shards' CSVs with the shard.json beside each, checked to be the parts of one sweep.
+SweepTable mergeShardFiles(const std::vector<std::string>& files) {
+  std::vector<std::pair<std::string, SweepTable>> shards;
+  std::vector<ShardManifest> manifests;
+  for (const auto& f : files) {
+    const TextFile t = readText(f);
+    shards.emplace_back(t.name, parseSweepCsv(t.text, t.name));
+    const TextFile m = readText(manifestPathOf(f));
+    manifests.push_back(parseShardManifest(m.text, m.name));
+  }
+  checkShards(shards, manifests);
+  return mergeSweeps(shards);
 }
 
 }  // namespace
@@ -47,8 +67,8 @@ int runSweepCommand(const SweepArgs& a, const std::string& command) {
   std::vector<SweepAxis> axes{{sweepParamFrom(a.param), parseValues(a.values)}};
   if (!a.param2.empty()) axes.push_back({sweepParamFrom(a.param2), parseValues(a.values2)});
   std::vector<SweepCase> cases = sweepCases(axes);
+  int k = 0, n = 0;
   if (!a.shard.empty()) {
-    int k = 0, n = 0;
     char tail = 0;
     if (std::sscanf(a.shard.c_str(), "%d/%d%c", &k, &n, &tail) != 2)
       throw std::invalid_argument("--shard '" + a.shard + "': expected K/N, e.g. 2/8");
@@ -65,19 +85,16 @@ int runSweepCommand(const SweepArgs& a, const std::string& command) {
     std::fprintf(stderr, "\r[%3d/%3d] case %d done%s", done, total, r.c.index, done == total ? "\n" : "   ");
     std::fflush(stderr);
   });
-  writeOutputs(parseSweepCsv(sweepCsv(axes, rows), "<sweep>"), target);
+  const SweepTable t = parseSweepCsv(sweepCsv(axes, rows), "<sweep>");
+  writeOutputs(t, target, a.shard.empty() ? "" : manifestJson(shardManifest(base, axes, k, n, t)).dump(2) + "\n");
   return 0;
 }
 
 int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out, const std::string& command) {
-  const OutputTarget target{out, files, command};
+  OutputTarget target{out, files, command};
+  for (const auto& f : files) target.inputs.push_back(manifestPathOf(f));
   checkFolderTarget(target);
-  std::vector<std::pair<std::string, SweepTable>> shards;
-  for (const auto& f : files) {
-    const TextFile t = readText(f);
-    shards.emplace_back(t.name, parseSweepCsv(t.text, t.name));
-  }
-  writeOutputs(mergeSweeps(shards), target);
+  writeOutputs(mergeShardFiles(files), target);
   return 0;
 }
 
