@@ -7,6 +7,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAMRTWIN_SANITIZE=ON >/dev/null
-cmake --build build-asan -j "$(nproc)"
+cmake --build build-asan -j "$(nproc)" --target amrtwin amrtwin_tests
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan -j "$(nproc)" --output-on-failure -E '^cli\.run_default$|^cli\.slurm'
