@@ -55,7 +55,7 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
        "extended lumped model (<code>analytic:extended</code>) and Bullet contact physics (<code>physics</code>; "
        "<code>physics:tracked</code> adds pose tracking). Charge and energy are drawn from the battery through an "
        "ideal PWM driver. The paper's own figure is <code>paper A&middot;s</code>: &int;(|&tau;<sub>l</sub>|+|&tau;"
-       "<sub>r</sub>|)dt divided by its torque constant 0.32 N&middot;m/A.</p>\n";
+       "<sub>r</sub>|)dt divided by its torque constant (each experiment below names the one it used).</p>\n";
   h << "<h2>Comparison</h2>\n<table><tr><th>experiment</th><th>backend</th><th>time [s]</th><th>distance [m]</th>"
        "<th>peak motor current [A]</th><th>charge [mAh]</th><th>energy [Wh]</th><th>regenerated [Wh]</th>"
        "<th>paper &int;|&tau;| [N&middot;m&middot;s]</th><th>paper A&middot;s</th><th>final pose error [mm]</th>"
@@ -79,24 +79,24 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
     h << "<h2 id=\"" << esc(sc.run.name) << "\">" << esc(sc.run.name) << "</h2>\n<p class=\"note\">"
       << esc(sc.source) << ": strategy <b>" << strategyName(sc.route.strategy) << "</b>, v<sub>max</sub> "
       << num(sc.limits.v_max_m_s, "%.2f") << " m/s, &omega;<sub>max</sub> " << num(sc.limits.w_max_rad_s, "%.2f")
-      << " rad/s, " << sc.route.waypoints_m.size() << " waypoints.</p>\n";
+      << " rad/s, " << sc.route.waypoints_m.size() << " waypoints; the paper's A&middot;s figure with its torque constant "
+      << num(sc.run.paper_torque_constant_Nm_per_A, "%.3f") << " N&middot;m/A.</p>\n";
     h << "<table><tr><th>ledger [J]</th>";
     for (const auto& r : s.run->results) h << "<th>" << esc(r.backend) << "</th>";
     h << "</tr>\n";
-    const std::pair<const char*, double EnergyLedger::*> rows[] = {
-        {"electrical input", &EnergyLedger::electrical_input_J}, {"copper loss", &EnergyLedger::copper_loss_J},
-        {"gear and brush friction", &EnergyLedger::gear_friction_loss_J}, {"wheel work", &EnergyLedger::wheel_work_J},
-        {"sliding (skid) friction", &EnergyLedger::sliding_friction_J}, {"rolling resistance", &EnergyLedger::rolling_resistance_J},
-        {"viscous", &EnergyLedger::viscous_J}, {"kinetic energy change", &EnergyLedger::kinetic_energy_change_J},
-        {"regenerated", &EnergyLedger::regenerated_J}};
-    for (const auto& [label, field] : rows) {
+    auto row = [&](const std::string& label, double EnergyLedger::*field) {
       h << "<tr><td>" << label << "</td>";
-      for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.*field, "%.3f") << "</td>";
+      for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.*field, "%.4f") << "</td>";
       h << "</tr>\n";
-    }
-    h << "<tr><td>residual</td>";
+    };
+    row("electrical input", &EnergyLedger::electrical_input_J);
+    for (const auto& sink : kLedgerSinks) row(std::string("&minus; ") + sink.label, sink.field);
+    h << "<tr><td>= residual</td>";
     for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
-    h << "</tr></table>\n";
+    h << "</tr>\n";
+    row("(wheel work at the axles)", &EnergyLedger::wheel_work_J);
+    row("(regenerated into the bus)", &EnergyLedger::regenerated_J);
+    h << "</table>\n";
     if (s.run->summary.contains("differences")) {
       h << "<table><tr><th>contact physics against</th><th>charge</th><th>energy</th><th>peak motor current [A]</th>"
            "<th>paper &int;|&tau;|</th><th>final poses apart [mm]</th></tr>\n";

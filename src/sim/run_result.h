@@ -28,15 +28,35 @@ struct EnergyLedger {
   double battery_drawn_J = 0;         // ∫max(P_bus, 0) dt
   double regenerated_J = 0;           // ∫max(−P_bus, 0) dt: returned, or burnt in a brake resistor
 
-  double residual_J() const {
-    return electrical_input_J - copper_loss_J - magnetic_energy_change_J - gear_friction_loss_J -
-           kinetic_energy_change_J - rolling_resistance_J - sliding_friction_J - viscous_J -
-           potential_energy_change_J - contact_normal_J;
-  }
+  double residual_J() const;  // electrical input minus every sink below
   double residualFraction() const {
     return battery_drawn_J > 0 ? residual_J() / battery_drawn_J : 0.0;
   }
 };
+
+// Where the electrical input goes: the residual is the input minus these, and a report that lists
+// them adds up to the residual it prints.
+struct LedgerSink {
+  const char* label;
+  double EnergyLedger::*field;
+};
+inline constexpr std::array<LedgerSink, 9> kLedgerSinks = {{
+    {"copper loss", &EnergyLedger::copper_loss_J},
+    {"magnetic energy change", &EnergyLedger::magnetic_energy_change_J},
+    {"gear and brush friction", &EnergyLedger::gear_friction_loss_J},
+    {"sliding (skid) friction", &EnergyLedger::sliding_friction_J},
+    {"rolling resistance", &EnergyLedger::rolling_resistance_J},
+    {"viscous", &EnergyLedger::viscous_J},
+    {"kinetic energy change", &EnergyLedger::kinetic_energy_change_J},
+    {"potential energy change", &EnergyLedger::potential_energy_change_J},
+    {"soft-contact work", &EnergyLedger::contact_normal_J},
+}};
+
+inline double EnergyLedger::residual_J() const {
+  double r = electrical_input_J;
+  for (const auto& s : kLedgerSinks) r -= this->*s.field;
+  return r;
+}
 
 struct SaturationInterval {
   int wheel = 0;
