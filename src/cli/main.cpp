@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "common/input_limits.h"
 #include "io/embedded.h"
 #include "io/output_dir.h"
 #include "io/profile_csv.h"
@@ -14,6 +15,7 @@
 #include "motor/datasheet_loader.h"
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
+#include "sim/state_check.h"
 #include "sweep/feasibility.h"
 
 namespace {
@@ -45,11 +47,29 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
   for (const auto& sc : loaded) {
     std::fprintf(stderr, "running %s\n", sc.run.name.c_str());
     runs.push_back(amr::runScenario(sc, opt));
+    for (const auto& r : runs.back().results)
+      if (!amr::ledgerResidualWithinBound(r.ledger))
+        std::fprintf(stderr, "warning: %s %s: energy ledger residual %.1f%% exceeds %.0f%%: the time step or contact "
+                     "law does not conserve energy here (summary: residual_within_bound false)\n",
+                     sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(), 100 * amr::kLedgerResidualBound);
     if (feasibility) runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
   }
   amr::writeRunFolder(runs, out, pictures, stderr);
   std::cout << amr::comparisonTable(runs) << "wrote " << out << "/\n";
   return 0;
+}
+
+// The camera and snapshot flags through the same range checks as a scenario's pictures section.
+void checkPictureFlags(const amr::PictureOverrides& p) {
+  namespace lim = amr::limits;
+  const auto flag = [](const char* name) { return amr::InputLocation{"command line", 0, name}; };
+  if (p.width_px) amr::requireIntegerInRange(*p.width_px, flag("--image-width"), lim::kImageSide_px);
+  if (p.height_px) amr::requireIntegerInRange(*p.height_px, flag("--image-height"), lim::kImageSide_px);
+  if (p.chase_distance_m) amr::requireInRange(*p.chase_distance_m, flag("--camera-distance"), lim::kCameraDistance_m);
+  if (p.elevation_deg) amr::requireInRange(*p.elevation_deg, flag("--camera-elevation"), lim::kCameraElevation_deg);
+  if (p.azimuth_deg) amr::requireInRange(*p.azimuth_deg, flag("--camera-azimuth"), lim::kCameraAzimuth_deg);
+  if (p.fov_y_deg) amr::requireInRange(*p.fov_y_deg, flag("--fov"), lim::kFieldOfView_deg);
+  for (double t : p.extra_times_s) amr::requireInRange(t, flag("--snapshot-times"), lim::kTime_s);
 }
 
 int cmdInverse(const std::string& profile_path, const std::string& scenario, const std::string& out,
@@ -105,13 +125,14 @@ int main(int argc, char** argv) {
   bool no_pictures = false, no_feasibility = false;
   run->add_flag("--no-feasibility", no_feasibility, "skip the search for the fastest limits the motors can follow");
   run->add_flag("--no-pictures", no_pictures, "write data only: no snapshots, charts or report");
-  run->add_option("--image-width", pictures.width_px, "snapshot width [px]")->check(CLI::Range(16, 8192));
-  run->add_option("--image-height", pictures.height_px, "snapshot height [px]")->check(CLI::Range(16, 8192));
+  // Ranges: checkPictureFlags.
+  run->add_option("--image-width", pictures.width_px, "snapshot width [px]");
+  run->add_option("--image-height", pictures.height_px, "snapshot height [px]");
   run->add_option("--snapshot-times", pictures.extra_times_s, "extra snapshot times [s]");
-  run->add_option("--camera-distance", pictures.chase_distance_m, "event views: camera distance [m]")->check(CLI::PositiveNumber);
-  run->add_option("--camera-elevation", pictures.elevation_deg, "camera elevation [deg]")->check(CLI::Range(1.0, 89.0));
+  run->add_option("--camera-distance", pictures.chase_distance_m, "event views: camera distance [m]");
+  run->add_option("--camera-elevation", pictures.elevation_deg, "camera elevation [deg]");
   run->add_option("--camera-azimuth", pictures.azimuth_deg, "camera azimuth about +z [deg], 0: from +x");
-  run->add_option("--fov", pictures.fov_y_deg, "vertical field of view [deg]")->check(CLI::Range(5.0, 160.0));
+  run->add_option("--fov", pictures.fov_y_deg, "vertical field of view [deg]");
 
   std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
   CLI::App* inv = app.add_subcommand("inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");
@@ -161,7 +182,11 @@ int main(int argc, char** argv) {
     }
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged);
     pictures.enabled = !no_pictures;
+    checkPictureFlags(pictures);
     return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility);  // `run`, or no subcommand at all
+  } catch (const amr::RunDiverged& e) {
+    std::cerr << "amrtwin: error: " << e.what() << "\n";
+    return 4;
   } catch (const amr::InputError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;

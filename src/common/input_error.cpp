@@ -15,29 +15,52 @@ std::string format(const InputLocation& w, const std::string& expected, const st
   if (!got.empty()) s << ", got " << got;
   return s.str();
 }
-std::string show(double x) {
+}  // namespace
+
+std::string showNumber(double x) {
   std::ostringstream s;
+  s.precision(10);
   s << x;
   return s.str();
 }
-}  // namespace
 
 InputError::InputError(InputLocation where, const std::string& expected, const std::string& got)
-    : std::runtime_error(format(where, expected, got)), where_(std::move(where)) {}
+    : std::runtime_error(format(where, expected, got)), where_(std::move(where)), expected_(expected), got_(got) {}
 
 double requireFinite(double x, const InputLocation& where, const std::string& what) {
-  if (!std::isfinite(x)) throw InputError(where, "a finite number (" + what + ")", show(x));
+  if (!std::isfinite(x)) throw InputError(where, "a finite number (" + what + ")", showNumber(x));
   return x;
 }
 double requirePositive(double x, const InputLocation& where, const std::string& what) {
   requireFinite(x, where, what);
-  if (!(x > 0)) throw InputError(where, "a positive number (" + what + ")", show(x));
+  if (!(x > 0)) throw InputError(where, "a positive number (" + what + ")", showNumber(x));
   return x;
 }
 double requireNonNegative(double x, const InputLocation& where, const std::string& what) {
   requireFinite(x, where, what);
-  if (x < 0) throw InputError(where, "a number >= 0 (" + what + ")", show(x));
+  if (x < 0) throw InputError(where, "a number >= 0 (" + what + ")", showNumber(x));
   return x;
+}
+
+static std::string describe(const Range& r) {
+  std::ostringstream s;
+  s << (r.min_excluded ? "(" : "[") << r.min << ", " << r.max << "]";
+  if (*r.unit) s << " " << r.unit;
+  s << " (" << r.reason << ")";
+  return s.str();
+}
+
+double requireInRange(double x, const InputLocation& where, const Range& r) {
+  const bool above_min = r.min_excluded ? x > r.min : x >= r.min;
+  if (!std::isfinite(x) || !above_min || !(x <= r.max))
+    throw InputError(where, "a value in " + describe(r), showNumber(x));
+  return x;
+}
+
+int requireIntegerInRange(double x, const InputLocation& where, const Range& r) {
+  requireInRange(x, where, r);
+  if (x != std::floor(x)) throw InputError(where, "a whole number in " + describe(r), showNumber(x));
+  return static_cast<int>(x);
 }
 
 }  // namespace amr

@@ -17,14 +17,33 @@ class InputError : public std::runtime_error {
  public:
   InputError(InputLocation where, const std::string& expected, const std::string& got = "");
   const InputLocation& where() const { return where_; }
+  const std::string& expected() const { return expected_; }
+  const std::string& got() const { return got_; }
 
  private:
   InputLocation where_;
+  std::string expected_, got_;
 };
+
+// x as messages show it (10 significant digits).
+std::string showNumber(double x);
 
 // Throws InputError unless x is finite; `what` names the quantity and its unit.
 double requireFinite(double x, const InputLocation& where, const std::string& what);
 double requirePositive(double x, const InputLocation& where, const std::string& what);
 double requireNonNegative(double x, const InputLocation& where, const std::string& what);
+
+// The values an input may take: [min, max] in `unit`, and why (see common/input_limits.h).
+struct Range {
+  double min, max;
+  const char* unit;    // SI, as the value is held inside ("" for a pure number)
+  const char* reason;  // what makes a value outside physically absurd or out of reach
+  bool min_excluded = false;  // (min, max]: e.g. a mass must be > 0
+};
+
+// The one range check every loader uses: x finite and inside r, else InputError naming r.
+double requireInRange(double x, const InputLocation& where, const Range& r);
+// ... and a whole number: 0.5 or 1e10 for an iteration count is refused, never truncated.
+int requireIntegerInRange(double x, const InputLocation& where, const Range& r);
 
 }  // namespace amr

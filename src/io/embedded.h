@@ -21,7 +21,8 @@ struct TextFile {
   std::string text;
 };
 
-// Throws InputError when the file is missing or unreadable.
+// Throws InputError when the file is missing, unreadable, not a regular file, larger than
+// limits::kMaxInputFileBytes, or holds a UTF-8 byte-order mark or a NUL byte.
 TextFile readText(const std::string& path);
 // `relative` resolved against the folder of `base_file` (embedded stays embedded).
 std::string resolveRelative(const std::string& base_file, const std::string& relative);

@@ -4,10 +4,14 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/input_limits.h"
 #include "io/csv_format.h"
 #include "io/embedded.h"
 
 namespace amr {
+namespace {
+const Range kColumnRange[3] = {limits::kTime_s, limits::kSignedSpeed_m_s, limits::kSignedYawRate_rad_s};
+}  // namespace
 
 SampledProfile readProfileCsv(const std::string& path) {
   const TextFile f = readText(path);
@@ -34,11 +38,15 @@ SampledProfile readProfileCsv(const std::string& path) {
       char* end = nullptr;
       x[c] = std::strtod(cells[c].c_str(), &end);
       if (cells[c].empty() || *end != '\0') throw InputError(where, "a number", "'" + cells[c] + "'");
-      requireFinite(x[c], where, "a finite number");
+      requireInRange(x[c], where, kColumnRange[c]);
     }
     if (!p.t_s.empty() && !(x[0] > p.t_s.back()))
       throw InputError({f.name, line_no, "t"}, "time strictly increasing (previous t = " +
                        std::to_string(p.t_s.back()) + " s)", cells[0]);
+    if (!p.t_s.empty())
+      requireInRange(x[0] - p.t_s.back(), {f.name, line_no, "t"}, limits::kSampleSpacing_s);
+    if (static_cast<double>(p.t_s.size()) >= limits::kMaxLogRows)
+      throw InputError({f.name, line_no, ""}, "at most " + showNumber(limits::kMaxLogRows) + " samples");
     p.t_s.push_back(x[0]);
     p.v_m_s.push_back(x[1]);
     p.w_rad_s.push_back(x[2]);

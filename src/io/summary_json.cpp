@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/state_check.h"
+
 namespace amr {
 
 nlohmann::json ledgerJson(const EnergyLedger& L) {
@@ -19,7 +21,8 @@ nlohmann::json ledgerJson(const EnergyLedger& L) {
           {"battery_drawn_J", L.battery_drawn_J},
           {"regenerated_J", L.regenerated_J},
           {"residual_J", L.residual_J()},
-          {"residual_fraction", L.residualFraction()}};
+          {"residual_fraction", L.residualFraction()},
+          {"residual_within_bound", ledgerResidualWithinBound(L)}};
 }
 
 nlohmann::json backendJson(const BackendResult& r) {

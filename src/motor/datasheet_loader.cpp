@@ -1,5 +1,6 @@
 #include "motor/datasheet_loader.h"
 
+#include "common/input_limits.h"
 #include "io/embedded.h"
 #include "scenario/yaml_reader.h"
 
@@ -15,34 +16,38 @@ MotorDatasheet loadMotorDatasheet(const std::string& path) {
   const YamlMap y(parseYaml(f.text, f.name), f.name, "");
   MotorDatasheet d;
   d.name = y.text("name", "motor");
-  d.nominal_voltage_V = y.positive("nominal_voltage_V", 12.0);
-  d.no_load_speed_rad_s = requirePositive(y.number("no_load_speed_rpm"), y.at("no_load_speed_rpm"), "rpm") * kRpmToRadPerS;
-  d.no_load_current_A = y.nonNegative("no_load_current_A", 0.0);
-  d.stall_current_A = requirePositive(y.number("stall_current_A"), y.at("stall_current_A"), "A");
+  // Ranges are stated in SI: a value in datasheet units is converted first, then checked.
+  const auto in = [&](const char* key, double x, const Range& r) { return requireInRange(x, y.at(key), r); };
+  d.nominal_voltage_V = y.number("nominal_voltage_V", 12.0, limits::kNominalVoltage_V);
+  d.no_load_speed_rad_s = in("no_load_speed_rpm", y.number("no_load_speed_rpm") * kRpmToRadPerS, limits::kNoLoadSpeed_rad_s);
+  d.no_load_current_A = y.number("no_load_current_A", 0.0, limits::kCurrent_A);
+  d.stall_current_A = in("stall_current_A", y.number("stall_current_A"), limits::kCurrentLimit_A);
   if (y.has("stall_torque_kgcm") == y.has("stall_torque_Nm"))
     throw InputError(y.here(), "exactly one of stall_torque_kgcm or stall_torque_Nm");
-  d.stall_torque_Nm = y.has("stall_torque_kgcm") ? y.positive("stall_torque_kgcm", 0) * kKgCmToNm
-                                                 : y.positive("stall_torque_Nm", 0);
+  d.stall_torque_Nm = y.has("stall_torque_kgcm")
+                          ? in("stall_torque_kgcm", y.number("stall_torque_kgcm") * kKgCmToNm, limits::kStallTorque_Nm)
+                          : y.number("stall_torque_Nm", 0, limits::kStallTorque_Nm);
   y.number("stall_torque_kgcm", 0);  // both keys are known
   y.number("stall_torque_Nm", 0);
   if (d.no_load_current_A >= d.stall_current_A)
     throw InputError(y.at("no_load_current_A"), "a no-load current below the stall current");
   if (y.has("max_efficiency_current_A")) {
     OperatingPoint p;
-    p.current_A = y.positive("max_efficiency_current_A", 0);
-    p.speed_rad_s = y.positive("max_efficiency_speed_rpm", 0) * kRpmToRadPerS;
-    p.torque_Nm = y.positive("max_efficiency_torque_Nm", 0);
+    p.current_A = y.number("max_efficiency_current_A", 0, limits::kCurrentLimit_A);
+    p.speed_rad_s = in("max_efficiency_speed_rpm", y.number("max_efficiency_speed_rpm") * kRpmToRadPerS, limits::kNoLoadSpeed_rad_s);
+    p.torque_Nm = y.number("max_efficiency_torque_Nm", 0, limits::kStallTorque_Nm);
     d.max_efficiency = p;
   } else {
     y.number("max_efficiency_speed_rpm", 0);
     y.number("max_efficiency_torque_Nm", 0);
   }
-  if (y.has("max_output_power_W")) d.max_output_power_W = y.positive("max_output_power_W", 0);
+  if (y.has("max_output_power_W")) d.max_output_power_W = y.number("max_output_power_W", 0, limits::kPower_W);
   if (y.has("quoted_torque_constant_Nm_per_A"))
-    d.quoted_torque_constant_Nm_per_A = y.positive("quoted_torque_constant_Nm_per_A", 0);
-  d.gear_ratio = y.positive("gear_ratio", 1.0);
-  d.assumed_inductance_H = y.nonNegative("assumed_inductance_mH", 1.0) * 1e-3;
-  d.assumed_rotor_inertia_kgm2 = y.nonNegative("assumed_rotor_inertia_gcm2", 0.0) * kGCm2ToKgM2;
+    d.quoted_torque_constant_Nm_per_A = y.number("quoted_torque_constant_Nm_per_A", 0, limits::kTorqueConstant_Nm_per_A);
+  d.gear_ratio = y.number("gear_ratio", 1.0, limits::kGearRatio);
+  d.assumed_inductance_H = in("assumed_inductance_mH", y.number("assumed_inductance_mH", 1.0) * 1e-3, limits::kInductance_H);
+  d.assumed_rotor_inertia_kgm2 =
+      in("assumed_rotor_inertia_gcm2", y.number("assumed_rotor_inertia_gcm2", 0.0) * kGCm2ToKgM2, limits::kRotorInertia_kgm2);
   y.finish();
   return d;
 }

@@ -1,10 +1,10 @@
 #include "physics/physics_backend.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "physics/bullet_robot.h"
 #include "sim/run_accumulator.h"
+#include "sim/state_check.h"
 
 namespace amr {
 
@@ -19,6 +19,7 @@ BackendResult runPhysics(const RunConfig& cfg) {
   BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start,
                     cfg.motor.rotor_inertia_kgm2);
   RunAccumulator acc(cfg, cfg.pose_tracking ? "physics:tracked" : "physics");
+  const StateCheck check(cfg, acc.result().backend, true);
   std::array<WheelSpeedController, kWheels> controllers;
   std::array<double, kWheels> current{};
   std::array<WheelStep, kWheels> wheels;
@@ -78,9 +79,7 @@ BackendResult runPhysics(const RunConfig& cfg) {
     const Command cmd_mid = cursor.at(t + 0.5 * dt);
     cmd_pose.step(cmd_mid.v_m_s, cmd_mid.w_rad_s, dt);
     const Pose2 pose = robot.pose();
-    if (!std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.theta_rad))
-      throw std::runtime_error("physics backend: state not finite at step " + std::to_string(s) +
-                               " (t = " + std::to_string(t) + " s)");
+    check.step(s, t, pose, robot.forwardSpeed(), robot.yawRate(), wheels);
     acc.step(t, cmd, cmd_pose.pose(), pose, robot.forwardSpeed(), robot.yawRate(), wheels);
   }
   Lg.kinetic_energy_change_J = robot.kineticEnergy() - E_kin0;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -194,17 +195,20 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img) {
-  const int ss = impl_->ss, W = cam.width_px * ss, H = cam.height_px * ss;
   if (cam.width_px <= 0 || cam.height_px <= 0)
     throw RenderError("image size must be positive, got " + std::to_string(cam.width_px) + "x" +
                       std::to_string(cam.height_px));
   GLint max_w = 0, max_h = 0;
   OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
   OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
-  if ((max_w > 0 && W > max_w) || (max_h > 0 && H > max_h))
+  // Compared before multiplying: width × supersample must not overflow an int.
+  const int ss = impl_->ss;
+  const int fit_w = (max_w > 0 ? max_w : INT_MAX) / ss, fit_h = (max_h > 0 ? max_h : INT_MAX) / ss;
+  if (cam.width_px > fit_w || cam.height_px > fit_h)
     throw RenderError("OSMesa cannot draw " + std::to_string(cam.width_px) + "x" + std::to_string(cam.height_px) +
-                      " (with " + std::to_string(ss) + "x supersampling; the limit is " + std::to_string(max_w / ss) +
-                      "x" + std::to_string(max_h / ss) + ")");
+                      " (with " + std::to_string(ss) + "x supersampling; the limit is " + std::to_string(fit_w) +
+                      "x" + std::to_string(fit_h) + ")");
+  const int W = cam.width_px * ss, H = cam.height_px * ss;
   if (W != impl_->width || H != impl_->height) {  // binding a buffer reallocates the depth buffer
     impl_->buffer.assign(static_cast<size_t>(W) * H * 4, 0);
     if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, W, H))

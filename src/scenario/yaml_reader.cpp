@@ -2,10 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+
+#include "common/input_limits.h"
 
 namespace amr {
 namespace {
 int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+// Depth of nested collections; stops counting past the limit.
+int depthOf(const YAML::Node& n, int depth) {
+  if (depth > limits::kMaxYamlDepth || !(n.IsMap() || n.IsSequence())) return depth;
+  int deepest = depth;
+  for (const auto& child : n) {
+    const YAML::Node v = n.IsMap() ? child.second : static_cast<const YAML::Node&>(child);
+    deepest = std::max(deepest, depthOf(v, depth + 1));
+    if (deepest > limits::kMaxYamlDepth) break;
+  }
+  return deepest;
+}
 
 double toNumber(const YAML::Node& n, const InputLocation& where) {
   if (!n.IsScalar()) throw InputError(where, "a number");
@@ -23,6 +38,8 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
   try {
     YAML::Node n = YAML::Load(text);
     if (!n.IsMap()) throw InputError({file, lineOf(n), ""}, "a YAML mapping of keys to values");
+    if (depthOf(n, 0) > limits::kMaxYamlDepth)
+      throw InputError({file, 0, ""}, "collections nested at most " + std::to_string(limits::kMaxYamlDepth) + " deep");
     return n;
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line + 1, ""}, "valid YAML", e.msg);
@@ -33,6 +50,15 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap())
     throw InputError(here(), "a mapping of keys to values");
+  if (!node_ || !node_.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node_) {
+    const auto [it, fresh] = first_line.emplace(kv.first.Scalar(), lineOf(kv.first));
+    if (!fresh)
+      throw InputError({file_, lineOf(kv.first), dotted(kv.first.Scalar())},
+                       "each key once (first given on line " + std::to_string(it->second) + ")",
+                       "it again");
+  }
 }
 
 InputLocation YamlMap::here() const { return {file_, node_ ? lineOf(node_) : 0, path_}; }
@@ -59,11 +85,14 @@ double YamlMap::number(const std::string& key, double fallback) const {
   used_.insert(key);
   return has(key) ? number(key) : fallback;
 }
-double YamlMap::positive(const std::string& key, double fallback) const {
-  return requirePositive(number(key, fallback), at(key), "a positive value");
+// The fallback is the program's own (e.g. no current limit: 1e300) and not checked.
+double YamlMap::number(const std::string& key, double fallback, const Range& range) const {
+  used_.insert(key);
+  return has(key) ? requireInRange(number(key), at(key), range) : fallback;
 }
-double YamlMap::nonNegative(const std::string& key, double fallback) const {
-  return requireNonNegative(number(key, fallback), at(key), "a value >= 0");
+int YamlMap::integer(const std::string& key, int fallback, const Range& range) const {
+  used_.insert(key);
+  return has(key) ? requireIntegerInRange(number(key), at(key), range) : fallback;
 }
 
 std::string YamlMap::text(const std::string& key) const {
@@ -97,7 +126,7 @@ bool YamlMap::flag(const std::string& key, bool fallback) const {
   }
 }
 
-std::vector<Eigen::Vector2d> YamlMap::points(const std::string& key) const {
+std::vector<Eigen::Vector2d> YamlMap::points(const std::string& key, const Range& range) const {
   const YAML::Node list = get(key);
   if (!list.IsSequence()) throw InputError(at(key), "a list of [x, y] points");
   std::vector<Eigen::Vector2d> out;
@@ -105,19 +134,22 @@ std::vector<Eigen::Vector2d> YamlMap::points(const std::string& key) const {
     const YAML::Node p = list[i];
     const InputLocation where{file_, lineOf(p), dotted(key) + "[" + std::to_string(i) + "]"};
     if (!p.IsSequence() || p.size() != 2) throw InputError(where, "a point [x, y] in metres");
-    out.emplace_back(toNumber(p[0], where), toNumber(p[1], where));
+    out.emplace_back(requireInRange(toNumber(p[0], where), where, range),
+                     requireInRange(toNumber(p[1], where), where, range));
   }
   return out;
 }
 
-std::vector<double> YamlMap::numbers(const std::string& key) const {
+std::vector<double> YamlMap::numbers(const std::string& key, const Range& range) const {
   used_.insert(key);
   if (!has(key)) return {};
   const YAML::Node list = node_[key];
   if (!list.IsSequence()) throw InputError(at(key), "a list of numbers");
   std::vector<double> out;
-  for (size_t i = 0; i < list.size(); ++i)
-    out.push_back(toNumber(list[i], {file_, lineOf(list[i]), dotted(key) + "[" + std::to_string(i) + "]"}));
+  for (size_t i = 0; i < list.size(); ++i) {
+    const InputLocation where{file_, lineOf(list[i]), dotted(key) + "[" + std::to_string(i) + "]"};
+    out.push_back(requireInRange(toNumber(list[i], where), where, range));
+  }
   return out;
 }
 

@@ -13,25 +13,27 @@
 
 namespace amr {
 
-// Parses text as YAML; syntax errors become InputError with the line.
+// Parses text as YAML; syntax errors and collections nested deeper than limits::kMaxYamlDepth
+// become InputError with the line.
 YAML::Node parseYaml(const std::string& text, const std::string& file);
 
 class YamlMap {
  public:
+  // Refuses a key given twice (yaml-cpp would silently keep the first).
   YamlMap(const YAML::Node& node, std::string file, std::string path);
 
   bool has(const std::string& key) const;
   double number(const std::string& key) const;                 // required, finite
   double number(const std::string& key, double fallback) const;
-  double positive(const std::string& key, double fallback) const;
-  double nonNegative(const std::string& key, double fallback) const;
+  double number(const std::string& key, double fallback, const Range& range) const;
+  int integer(const std::string& key, int fallback, const Range& range) const;
   std::string text(const std::string& key) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   std::string choice(const std::string& key, const std::vector<std::string>& options,
                      const std::string& fallback) const;
   bool flag(const std::string& key, bool fallback) const;
-  std::vector<Eigen::Vector2d> points(const std::string& key) const;  // [[x, y], ...]
-  std::vector<double> numbers(const std::string& key) const;  // [a, b, ...]; absent: empty
+  std::vector<Eigen::Vector2d> points(const std::string& key, const Range& range) const;  // [[x, y], ...]
+  std::vector<double> numbers(const std::string& key, const Range& range) const;  // absent: empty
   YamlMap map(const std::string& key) const;  // an absent key gives an empty map
   InputLocation at(const std::string& key) const;  // where the key's value is
   InputLocation here() const;

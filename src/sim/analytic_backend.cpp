@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "sim/run_accumulator.h"
+#include "sim/state_check.h"
 
 namespace amr {
 
@@ -32,6 +32,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
   const MotorIntegrator motor(cfg.motor, cfg.dt_s);
   const ForwardStepper plant_step(plant, cfg.dt_s);
   RunAccumulator acc(cfg, std::string("analytic:") + variantName(cfg.analytic.variant));
+  const StateCheck check(cfg, acc.result().backend, false);
   // The plant ties a side's front and rear wheels to one speed, so their controllers and motors
   // see identical inputs and hold identical states: each side is computed once, for both wheels.
   constexpr int kSideWheel[2] = {kFrontLeft, kFrontRight};
@@ -85,10 +86,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     L.sliding_friction_J += plant.M_slide_Nm * std::abs(w_mid) * dt;
     L.viscous_J += (plant.c_lin_N_s_per_m * v_mid * v_mid + plant.c_rot_Nm_s * w_mid * w_mid) * dt;
     body = next;
-    if (!std::isfinite(body.v_m_s) || !std::isfinite(body.w_rad_s) || !std::isfinite(current[0]) ||
-        !std::isfinite(current[1]))
-      throw std::runtime_error("analytic backend: state not finite at step " + std::to_string(s) +
-                               " (t = " + std::to_string(t) + " s)");
+    check.step(s, t, pose.pose(), body.v_m_s, body.w_rad_s, wheels);
     acc.step(t, cmd, cmd_pose.pose(), pose.pose(), body.v_m_s, body.w_rad_s, wheels);
   }
   return acc.finish(pose.pose(), cmd_pose.pose());

@@ -45,8 +45,9 @@ std::vector<double> parseValues(const std::string& spec) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != t.size() || !std::isfinite(x))
-      throw std::invalid_argument("sweep values '" + spec + "': '" + t + "' is not a finite number");
+    if (t.empty() || used != t.size() || !std::isfinite(x))
+      throw std::invalid_argument("sweep values '" + spec + "': '" + t + "' is not a finite number" +
+                                  (t.empty() ? " (an empty item)" : ""));
     return x;
   };
   std::vector<std::string> parts;
@@ -54,6 +55,7 @@ std::vector<double> parseValues(const std::string& spec) {
   const char sep = spec.find(':') != std::string::npos ? ':' : ',';
   std::istringstream in(spec);
   while (std::getline(in, part, sep)) parts.push_back(part);
+  if (!spec.empty() && spec.back() == sep) parts.push_back("");  // "1,2," has an empty last item
   if (sep == ':') {
     if (parts.size() != 3) throw std::invalid_argument("sweep values '" + spec + "': expected FROM:TO:COUNT");
     const double a = number(parts[0]), b = number(parts[1]), n = number(parts[2]);

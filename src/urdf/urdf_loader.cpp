@@ -4,29 +4,72 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "common/input_error.h"
+#include "common/input_limits.h"
 
 namespace amr {
 namespace {
+
+// The deepest element nesting of `xml`, counted by a scan of its tags (comments, declarations,
+// processing instructions and self-closing tags skipped), so TinyXML's recursive parser never
+// sees a file that would overflow the stack. Stops at the first line past the limit.
+void requireShallowXml(const std::string& xml, const std::string& source) {
+  int depth = 0, line = 1;
+  for (size_t i = 0; i < xml.size(); ++i) {
+    if (xml[i] == '\n') ++line;
+    if (xml[i] != '<' || i + 1 >= xml.size()) continue;
+    const char next = xml[i + 1];
+    if (next == '!' || next == '?') {  // <!-- ... -->, <![CDATA[ ... ]]>, <!DOCTYPE>, <? ... ?>
+      const char* close = xml.compare(i, 4, "<!--") == 0 ? "-->" : xml.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
+      const size_t end = xml.find(close, i);
+      if (end == std::string::npos) return;  // TinyXML reports the unterminated construct
+      line += static_cast<int>(std::count(xml.begin() + static_cast<long>(i), xml.begin() + static_cast<long>(end), '\n'));
+      i = end;
+      continue;
+    }
+    const size_t end = xml.find('>', i);
+    if (end == std::string::npos) return;
+    if (next == '/') --depth;
+    else if (xml[end - 1] != '/') ++depth;
+    if (depth > limits::kMaxXmlDepth)
+      throw InputError({source, line, "<" + xml.substr(i + 1, std::min<size_t>(end - i - 1, 32)) + ">"},
+                       "XML elements nested at most " + std::to_string(limits::kMaxXmlDepth) + " deep");
+  }
+}
+
+// Elements a URDF allows once in their parent: urdfdom silently keeps one of two.
+bool single(const std::string& tag) {
+  for (const char* t : {"inertial", "mass", "inertia", "origin", "geometry", "axis", "parent", "child",
+                        "limit", "contact"})
+    if (tag == t) return true;
+  return false;
+}
 
 // Every numeric attribute of the URDF elements amrtwin reads, checked before urdfdom sees them,
 // because urdfdom neither reports lines nor rejects NaN or a negative mass.
 struct XmlChecker {
   const std::string& source;
+  std::filesystem::path folder;  // the URDF's: meshes must be inside it
 
   // A mesh's file: file:// or a path relative to the URDF's folder; "" for what cannot be found
-  // without ROS (package://) or for a URDF that is not a file on disk.
+  // without ROS (package://), for a URDF that is not a file on disk, and for a path that leaves
+  // the URDF's folder tree (a robot description reads its own meshes, never /etc/passwd).
   std::string meshPath(const std::string& name) const {
     const std::string file_uri = "file://";
-    if (name.rfind(file_uri, 0) == 0) return name.substr(file_uri.size());
-    if (name.find("://") != std::string::npos) return "";
-    const std::filesystem::path p(name);
-    if (p.is_absolute()) return name;
+    if (name.find("://") != std::string::npos && name.rfind(file_uri, 0) != 0) return "";
     if (source.rfind("<embedded>", 0) == 0) return "";
-    return (std::filesystem::path(source).parent_path() / p).lexically_normal().string();
+    const std::filesystem::path p(name.rfind(file_uri, 0) == 0 ? name.substr(file_uri.size()) : name);
+    const std::filesystem::path full = std::filesystem::weakly_canonical(p.is_absolute() ? p : folder / p);
+    const auto rel = full.lexically_relative(folder);
+    if (rel.empty() || *rel.begin() == "..") return "";
+    return full.string();
   }
 
   InputLocation at(const TiXmlElement* e, const std::string& attr) const {
@@ -50,44 +93,64 @@ struct XmlChecker {
       throw InputError(at(e, attr), std::to_string(count) + " number(s)", std::string("'") + text + "'");
     return out;
   }
-  void nonNegative(const TiXmlElement* e, const char* attr, const char* what) const {
-    for (double x : numbers(e, attr, 1)) requireNonNegative(x, at(e, attr), what);
+  // Each of `count` numbers in r (absent: nothing to check); returns them.
+  std::vector<double> inRange(const TiXmlElement* e, const char* attr, size_t count, const Range& r) const {
+    const std::vector<double> xs = numbers(e, attr, count);
+    for (double x : xs) requireInRange(x, at(e, attr), r);
+    return xs;
   }
-  void positive(const TiXmlElement* e, const char* attr, const char* what) const {
-    for (double x : numbers(e, attr, 1)) requirePositive(x, at(e, attr), what);
+  // A physical inertia tensor: positive principal moments, each at most the sum of the other two.
+  void inertia(const TiXmlElement* e) const {
+    double v[6] = {0, 0, 0, 0, 0, 0};
+    const char* names[6] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
+    for (int k = 0; k < 6; ++k)
+      if (e->Attribute(names[k])) v[k] = inRange(e, names[k], 1, k < 3 ? limits::kPrincipalInertia_kgm2 : limits::kOffsetInertia_kgm2)[0];
+    Eigen::Matrix3d I;
+    I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+    const double tol = 1e-9 * p.cwiseAbs().maxCoeff();  // a thin rod or plate sits on the bound
+    if (!(p.minCoeff() > 0) || p(0) + p(1) < p(2) - tol)
+      throw InputError({source, e->Row(), "<inertia>"},
+                       "a positive-definite inertia whose principal moments obey the triangle inequality "
+                       "(each <= the sum of the other two)",
+                       "principal moments " + showNumber(p(0)) + ", " + showNumber(p(1)) + ", " + showNumber(p(2)) + " kg*m^2");
   }
 
   void checkTree(const TiXmlElement* e) const {
+    std::map<std::string, int> seen;  // tag -> first line, for the elements allowed once
     for (; e; e = e->NextSiblingElement()) {
       const std::string tag = e->Value();
+      if (single(tag) && !seen.emplace(tag, e->Row()).second)
+        throw InputError({source, e->Row(), "<" + tag + ">"},
+                         "one <" + tag + "> here (the first is on line " + std::to_string(seen[tag]) + ")", "a second");
       if (tag == "origin") {
-        numbers(e, "xyz", 3);
-        numbers(e, "rpy", 3);
+        inRange(e, "xyz", 3, limits::kOffset_m);
+        inRange(e, "rpy", 3, limits::kAngle_rad);
       } else if (tag == "axis") {
         numbers(e, "xyz", 3);
       } else if (tag == "mass") {
-        nonNegative(e, "value", "mass [kg]");
+        inRange(e, "value", 1, limits::kLinkMass_kg);
       } else if (tag == "inertia") {
-        for (const char* a : {"ixx", "iyy", "izz"}) nonNegative(e, a, "principal inertia [kg·m²]");
-        for (const char* a : {"ixy", "ixz", "iyz"}) numbers(e, a, 1);
+        inertia(e);
       } else if (tag == "box") {
-        for (double x : numbers(e, "size", 3)) requirePositive(x, at(e, "size"), "box size [m]");
+        inRange(e, "size", 3, limits::kLength_m);
       } else if (tag == "cylinder") {
-        positive(e, "radius", "radius [m]");
-        positive(e, "length", "length [m]");
+        inRange(e, "radius", 1, limits::kLength_m);
+        inRange(e, "length", 1, limits::kLength_m);
       } else if (tag == "sphere") {
-        positive(e, "radius", "radius [m]");
+        inRange(e, "radius", 1, limits::kLength_m);
       } else if (tag == "mesh") {
-        numbers(e, "scale", 3);
+        inRange(e, "scale", 3, limits::kMeshScale);
         const char* file = e->Attribute("filename");
         if (!file || meshPath(file).empty() || !std::filesystem::is_regular_file(meshPath(file)))
           throw InputError(at(e, "filename"),
-                           "a mesh file that exists, as a path relative to the URDF or file:// "
-                           "(package:// needs a ROS workspace)",
+                           "a mesh file that exists inside the URDF's folder tree, as a path relative "
+                           "to the URDF or file:// (package:// needs a ROS workspace)",
                            file ? std::string("'") + file + "'" : "nothing");
-      } else if (tag == "lateral_friction" || tag == "rolling_friction" ||
-                 tag == "spinning_friction") {
-        nonNegative(e, "value", "friction coefficient");
+      } else if (tag == "lateral_friction") {
+        inRange(e, "value", 1, limits::kFrictionCoefficient);
+      } else if (tag == "rolling_friction" || tag == "spinning_friction") {
+        inRange(e, "value", 1, limits::kFrictionLength_m);
       }
       checkTree(e->FirstChildElement());
     }
@@ -148,6 +211,7 @@ ContactParams readContact(const TiXmlElement* contact, const XmlChecker& check) 
 }  // namespace
 
 RobotDescription loadUrdf(const std::string& xml, const std::string& source) {
+  requireShallowXml(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
@@ -155,7 +219,7 @@ RobotDescription loadUrdf(const std::string& xml, const std::string& source) {
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot")
     throw InputError({source, robot ? robot->Row() : 0, "<robot>"}, "a <robot> root element");
-  XmlChecker check{source};
+  XmlChecker check{source, std::filesystem::weakly_canonical(std::filesystem::absolute(source)).parent_path()};
   check.checkTree(robot->FirstChildElement());
 
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
@@ -209,6 +273,29 @@ RobotDescription loadUrdf(const std::string& xml, const std::string& source) {
     d.joints.push_back(jd);
   }
   return d;
+}
+
+InputError withUrdfLine(const InputError& e, const std::string& xml) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.RootElement();
+  if (doc.Error() || !robot) return e;
+  InputLocation where = e.where();
+  where.line = robot->Row();
+  const std::string& f = where.field;
+  for (const char* kind : {"link", "joint"}) {
+    const std::string prefix = std::string(kind) + " '";
+    const size_t close = f.find('\'', prefix.size());
+    if (f.rfind(prefix, 0) != 0 || close == std::string::npos) continue;
+    const std::string name = f.substr(prefix.size(), close - prefix.size());
+    const std::string child = close + 2 < f.size() ? f.substr(close + 2) : "";  // after "'."
+    for (const TiXmlElement* el = robot->FirstChildElement(kind); el; el = el->NextSiblingElement(kind))
+      if (el->Attribute("name") && name == el->Attribute("name")) {
+        const TiXmlElement* c = child.empty() ? nullptr : el->FirstChildElement(child.c_str());
+        where.line = (c ? c : el)->Row();
+      }
+  }
+  return InputError(where, e.expected(), e.got());
 }
 
 }  // namespace amr

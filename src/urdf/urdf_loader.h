@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "common/input_error.h"
 #include "model/robot_description.h"
 
 namespace amr {
@@ -11,5 +12,10 @@ namespace amr {
 // and field of malformed XML, non-numeric or non-finite values, negative mass or inertia, and
 // what urdfdom rejects. Friction comes from Bullet's <contact> convention inside each <link>.
 RobotDescription loadUrdf(const std::string& xml, const std::string& source);
+
+// `e`, an error about the URDF `xml` that names a link or joint the way buildRobotModel does
+// ("link 'name'.collision", "joint 'name'.axis"), with the line of that element (or of its child
+// the field names) filled in; the <robot> line for whole-robot errors.
+InputError withUrdfLine(const InputError& e, const std::string& xml);
 
 }  // namespace amr

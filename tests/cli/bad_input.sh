@@ -40,7 +40,7 @@ expect_refusal nan "nan.yaml:17: 'limits.a_max_m_s2': expected a number, got 'na
 
 sed 's/<mass value="0.4"\/>/<mass value="-0.4"\/>/' "$work/robot.urdf" >"$work/neg.urdf"
 sed 's#robot.urdf#neg.urdf#' "$work/good.yaml" >"$work/neg.yaml"
-expect_refusal negative-mass "neg.urdf:35: '<mass value=...>': expected a number >= 0" "$work/out4" \
+expect_refusal negative-mass "neg.urdf:35: '<mass value=...>': expected a value in (0, 10000] kg" "$work/out4" \
   "$amrtwin" run "$work/neg.yaml" --out "$work/out4"
 
 sed 's#</robot>#</robt>#' "$work/robot.urdf" >"$work/bad.urdf"

@@ -1,0 +1,91 @@
+#include "sim/state_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/input_error.h"
+
+namespace amr {
+namespace {
+constexpr double kTwoPi = 6.283185307179586;
+constexpr double kWheelSpeedMargin = 3;  // × the no-load speed at the supply voltage
+
+// ∫|v| dt of the commanded profile: the path length it drives.
+double pathLength(const Profile& p) {
+  double d = 0;
+  for (const ProfilePiece& k : p.pieces()) {
+    const double v1 = k.v0_m_s + k.a_m_s2 * k.duration_s;
+    d += 0.5 * (std::abs(k.v0_m_s) + std::abs(v1)) * k.duration_s;  // exact unless v changes sign
+  }
+  return d;
+}
+}  // namespace
+
+std::vector<StepLimit> timeStepLimits(const RunConfig& cfg, bool contact) {
+  std::vector<StepLimit> out;
+  if (contact) {
+    double m = cfg.robot.wheels[0].mass_kg;
+    for (const WheelInfo& w : cfg.robot.wheels) m = std::min(m, w.mass_kg);
+    const double k = cfg.physics.contact_stiffness_N_per_m;
+    const double period = kTwoPi * std::sqrt(m / k);
+    out.push_back({period / kStepsPerContactPeriod,
+                   "the contact stiffness: period 2*pi*sqrt(m/k) = " + showNumber(period) + " s (wheel " +
+                       showNumber(m) + " kg, k = " + showNumber(k) + " N/m) over " + showNumber(kStepsPerContactPeriod) + " steps"});
+  }
+  const AnalyticParams& a = cfg.analytic;
+  const MotorParams& mp = cfg.motor;
+  // The body's mass or yaw inertia as one wheel feels it, whichever is lighter, and its own spin.
+  const double J = std::min(a.m_kg * a.R_m * a.R_m / 4, a.Iz_kgm2 * a.R_m * a.R_m / (a.L_m * a.L_m)) +
+                   a.wheel_inertia_kgm2;
+  const double tau = J * mp.Ra_ohm / (mp.Kt_Nm_per_A() * (mp.Ke_V_s_per_rad + cfg.gains.Kp_V_per_rad_s));
+  out.push_back({tau / kStepsPerDriveTimeConstant,
+                 "the wheel speed loop: time constant J*Ra/(Kt*(Ke+Kp)) = " + showNumber(tau) + " s over " +
+                     showNumber(kStepsPerDriveTimeConstant) + " steps"});
+  std::sort(out.begin(), out.end(), [](const StepLimit& x, const StepLimit& y) { return x.dt_max_s < y.dt_max_s; });
+  return out;
+}
+
+RunDiverged::RunDiverged(const std::string& backend, long step, double t_s, const std::string& quantity,
+                         double value, double bound, const std::string& cause)
+    : std::runtime_error(backend + ": run stopped at step " + std::to_string(step) + " (t = " + showNumber(t_s) +
+                         " s): " + quantity + " = " + showNumber(value) + " beyond its physical bound " +
+                         showNumber(bound) + "; likely cause: " + cause) {}
+
+StateCheck::StateCheck(const RunConfig& cfg, std::string backend, bool contact)
+    : backend_(std::move(backend)), start_(cfg.start) {
+  const MotorParams& m = cfg.motor;
+  const double V = cfg.driver.supply_V;
+  wheel_speed_max_ = kWheelSpeedMargin * V / m.Ke_V_s_per_rad;
+  current_max_ = (V + m.Ke_V_s_per_rad * wheel_speed_max_) / m.Ra_ohm;
+  speed_max_ = wheel_speed_max_ * cfg.analytic.R_m;
+  yaw_rate_max_ = 2 * speed_max_ / cfg.analytic.L_m;
+  distance_max_ = 2 * pathLength(cfg.profile) + 1.0;
+  const StepLimit tightest = timeStepLimits(cfg, contact).front();
+  cause_ = cfg.dt_s > tightest.dt_max_s
+               ? "time step too large for " + tightest.reason + ": use dt <= " + showNumber(tightest.dt_max_s) + " s"
+               : "an input outside what the model was built for; the tightest step limit is " +
+                     tightest.reason + " (dt <= " + showNumber(tightest.dt_max_s) + " s)";
+}
+
+void StateCheck::require(long step, double t_s, const char* quantity, double value, double bound) const {
+  if (!(std::abs(value) <= bound)) throw RunDiverged(backend_, step, t_s, quantity, value, bound, cause_);
+}
+
+void StateCheck::step(long step, double t_s, const Pose2& pose, double v_m_s, double w_rad_s,
+                      const std::array<WheelStep, kWheels>& wheels) const {
+  require(step, t_s, "distance from the start [m]", std::hypot(pose.x_m - start_.x_m, pose.y_m - start_.y_m),
+          distance_max_);
+  require(step, t_s, "heading [rad]", std::isfinite(pose.theta_rad) ? 0.0 : pose.theta_rad, 0.0);
+  require(step, t_s, "forward speed [m/s]", v_m_s, speed_max_);
+  require(step, t_s, "yaw rate [rad/s]", w_rad_s, yaw_rate_max_);
+  for (const WheelStep& w : wheels) {
+    require(step, t_s, "wheel speed [rad/s]", w.w_rad_s, wheel_speed_max_);
+    require(step, t_s, "motor current [A]", w.motor.i_end_A, current_max_);
+  }
+}
+
+bool ledgerResidualWithinBound(const EnergyLedger& ledger) {
+  return std::abs(ledger.residualFraction()) <= kLedgerResidualBound;
+}
+
+}  // namespace amr
