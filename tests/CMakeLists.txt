@@ -12,6 +12,7 @@ add_executable(amrtwin_tests
   sim/test_inverse_run.cpp
   io/test_bad_input.cpp
   io/test_robot_model.cpp
+  io/test_run_watchdog.cpp
   physics/test_engine_vs_model.cpp
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp

@@ -58,8 +58,9 @@ double requireInRange(double x, const InputLocation& where, const Range& r) {
 }
 
 int requireIntegerInRange(double x, const InputLocation& where, const Range& r) {
-  requireInRange(x, where, r);
-  if (x != std::floor(x)) throw InputError(where, "a whole number in " + describe(r), showNumber(x));
+  const bool above_min = r.min_excluded ? x > r.min : x >= r.min;
+  if (!std::isfinite(x) || x != std::floor(x) || !above_min || !(x <= r.max))
+    throw InputError(where, "a whole number in " + describe(r), showNumber(x));
   return static_cast<int>(x);
 }
 

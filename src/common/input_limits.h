@@ -66,13 +66,14 @@ constexpr Range kTrackingGain{0, 1e3, "", "a pose-tracking gain (1/s, 1/m^2, 1/m
 constexpr Range kDeadband_m{0, 1, "m", "a pose-tracking deadband"};
 constexpr Range kDeadband_rad{0, 3.15, "rad", "a heading deadband, at most half a turn"};
 
-// --- Motor datasheet (at the output shaft) ------------------------------------------------------
+// --- Motor datasheet (at the output shaft; in the datasheet's units, as the file gives them) ---
 constexpr Range kNominalVoltage_V{1, 1000, "V", "a DC motor's rating"};
-constexpr Range kNoLoadSpeed_rad_s{0.1, 1e4, "rad/s", "about 1 to 1e5 rpm"};
+constexpr Range kMotorSpeed_rpm{1, 1e5, "rpm", "a gearmotor's output shaft"};
 constexpr Range kStallTorque_Nm{1e-4, 1e4, "N*m", "a micro-motor to a wheel hub drive"};
+constexpr Range kStallTorque_kgcm{1e-3, 1e5, "kg*cm", "a micro-motor to a wheel hub drive"};
 constexpr Range kGearRatio{0.01, 1e4, "", "a gearbox ratio"};
-constexpr Range kInductance_H{0, 1, "H", "a DC motor's armature inductance is mH"};
-constexpr Range kRotorInertia_kgm2{0, 1, "kg*m^2", "a motor rotor"};
+constexpr Range kInductance_mH{0, 1e3, "mH", "a DC motor's armature inductance is a few mH"};
+constexpr Range kRotorInertia_gcm2{0, 1e7, "g*cm^2", "a motor rotor (1e7 g*cm^2 is 1 kg*m^2)"};
 constexpr Range kPower_W{1e-3, 1e6, "W", "a motor's output power"};
 constexpr Range kTorqueConstant_Nm_per_A{1e-4, 100, "N*m/A", "a motor's torque constant"};
 // A gearbox returns at most what goes in: Kt/Ke = η ≤ 1 (a small excess is datasheet rounding).
@@ -89,7 +90,7 @@ constexpr Range kTimeStep_s{1e-6, 0.1, "s", "from 1 µs; the fastest dynamics se
 constexpr Range kLogInterval_s{1e-6, 10, "s", "a logged time series"};
 constexpr Range kTime_s{0, 1e6, "s", "a time within 11 days"};
 // A profile CSV's samples: the inverse divides by their spacing.
-constexpr Range kSampleSpacing_s{1e-6, 1e3, "s", "from 1 µs: the inverse differentiates"};
+constexpr Range kSampleSpacing_s{1e-6, 1e3, "s", "the time since the previous sample: the inverse differentiates"};
 constexpr Range kSignedSpeed_m_s{-20, 20, "m/s", "faster than any indoor robot"};
 constexpr Range kSignedYawRate_rad_s{-100, 100, "rad/s", "16 turns a second"};
 

@@ -16,16 +16,14 @@ MotorDatasheet loadMotorDatasheet(const std::string& path) {
   const YamlMap y(parseYaml(f.text, f.name), f.name, "");
   MotorDatasheet d;
   d.name = y.text("name", "motor");
-  // Ranges are stated in SI: a value in datasheet units is converted first, then checked.
-  const auto in = [&](const char* key, double x, const Range& r) { return requireInRange(x, y.at(key), r); };
   d.nominal_voltage_V = y.number("nominal_voltage_V", 12.0, limits::kNominalVoltage_V);
-  d.no_load_speed_rad_s = in("no_load_speed_rpm", y.number("no_load_speed_rpm") * kRpmToRadPerS, limits::kNoLoadSpeed_rad_s);
+  d.no_load_speed_rad_s = y.number("no_load_speed_rpm", limits::kMotorSpeed_rpm) * kRpmToRadPerS;
   d.no_load_current_A = y.number("no_load_current_A", 0.0, limits::kCurrent_A);
-  d.stall_current_A = in("stall_current_A", y.number("stall_current_A"), limits::kCurrentLimit_A);
+  d.stall_current_A = y.number("stall_current_A", limits::kCurrentLimit_A);
   if (y.has("stall_torque_kgcm") == y.has("stall_torque_Nm"))
     throw InputError(y.here(), "exactly one of stall_torque_kgcm or stall_torque_Nm");
   d.stall_torque_Nm = y.has("stall_torque_kgcm")
-                          ? in("stall_torque_kgcm", y.number("stall_torque_kgcm") * kKgCmToNm, limits::kStallTorque_Nm)
+                          ? y.number("stall_torque_kgcm", limits::kStallTorque_kgcm) * kKgCmToNm
                           : y.number("stall_torque_Nm", 0, limits::kStallTorque_Nm);
   y.number("stall_torque_kgcm", 0);  // both keys are known
   y.number("stall_torque_Nm", 0);
@@ -34,7 +32,7 @@ MotorDatasheet loadMotorDatasheet(const std::string& path) {
   if (y.has("max_efficiency_current_A")) {
     OperatingPoint p;
     p.current_A = y.number("max_efficiency_current_A", 0, limits::kCurrentLimit_A);
-    p.speed_rad_s = in("max_efficiency_speed_rpm", y.number("max_efficiency_speed_rpm") * kRpmToRadPerS, limits::kNoLoadSpeed_rad_s);
+    p.speed_rad_s = y.number("max_efficiency_speed_rpm", limits::kMotorSpeed_rpm) * kRpmToRadPerS;
     p.torque_Nm = y.number("max_efficiency_torque_Nm", 0, limits::kStallTorque_Nm);
     d.max_efficiency = p;
   } else {
@@ -45,9 +43,9 @@ MotorDatasheet loadMotorDatasheet(const std::string& path) {
   if (y.has("quoted_torque_constant_Nm_per_A"))
     d.quoted_torque_constant_Nm_per_A = y.number("quoted_torque_constant_Nm_per_A", 0, limits::kTorqueConstant_Nm_per_A);
   d.gear_ratio = y.number("gear_ratio", 1.0, limits::kGearRatio);
-  d.assumed_inductance_H = in("assumed_inductance_mH", y.number("assumed_inductance_mH", 1.0) * 1e-3, limits::kInductance_H);
+  d.assumed_inductance_H = y.number("assumed_inductance_mH", 1.0, limits::kInductance_mH) * 1e-3;
   d.assumed_rotor_inertia_kgm2 =
-      in("assumed_rotor_inertia_gcm2", y.number("assumed_rotor_inertia_gcm2", 0.0) * kGCm2ToKgM2, limits::kRotorInertia_kgm2);
+      y.number("assumed_rotor_inertia_gcm2", 0.0, limits::kRotorInertia_gcm2) * kGCm2ToKgM2;
   y.finish();
   return d;
 }

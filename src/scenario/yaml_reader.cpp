@@ -85,6 +85,9 @@ double YamlMap::number(const std::string& key, double fallback) const {
   used_.insert(key);
   return has(key) ? number(key) : fallback;
 }
+double YamlMap::number(const std::string& key, const Range& range) const {
+  return requireInRange(number(key), at(key), range);
+}
 // The fallback is the program's own (e.g. no current limit: 1e300) and not checked.
 double YamlMap::number(const std::string& key, double fallback, const Range& range) const {
   used_.insert(key);

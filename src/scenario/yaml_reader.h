@@ -25,6 +25,7 @@ class YamlMap {
   bool has(const std::string& key) const;
   double number(const std::string& key) const;                 // required, finite
   double number(const std::string& key, double fallback) const;
+  double number(const std::string& key, const Range& range) const;  // required
   double number(const std::string& key, double fallback, const Range& range) const;
   int integer(const std::string& key, int fallback, const Range& range) const;
   std::string text(const std::string& key) const;
