@@ -28,6 +28,8 @@ catch_discover_tests(amrtwin_tests)
 find_program(BASH bash REQUIRED)
 add_test(NAME cli.bad_input COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.bad_input_ranges COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_ranges.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.run_default COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_default.sh
          $<TARGET_FILE:amrtwin>)
 add_test(NAME cli.sweep_shards COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_shards.sh

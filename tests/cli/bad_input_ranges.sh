@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# Issue 9: values out of their physical range, misread input and unsafe names are refused at load
+# time: exit 2, a message naming file:line:field (or the flag), before any work ("running ..." is
+# never printed) and with no output file or folder.
+set -u
+amrtwin=$1 src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+
+expect_refusal() {  # name, expected message part, output path that must not appear, command...
+  local name=$1 want=$2 out=$3 bad=0
+  shift 3
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$?
+  if ((rc != 2)); then echo "FAIL $name: exit $rc, expected 2"; bad=1; fi
+  if ! grep -qF -- "$want" "$work/stderr"; then echo "FAIL $name: stderr lacks '$want':"; cat "$work/stderr"; bad=1; fi
+  if grep -q "^running " "$work/stderr"; then echo "FAIL $name: refused only after work started"; bad=1; fi
+  if [[ -e $out ]] || compgen -G "$(dirname "$out")/.$(basename "$out").partial*" >/dev/null; then
+    echo "FAIL $name: '$out' (or its staging) exists"; bad=1
+  fi
+  ((bad)) && fail=1 || echo "ok   $name"
+}
+
+cp "$src/urdf/amr_skid4.urdf" "$work/robot.urdf"
+cp "$src/urdf/motors/pololu_37d_12v_50to1.yaml" "$work/motor.yaml"
+sed -e 's#../urdf/amr_skid4.urdf#robot.urdf#' -e 's#../urdf/motors/pololu_37d_12v_50to1.yaml#motor.yaml#' \
+  "$src/worlds/square_sharp_corners.yaml" >"$work/good.yaml"
+
+n=0
+scenario() {  # sed expression -> a scenario file, run: expect_refusal name want
+  n=$((n + 1))
+  sed "$1" "$work/good.yaml" >"$work/s$n.yaml"
+  expect_refusal "$2" "$3" "$work/out$n" "$amrtwin" run "$work/s$n.yaml" --out "$work/out$n"
+}
+
+scenario 's/dt_s: 0.001/dt_s: 0.5/' dt-range "s1.yaml:29: 'sim.dt_s': expected a value in [1e-06, 0.1] s"
+scenario 's/dt_s: 0.001/dt_s: 0.005/' dt-contact "s2.yaml:29: 'sim.dt_s': expected a time step <= 0.001256637061 s, set by the contact stiffness"
+scenario 's/dt_s: 0.001/dt_s: 1e-9/' dt-tiny "s3.yaml:29: 'sim.dt_s'"
+scenario 's/^sim:/physics:\n  solver_iterations: 0.5\nsim:/' iterations-half "s4.yaml:29: 'physics.solver_iterations': expected a whole number in [1, 1000]"
+scenario 's/^sim:/physics:\n  solver_iterations: 1e10\nsim:/' iterations-huge "s5.yaml:29: 'physics.solver_iterations'"
+scenario 's/^sim:/physics:\n  settle_s: 1e6\nsim:/' settle-huge "s6.yaml:29: 'physics.settle_s': expected a value in [0, 10] s"
+scenario 's/w_max_rad_s: 2.7/w_max_rad_s: 1e6/' yaw-rate "s7.yaml:18: 'limits.w_max_rad_s'"
+scenario 's/viscous_N_s_per_m: 0.2 /viscous_N_s_per_m: 1e6/' viscous "s8.yaml:8: 'robot.viscous_N_s_per_m'"
+scenario 's/^sim:/sim:\n  gravity_m_s2: 1e4/' gravity "s9.yaml:29: 'sim.gravity_m_s2'"
+scenario 's/supply_V: 12/supply_V: 1e-300/' supply "s10.yaml:21: 'driver.supply_V': expected a value in [1, 1000] V"
+scenario 's/rolling_friction_m: 0.0/rolling_friction_m: 1/' rolling "s11.yaml:11: 'floor.rolling_friction_m'"
+scenario 's/\[0, 1\], \[0, 0\]\]/[0, 1], [0, 1e6]]/' far-waypoint "s12.yaml:14: 'route.waypoints_m[4]'"
+scenario 's/v_max_m_s: 0.3/v_max_m_s: 1e-6/' crawl "s13.yaml:16: 'limits.v_max_m_s'"
+scenario 's/^sim:/pictures:\n  width_px: 1e10\nsim:/' width-huge "s14.yaml:29: 'pictures.width_px'"
+scenario 's/^sim:/pictures:\n  width_px: 0.5\nsim:/' width-half "s15.yaml:29: 'pictures.width_px'"
+scenario 's/^sim:/pictures:\n  fov_deg: 1e-300\nsim:/' fov-tiny "s16.yaml:29: 'pictures.fov_deg'"
+scenario 's/  v_max_m_s: 0.3/  v_max_m_s: 0.3\n  v_max_m_s: 3/' duplicate-key "s17.yaml:17: 'limits.v_max_m_s': expected each key once (first given on line 16)"
+scenario 's/^sim:/floor:\n  lateral_friction: 2\nsim:/' duplicate-section "s18.yaml:28: 'floor': expected each key once"
+scenario 's/^name: .*/name: ..\/escaped/' name-escape "s19.yaml:4: 'name'"
+scenario 's/^name: .*/name: \/tmp\/abs/' name-absolute "s20.yaml:4: 'name'"
+scenario 's/^name: .*/name: ""/' name-empty "s21.yaml:4: 'name'"
+scenario 's#urdf: robot.urdf#urdf: /dev/zero#' urdf-device "s22.yaml:6: 'robot.urdf': expected a regular file"
+scenario 's/dt_s: 0.001/dt_s: 0\x000.1/' nul-byte "s23.yaml:29: expected text without NUL bytes"
+printf '\xef\xbb\xbf' >"$work/bom.yaml"
+cat "$work/good.yaml" >>"$work/bom.yaml"
+expect_refusal bom "bom.yaml:1: expected text without a UTF-8 byte-order mark" "$work/out-bom" \
+  "$amrtwin" run "$work/bom.yaml" --out "$work/out-bom"
+
+urdf_case() {  # name, python edit of the URDF text s, expected message part
+  python3 -c "import sys; s=open(sys.argv[1]).read(); $2; open(sys.argv[2],'w').write(s)" "$work/robot.urdf" "$work/$1.urdf"
+  sed "s#robot.urdf#$1.urdf#" "$work/good.yaml" >"$work/$1.yaml"
+  expect_refusal "$1" "$3" "$work/out-$1" "$amrtwin" run "$work/$1.yaml" --out "$work/out-$1"
+}
+urdf_case deep-urdf "s=s.replace('</robot>', '<a>'*50000 + '</a>'*50000 + '</robot>')" \
+  "deep-urdf.urdf:120: '<a>': expected XML elements nested at most 32 deep"
+urdf_case two-inertials "s=s.replace('<inertial>', '<inertial><mass value=\"1\"/></inertial><inertial>', 1)" \
+  "two-inertials.urdf:16: '<inertial>': expected one <inertial> here"
+urdf_case triangle "s=s.replace('izz=\"0.0904533\"', 'izz=\"0.2\"', 1)" "triangle.urdf:20: '<inertia>'"
+urdf_case passwd-mesh "s=s.replace('<cylinder radius=\"0.06\" length=\"0.04\"/>', '<mesh filename=\"../../../../etc/passwd\"/>', 1)" \
+  "passwd-mesh.urdf:41: '<mesh filename=...>': expected a mesh file that exists inside the URDF's folder tree"
+urdf_case wheel-axis "s=s.replace('<axis xyz=\"0 1 0\"/>', '<axis xyz=\"1 0 0\"/>', 1)" "wheel-axis.urdf:106: 'joint 'wheel_fl_joint'.axis'"
+
+motor_case() {  # name, sed expression on the datasheet, expected message part
+  sed "$2" "$work/motor.yaml" >"$work/$1-motor.yaml"
+  sed "s#motor.yaml#$1-motor.yaml#" "$work/good.yaml" >"$work/$1.yaml"
+  expect_refusal "$1" "$3" "$work/out-$1" "$amrtwin" run "$work/$1.yaml" --out "$work/out-$1"
+}
+motor_case efficiency 's/stall_torque_kgcm: 21 /stall_torque_kgcm: 70 /' "efficiency-motor.yaml: 'gearbox efficiency Kt/Ke"
+motor_case slow-motor 's/no_load_speed_rpm: 200/no_load_speed_rpm: 1e-300/' "slow-motor-motor.yaml:5: 'no_load_speed_rpm': expected a value in [1, 100000] rpm"
+motor_case motor-duplicate 's/gear_ratio: 50/gear_ratio: 50\ngear_ratio: 30/' "motor-duplicate-motor.yaml:15: 'gear_ratio': expected each key once"
+
+# Command-line values through the same checks.
+flag_case() {  # name, expected message part, flags...
+  local name=$1 want=$2
+  shift 2
+  expect_refusal "$name" "$want" "$work/out-$name" "$amrtwin" run "$work/good.yaml" --out "$work/out-$name" "$@"
+}
+flag_case azimuth-nan "'--camera-azimuth': expected a value in [-360, 360] deg" --camera-azimuth nan
+flag_case fov-tiny-flag "'--fov': expected a value in [5, 160] deg" --fov 1e-300
+flag_case distance-inf "'--camera-distance'" --camera-distance inf
+flag_case snapshot-inf "'--snapshot-times'" --snapshot-times inf
+flag_case width-flag "'--image-width'" --image-width 100000
+expect_refusal values-empty-item "'1,,2': '' is not a finite number (an empty item)" "$work/out-sweep" \
+  "$amrtwin" sweep "$work/good.yaml" --param payload --values 1,,2 --out "$work/out-sweep"
+
+printf 't,v,w\n0,0,0\n1,1e308,0\n' >"$work/huge.csv"
+expect_refusal inverse-huge "huge.csv:3: 'v': expected a value in [-20, 20] m/s" "$work/inv1.csv" \
+  "$amrtwin" inverse "$work/huge.csv" --out "$work/inv1.csv"
+printf 't,v,w\n0,0,0\n1e-300,0.1,0\n' >"$work/tiny.csv"
+expect_refusal inverse-tiny-step "tiny.csv:3: 't'" "$work/inv2.csv" \
+  "$amrtwin" inverse "$work/tiny.csv" --out "$work/inv2.csv"
+exit $fail
