@@ -49,9 +49,11 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
     runs.push_back(amr::runScenario(sc, opt));
     for (const auto& r : runs.back().results)
       if (!amr::ledgerResidualWithinBound(r.ledger))
-        std::fprintf(stderr, "warning: %s %s: energy ledger residual %.1f%% exceeds %.0f%%: the time step or contact "
-                     "law does not conserve energy here (summary: residual_within_bound false)\n",
-                     sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(), 100 * amr::kLedgerResidualBound);
+        std::fprintf(stderr,
+                     "warning: %s %s: energy ledger residual %.1f%% exceeds %.0f%%: the time step "
+                     "or contact law does not conserve energy here (residual_within_bound false)\n",
+                     sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(),
+                     100 * amr::kLedgerResidualBound);
     if (feasibility) runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
   }
   amr::writeRunFolder(runs, out, pictures, stderr);
@@ -62,14 +64,19 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
 // The camera and snapshot flags through the same range checks as a scenario's pictures section.
 void checkPictureFlags(const amr::PictureOverrides& p) {
   namespace lim = amr::limits;
-  const auto flag = [](const char* name) { return amr::InputLocation{"command line", 0, name}; };
-  if (p.width_px) amr::requireIntegerInRange(*p.width_px, flag("--image-width"), lim::kImageSide_px);
-  if (p.height_px) amr::requireIntegerInRange(*p.height_px, flag("--image-height"), lim::kImageSide_px);
-  if (p.chase_distance_m) amr::requireInRange(*p.chase_distance_m, flag("--camera-distance"), lim::kCameraDistance_m);
-  if (p.elevation_deg) amr::requireInRange(*p.elevation_deg, flag("--camera-elevation"), lim::kCameraElevation_deg);
-  if (p.azimuth_deg) amr::requireInRange(*p.azimuth_deg, flag("--camera-azimuth"), lim::kCameraAzimuth_deg);
-  if (p.fov_y_deg) amr::requireInRange(*p.fov_y_deg, flag("--fov"), lim::kFieldOfView_deg);
-  for (double t : p.extra_times_s) amr::requireInRange(t, flag("--snapshot-times"), lim::kTime_s);
+  const auto at = [](const char* flag) { return amr::InputLocation{"command line", 0, flag}; };
+  using amr::requireInRange;
+  if (p.width_px) amr::requireIntegerInRange(*p.width_px, at("--image-width"), lim::kImageSide_px);
+  if (p.height_px)
+    amr::requireIntegerInRange(*p.height_px, at("--image-height"), lim::kImageSide_px);
+  if (p.chase_distance_m)
+    requireInRange(*p.chase_distance_m, at("--camera-distance"), lim::kCameraDistance_m);
+  if (p.elevation_deg)
+    requireInRange(*p.elevation_deg, at("--camera-elevation"), lim::kCameraElevation_deg);
+  if (p.azimuth_deg)
+    requireInRange(*p.azimuth_deg, at("--camera-azimuth"), lim::kCameraAzimuth_deg);
+  if (p.fov_y_deg) requireInRange(*p.fov_y_deg, at("--fov"), lim::kFieldOfView_deg);
+  for (double t : p.extra_times_s) requireInRange(t, at("--snapshot-times"), lim::kTime_s);
 }
 
 int cmdInverse(const std::string& profile_path, const std::string& scenario, const std::string& out,

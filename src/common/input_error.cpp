@@ -25,7 +25,10 @@ std::string showNumber(double x) {
 }
 
 InputError::InputError(InputLocation where, const std::string& expected, const std::string& got)
-    : std::runtime_error(format(where, expected, got)), where_(std::move(where)), expected_(expected), got_(got) {}
+    : std::runtime_error(format(where, expected, got)),
+      where_(std::move(where)),
+      expected_(expected),
+      got_(got) {}
 
 double requireFinite(double x, const InputLocation& where, const std::string& what) {
   if (!std::isfinite(x)) throw InputError(where, "a finite number (" + what + ")", showNumber(x));

@@ -36,8 +36,8 @@ double requireNonNegative(double x, const InputLocation& where, const std::strin
 // The values an input may take: [min, max] in `unit`, and why (see common/input_limits.h).
 struct Range {
   double min, max;
-  const char* unit;    // SI, as the value is held inside ("" for a pure number)
-  const char* reason;  // what makes a value outside physically absurd or out of reach
+  const char* unit;           // SI, as the value is held inside ("" for a pure number)
+  const char* reason;         // what makes a value outside physically absurd or out of reach
   bool min_excluded = false;  // (min, max]: e.g. a mass must be > 0
 };
 

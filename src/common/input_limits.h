@@ -10,7 +10,7 @@
 
 namespace amr::limits {
 
-// --- Files -----------------------------------------------------------------------------------
+// --- Files ---------------------------------------------------------------------------------------
 // Every text input (scenario, URDF, datasheet, profile CSV): a profile of 1e6 samples at ~30
 // bytes a line is the largest legitimate one; anything bigger is refused before it is read.
 constexpr std::size_t kMaxInputFileBytes = 32u << 20;
@@ -22,16 +22,17 @@ constexpr int kMaxYamlDepth = 16;
 // A scenario's name becomes a folder under --out: [A-Za-z0-9][A-Za-z0-9._-]*, at most this long.
 constexpr std::size_t kMaxNameLength = 64;
 
-// --- Work bounds (a later --allow-large may raise them) --------------------------------------
+// --- Work bounds (a later --allow-large may raise them) ------------------------------------------
 // Simulation steps of one run (settling + profile): 2e7 is 5.5 h of robot time at 1 ms, about
 // 10 min of physics at the measured ~25 µs a step.
 constexpr double kMaxSteps = 2e7;
-// Rows of the logged time series, held in memory (~300 bytes each): 1e6 rows is 300 MB.
+// Rows of a time series held in memory (~300 bytes each; a run's log, a profile CSV and its
+// inverse): 1e6 rows is 300 MB.
 constexpr double kMaxLogRows = 1e6;
 // Snapshot side, as the --image-width/--image-height flags accept: 8192² RGBA is 256 MB.
 constexpr Range kImageSide_px{16, 8192, "px", "a snapshot side the renderer can allocate"};
 
-// --- Robot and floor -------------------------------------------------------------------------
+// --- Robot and floor -----------------------------------------------------------------------------
 constexpr Range kLinkMass_kg{0, 1e4, "kg", "a link of a mobile robot, not a vehicle", true};
 constexpr Range kPrincipalInertia_kgm2{0, 1e4, "kg*m^2", "a link of at most 1e4 kg and 10 m"};
 constexpr Range kOffsetInertia_kgm2{-1e4, 1e4, "kg*m^2", "a link of at most 1e4 kg and 10 m"};
@@ -48,7 +49,7 @@ constexpr Range kFrictionLength_m{0, 0.05, "m", "a tyre's rolling-resistance arm
 constexpr Range kViscous_N_s_per_m{0, 100, "N*s/m", "100 N at 1 m/s: more than the motors push"};
 constexpr Range kGravity_m_s2{0.1, 30, "m/s^2", "from a small moon to well above Jupiter (24.8)"};
 
-// --- Route and motion limits -----------------------------------------------------------------
+// --- Route and motion limits ---------------------------------------------------------------------
 constexpr Range kCoordinate_m{-1e4, 1e4, "m", "a route within 10 km of the origin"};
 constexpr Range kCornerRadius_m{0, 1e3, "m", "a rounded corner of a route", true};
 constexpr Range kSpeed_m_s{1e-3, 20, "m/s", "from 1 mm/s to faster than any indoor robot"};
@@ -56,7 +57,7 @@ constexpr Range kAcceleration_m_s2{1e-3, 100, "m/s^2", "up to 10 g"};
 constexpr Range kYawRate_rad_s{1e-3, 100, "rad/s", "up to 16 turns a second"};
 constexpr Range kYawAcceleration_rad_s2{1e-3, 1e4, "rad/s^2", "what a wheel's grip can give"};
 
-// --- Drive ------------------------------------------------------------------------------------
+// --- Drive ---------------------------------------------------------------------------------------
 constexpr Range kSupply_V{1, 1000, "V", "from a single cell to a traction battery"};
 constexpr Range kCurrent_A{0, 1000, "A", "a motor of a mobile robot"};
 constexpr Range kCurrentLimit_A{0.01, 1000, "A", "a driver's limit, from 10 mA"};
@@ -66,7 +67,7 @@ constexpr Range kTrackingGain{0, 1e3, "", "a pose-tracking gain (1/s, 1/m^2, 1/m
 constexpr Range kDeadband_m{0, 1, "m", "a pose-tracking deadband"};
 constexpr Range kDeadband_rad{0, 3.15, "rad", "a heading deadband, at most half a turn"};
 
-// --- Motor datasheet (at the output shaft; in the datasheet's units, as the file gives them) ---
+// --- Motor datasheet (at the output shaft; in the datasheet's units, as the file gives them) -----
 constexpr Range kNominalVoltage_V{1, 1000, "V", "a DC motor's rating"};
 constexpr Range kMotorSpeed_rpm{1, 1e5, "rpm", "a gearmotor's output shaft"};
 constexpr Range kStallTorque_Nm{1e-4, 1e4, "N*m", "a micro-motor to a wheel hub drive"};
@@ -77,24 +78,26 @@ constexpr Range kRotorInertia_gcm2{0, 1e7, "g*cm^2", "a motor rotor (1e7 g*cm^2 
 constexpr Range kPower_W{1e-3, 1e6, "W", "a motor's output power"};
 constexpr Range kTorqueConstant_Nm_per_A{1e-4, 100, "N*m/A", "a motor's torque constant"};
 // A gearbox returns at most what goes in: Kt/Ke = η ≤ 1 (a small excess is datasheet rounding).
-constexpr Range kGearboxEfficiency{0, 1.0 + 1e-9, "", "a gearbox cannot output more than it takes", true};
+constexpr Range kGearboxEfficiency{0, 1.0 + 1e-9, "", "a gearbox cannot output more than it takes",
+                                   true};
 
-// --- Contact physics ------------------------------------------------------------------------------
+// --- Contact physics -----------------------------------------------------------------------------
 constexpr Range kContactStiffness_N_per_m{1e2, 1e9, "N/m", "from a soft tyre to steel on steel"};
 constexpr Range kContactDamping_N_s_per_m{0, 1e7, "N*s/m", "critical damping of the stiffest"};
 constexpr Range kSolverIterations{1, 1000, "", "20 gives the torque to 1e-5 N*m (measured)"};
 constexpr Range kSettle_s{0, 10, "s", "soft contacts settle in a fraction of a second"};
 
-// --- Time ---------------------------------------------------------------------------------------
+// --- Time ----------------------------------------------------------------------------------------
 constexpr Range kTimeStep_s{1e-6, 0.1, "s", "from 1 µs; the fastest dynamics set the real limit"};
 constexpr Range kLogInterval_s{1e-6, 10, "s", "a logged time series"};
 constexpr Range kTime_s{0, 1e6, "s", "a time within 11 days"};
 // A profile CSV's samples: the inverse divides by their spacing.
-constexpr Range kSampleSpacing_s{1e-6, 1e3, "s", "the time since the previous sample: the inverse differentiates"};
+constexpr Range kSampleSpacing_s{1e-6, 1e3, "s",
+                                 "the time since the previous sample: the inverse differentiates"};
 constexpr Range kSignedSpeed_m_s{-20, 20, "m/s", "faster than any indoor robot"};
 constexpr Range kSignedYawRate_rad_s{-100, 100, "rad/s", "16 turns a second"};
 
-// --- Camera -----------------------------------------------------------------------------------------
+// --- Camera --------------------------------------------------------------------------------------
 constexpr Range kCameraDistance_m{0.01, 1e3, "m", "a camera in front of a robot-sized scene"};
 constexpr Range kCameraElevation_deg{1, 89, "deg", "above the floor, not straight overhead"};
 constexpr Range kCameraAzimuth_deg{-360, 360, "deg", "a direction about +z"};

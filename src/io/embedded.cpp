@@ -16,8 +16,10 @@ namespace {
 // refused with their line.
 void requirePlainText(const TextFile& f) {
   if (f.text.rfind("\xEF\xBB\xBF", 0) == 0)
-    throw InputError({f.name, 1, ""}, "text without a UTF-8 byte-order mark (bytes EF BB BF at the start; "
-                     "save the file as UTF-8 without BOM)", "a UTF-8 byte-order mark");
+    throw InputError({f.name, 1, ""},
+                     "text without a UTF-8 byte-order mark (bytes EF BB BF at the start; "
+                     "save the file as UTF-8 without BOM)",
+                     "a UTF-8 byte-order mark");
   const size_t nul = f.text.find('\0');
   if (nul != std::string::npos) {
     const auto line = 1 + std::count(f.text.begin(), f.text.begin() + static_cast<long>(nul), '\n');
@@ -48,7 +50,9 @@ TextFile readText(const std::string& path) {
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     f.text.append(chunk, static_cast<size_t>(in.gcount()));
     if (f.text.size() > limits::kMaxInputFileBytes)
-      throw InputError({path, 0, ""}, "a file of at most " + std::to_string(limits::kMaxInputFileBytes >> 20) + " MiB");
+      throw InputError(
+          {path, 0, ""},
+          "a file of at most " + std::to_string(limits::kMaxInputFileBytes >> 20) + " MiB");
   }
   requirePlainText(f);
   return f;

@@ -10,7 +10,8 @@
 
 namespace amr {
 namespace {
-const Range kColumnRange[3] = {limits::kTime_s, limits::kSignedSpeed_m_s, limits::kSignedYawRate_rad_s};
+const Range kColumnRange[3] = {limits::kTime_s, limits::kSignedSpeed_m_s,
+                               limits::kSignedYawRate_rad_s};
 }  // namespace
 
 SampledProfile readProfileCsv(const std::string& path) {
@@ -46,7 +47,8 @@ SampledProfile readProfileCsv(const std::string& path) {
     if (!p.t_s.empty())
       requireInRange(x[0] - p.t_s.back(), {f.name, line_no, "t"}, limits::kSampleSpacing_s);
     if (static_cast<double>(p.t_s.size()) >= limits::kMaxLogRows)
-      throw InputError({f.name, line_no, ""}, "at most " + showNumber(limits::kMaxLogRows) + " samples");
+      throw InputError({f.name, line_no, ""},
+                       "at most " + showNumber(limits::kMaxLogRows) + " samples");
     p.t_s.push_back(x[0]);
     p.v_m_s.push_back(x[1]);
     p.w_rad_s.push_back(x[2]);

@@ -39,9 +39,11 @@ MotorDatasheet loadMotorDatasheet(const std::string& path) {
     y.number("max_efficiency_speed_rpm", 0);
     y.number("max_efficiency_torque_Nm", 0);
   }
-  if (y.has("max_output_power_W")) d.max_output_power_W = y.number("max_output_power_W", 0, limits::kPower_W);
+  if (y.has("max_output_power_W"))
+    d.max_output_power_W = y.number("max_output_power_W", 0, limits::kPower_W);
   if (y.has("quoted_torque_constant_Nm_per_A"))
-    d.quoted_torque_constant_Nm_per_A = y.number("quoted_torque_constant_Nm_per_A", 0, limits::kTorqueConstant_Nm_per_A);
+    d.quoted_torque_constant_Nm_per_A =
+        y.number("quoted_torque_constant_Nm_per_A", 0, limits::kTorqueConstant_Nm_per_A);
   d.gear_ratio = y.number("gear_ratio", 1.0, limits::kGearRatio);
   d.assumed_inductance_H = y.number("assumed_inductance_mH", 1.0, limits::kInductance_mH) * 1e-3;
   d.assumed_rotor_inertia_kgm2 =

@@ -205,9 +205,10 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   const int ss = impl_->ss;
   const int fit_w = (max_w > 0 ? max_w : INT_MAX) / ss, fit_h = (max_h > 0 ? max_h : INT_MAX) / ss;
   if (cam.width_px > fit_w || cam.height_px > fit_h)
-    throw RenderError("OSMesa cannot draw " + std::to_string(cam.width_px) + "x" + std::to_string(cam.height_px) +
-                      " (with " + std::to_string(ss) + "x supersampling; the limit is " + std::to_string(fit_w) +
-                      "x" + std::to_string(fit_h) + ")");
+    throw RenderError("OSMesa cannot draw " + std::to_string(cam.width_px) + "x" +
+                      std::to_string(cam.height_px) + " (with " + std::to_string(ss) +
+                      "x supersampling; the limit is " + std::to_string(fit_w) + "x" +
+                      std::to_string(fit_h) + ")");
   const int W = cam.width_px * ss, H = cam.height_px * ss;
   if (W != impl_->width || H != impl_->height) {  // binding a buffer reallocates the depth buffer
     impl_->buffer.assign(static_cast<size_t>(W) * H * 4, 0);

@@ -1,5 +1,3 @@
-#include "scenario/scenario.h"
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -7,6 +5,7 @@
 #include "common/input_limits.h"
 #include "io/embedded.h"
 #include "motor/datasheet_loader.h"
+#include "scenario/scenario.h"
 #include "scenario/yaml_reader.h"
 #include "sim/state_check.h"
 #include "urdf/urdf_loader.h"
@@ -15,18 +14,21 @@ namespace amr {
 
 namespace {
 
-namespace lim = limits;
-
 Variant variantFrom(const std::string& s) { return s == "paper" ? Variant::Paper : Variant::Extended; }
 
 // The name becomes a folder under --out: no separators, no "..", nothing hidden, nothing empty.
 std::string safeName(const std::string& name, const InputLocation& where) {
-  const auto allowed = [](unsigned char c) { return std::isalnum(c) || c == '.' || c == '_' || c == '-'; };
-  const bool ok = !name.empty() && name.size() <= lim::kMaxNameLength && std::isalnum(static_cast<unsigned char>(name[0])) &&
+  const auto allowed = [](unsigned char c) {
+    return std::isalnum(c) || c == '.' || c == '_' || c == '-';
+  };
+  const bool ok = !name.empty() && name.size() <= limits::kMaxNameLength &&
+                  std::isalnum(static_cast<unsigned char>(name[0])) &&
                   std::all_of(name.begin(), name.end(), allowed);
   if (!ok)
-    throw InputError(where, "a name of 1 to " + std::to_string(lim::kMaxNameLength) +
-                     " characters [A-Za-z0-9][A-Za-z0-9._-]* (it names a folder in --out)", "'" + name + "'");
+    throw InputError(where,
+                     "a name of 1 to " + std::to_string(limits::kMaxNameLength) +
+                         " characters [A-Za-z0-9][A-Za-z0-9._-]* (it names a folder in --out)",
+                     "'" + name + "'");
   return name;
 }
 
@@ -42,40 +44,57 @@ auto referenced(const std::string& path, const InputLocation& from, Read read) {
   }
 }
 
-// The time step against the run's fastest dynamics and the profile's shortest ramp, and the work
-// the run would do against the stated bounds.
-void checkTimeStep(const RunConfig& run, const YamlMap& sim, const YamlMap& lim_map) {
-  const double dt = run.dt_s;
+// The time step against the run's fastest dynamics.
+void checkStepLimits(const RunConfig& run, const YamlMap& sim) {
   for (const StepLimit& l : timeStepLimits(run, true))
-    if (dt > l.dt_max_s)
-      throw InputError(sim.at("dt_s"), "a time step <= " + showNumber(l.dt_max_s) + " s, set by " + l.reason,
-                       showNumber(dt));
+    if (run.dt_s > l.dt_max_s)
+      throw InputError(sim.at("dt_s"),
+                       "a time step <= " + showNumber(l.dt_max_s) + " s, set by " + l.reason,
+                       showNumber(run.dt_s));
+}
+
+// Every motion of the profile, rest to rest, long enough for the steps to sample it.
+void checkMotions(const RunConfig& run, const YamlMap& lim_map) {
+  const double dt = run.dt_s;
   double t_start = 0;
   bool in_place = true;  // the motion so far is a turn on the spot
   for (const ProfilePiece& p : run.profile.pieces()) {
     in_place = in_place && p.v0_m_s == 0 && p.a_m_s2 == 0;
     const double t_end = p.t0_s + p.duration_s;
-    const bool at_rest = std::abs(p.v0_m_s + p.a_m_s2 * p.duration_s) < 1e-9 &&
-                         std::abs(p.w0_rad_s + p.alpha_rad_s2 * p.duration_s) < 1e-9;  // rounding of the ramps
+    const bool at_rest =
+        std::abs(p.v0_m_s + p.a_m_s2 * p.duration_s) < 1e-9 &&
+        std::abs(p.w0_rad_s + p.alpha_rad_s2 * p.duration_s) < 1e-9;  // rounding of the ramps
     if (!at_rest) continue;
     if (t_end - t_start < kStepsPerMotion * dt)
-      throw InputError(lim_map.at(in_place ? "w_max_rad_s" : "v_max_m_s"),
-                       "motions of at least " + showNumber(kStepsPerMotion) + " steps of dt_s = " + showNumber(dt) +
-                           " s: lower " + (in_place ? "w_max_rad_s and alpha_max_rad_s2" : "v_max_m_s and a_max_m_s2") +
-                           ", or dt_s",
-                       std::string(in_place ? "a turn" : "a leg") + " of " + showNumber(t_end - t_start) +
-                           " s at t = " + showNumber(t_start) + " s");
+      throw InputError(
+          lim_map.at(in_place ? "w_max_rad_s" : "v_max_m_s"),
+          "motions of at least " + showNumber(kStepsPerMotion) +
+              " steps of dt_s = " + showNumber(dt) + " s: lower " +
+              (in_place ? "w_max_rad_s and alpha_max_rad_s2" : "v_max_m_s and a_max_m_s2") +
+              ", or dt_s",
+          std::string(in_place ? "a turn" : "a leg") + " of " + showNumber(t_end - t_start) +
+              " s at t = " + showNumber(t_start) + " s");
     t_start = t_end;
     in_place = true;
   }
+}
+
+// The work the run would do against the stated bounds.
+void checkWork(const RunConfig& run, const YamlMap& sim) {
+  const double dt = run.dt_s;
   const double steps = (run.profile.duration() + run.physics.settle_s) / dt;
-  if (steps > lim::kMaxSteps)
-    throw InputError(sim.at("dt_s"), "at most " + showNumber(lim::kMaxSteps) + " steps (route duration " +
-                     showNumber(run.profile.duration()) + " s + settle_s, over dt_s)", showNumber(steps));
+  if (steps > limits::kMaxSteps)
+    throw InputError(sim.at("dt_s"),
+                     "at most " + showNumber(limits::kMaxSteps) + " steps (route duration " +
+                         showNumber(run.profile.duration()) + " s + settle_s, over dt_s)",
+                     showNumber(steps));
   const double rows = run.profile.duration() / run.log_interval_s;
-  if (rows > lim::kMaxLogRows)
-    throw InputError(sim.at("log_interval_s"), "at most " + showNumber(lim::kMaxLogRows) + " logged rows (route duration " +
-                     showNumber(run.profile.duration()) + " s over log_interval_s)", showNumber(rows));
+  if (rows > limits::kMaxLogRows)
+    throw InputError(sim.at("log_interval_s"),
+                     "at most " + showNumber(limits::kMaxLogRows) +
+                         " logged rows (route duration " + showNumber(run.profile.duration()) +
+                         " s over log_interval_s)",
+                     showNumber(rows));
 }
 
 }  // namespace
@@ -91,30 +110,32 @@ Scenario loadScenario(const std::string& path) {
   const YamlMap robot = y.map("robot");
   sc.urdf_path = resolveRelative(f.name, robot.text("urdf"));
   sc.motor_path = resolveRelative(f.name, robot.text("motor"));
-  const double viscous = robot.number("viscous_N_s_per_m", 0.0, lim::kViscous_N_s_per_m);
+  const double viscous = robot.number("viscous_N_s_per_m", 0.0, limits::kViscous_N_s_per_m);
   robot.finish();
 
   const YamlMap floor = y.map("floor");
-  run.floor.lateral_friction = floor.number("lateral_friction", 1.0, lim::kFloorFriction);
-  run.floor.rolling_friction_m = floor.number("rolling_friction_m", 0.0, lim::kFrictionLength_m);
+  run.floor.lateral_friction = floor.number("lateral_friction", 1.0, limits::kFloorFriction);
+  run.floor.rolling_friction_m = floor.number("rolling_friction_m", 0.0, limits::kFrictionLength_m);
   floor.finish();
 
   const YamlMap route = y.map("route");
   sc.route.strategy = route.choice("strategy", {"sharp", "smooth"}, "sharp") == "sharp" ? Strategy::Sharp : Strategy::Smooth;
-  sc.route.waypoints_m = route.points("waypoints_m", lim::kCoordinate_m);
-  sc.route.corner_radius_m = route.number("corner_radius_m", 0.1, lim::kCornerRadius_m);
+  sc.route.waypoints_m = route.points("waypoints_m", limits::kCoordinate_m);
+  sc.route.corner_radius_m = route.number("corner_radius_m", 0.1, limits::kCornerRadius_m);
   route.finish();
 
   const YamlMap lim = y.map("limits");
-  sc.limits.v_max_m_s = lim.number("v_max_m_s", sc.limits.v_max_m_s, lim::kSpeed_m_s);
-  sc.limits.a_max_m_s2 = lim.number("a_max_m_s2", sc.limits.a_max_m_s2, lim::kAcceleration_m_s2);
-  sc.limits.w_max_rad_s = lim.number("w_max_rad_s", sc.limits.w_max_rad_s, lim::kYawRate_rad_s);
-  sc.limits.alpha_max_rad_s2 = lim.number("alpha_max_rad_s2", sc.limits.alpha_max_rad_s2, lim::kYawAcceleration_rad_s2);
+  sc.limits.v_max_m_s = lim.number("v_max_m_s", sc.limits.v_max_m_s, limits::kSpeed_m_s);
+  sc.limits.a_max_m_s2 = lim.number("a_max_m_s2", sc.limits.a_max_m_s2, limits::kAcceleration_m_s2);
+  sc.limits.w_max_rad_s = lim.number("w_max_rad_s", sc.limits.w_max_rad_s, limits::kYawRate_rad_s);
+  sc.limits.alpha_max_rad_s2 =
+      lim.number("alpha_max_rad_s2", sc.limits.alpha_max_rad_s2, limits::kYawAcceleration_rad_s2);
   lim.finish();
 
   const YamlMap drv = y.map("driver");
-  run.driver.supply_V = drv.number("supply_V", 12.0, lim::kSupply_V);
-  run.driver.current_limit_A = drv.number("current_limit_A", run.driver.current_limit_A, lim::kCurrentLimit_A);
+  run.driver.supply_V = drv.number("supply_V", 12.0, limits::kSupply_V);
+  run.driver.current_limit_A =
+      drv.number("current_limit_A", run.driver.current_limit_A, limits::kCurrentLimit_A);
   drv.finish();
 
   const YamlMap bat = y.map("battery");
@@ -122,41 +143,54 @@ Scenario loadScenario(const std::string& path) {
   bat.finish();
 
   const YamlMap ctl = y.map("controller");
-  run.gains.Kp_V_per_rad_s = ctl.number("Kp_V_per_rad_s", run.gains.Kp_V_per_rad_s, lim::kSpeedGain_V_per_rad_s);
-  run.gains.Ki_V_per_rad = ctl.number("Ki_V_per_rad", run.gains.Ki_V_per_rad, lim::kIntegralGain_V_per_rad);
+  run.gains.Kp_V_per_rad_s =
+      ctl.number("Kp_V_per_rad_s", run.gains.Kp_V_per_rad_s, limits::kSpeedGain_V_per_rad_s);
+  run.gains.Ki_V_per_rad =
+      ctl.number("Ki_V_per_rad", run.gains.Ki_V_per_rad, limits::kIntegralGain_V_per_rad);
   const std::string ff = ctl.choice("feedforward", {"paper", "extended", "none"}, "extended");
   run.use_feedforward = ff != "none";
   run.feedforward = variantFrom(ff == "none" ? "extended" : ff);
   const YamlMap trk = ctl.map("pose_tracking");
-  run.tracking.k_x_per_s = trk.number("k_x_per_s", run.tracking.k_x_per_s, lim::kTrackingGain);
-  run.tracking.k_y_per_m2 = trk.number("k_y_per_m2", run.tracking.k_y_per_m2, lim::kTrackingGain);
-  run.tracking.k_theta_per_m = trk.number("k_theta_per_m", run.tracking.k_theta_per_m, lim::kTrackingGain);
-  run.tracking.deadband_m = trk.number("deadband_m", run.tracking.deadband_m, lim::kDeadband_m);
-  run.tracking.deadband_rad = trk.number("deadband_rad", run.tracking.deadband_rad, lim::kDeadband_rad);
+  run.tracking.k_x_per_s = trk.number("k_x_per_s", run.tracking.k_x_per_s, limits::kTrackingGain);
+  run.tracking.k_y_per_m2 =
+      trk.number("k_y_per_m2", run.tracking.k_y_per_m2, limits::kTrackingGain);
+  run.tracking.k_theta_per_m =
+      trk.number("k_theta_per_m", run.tracking.k_theta_per_m, limits::kTrackingGain);
+  run.tracking.deadband_m = trk.number("deadband_m", run.tracking.deadband_m, limits::kDeadband_m);
+  run.tracking.deadband_rad =
+      trk.number("deadband_rad", run.tracking.deadband_rad, limits::kDeadband_rad);
   trk.finish();
   ctl.finish();
 
   const YamlMap phy = y.map("physics");
-  run.physics.contact_stiffness_N_per_m = phy.number("contact_stiffness_N_per_m", run.physics.contact_stiffness_N_per_m, lim::kContactStiffness_N_per_m);
-  run.physics.contact_damping_N_s_per_m = phy.number("contact_damping_N_s_per_m", run.physics.contact_damping_N_s_per_m, lim::kContactDamping_N_s_per_m);
-  run.physics.solver_iterations = phy.integer("solver_iterations", run.physics.solver_iterations, lim::kSolverIterations);
-  run.physics.settle_s = phy.number("settle_s", run.physics.settle_s, lim::kSettle_s);
+  run.physics.contact_stiffness_N_per_m =
+      phy.number("contact_stiffness_N_per_m", run.physics.contact_stiffness_N_per_m,
+                 limits::kContactStiffness_N_per_m);
+  run.physics.contact_damping_N_s_per_m =
+      phy.number("contact_damping_N_s_per_m", run.physics.contact_damping_N_s_per_m,
+                 limits::kContactDamping_N_s_per_m);
+  run.physics.solver_iterations =
+      phy.integer("solver_iterations", run.physics.solver_iterations, limits::kSolverIterations);
+  run.physics.settle_s = phy.number("settle_s", run.physics.settle_s, limits::kSettle_s);
   phy.finish();
 
   const YamlMap pic = y.map("pictures");
-  sc.pictures.width_px = pic.integer("width_px", sc.pictures.width_px, lim::kImageSide_px);
-  sc.pictures.height_px = pic.integer("height_px", sc.pictures.height_px, lim::kImageSide_px);
-  sc.pictures.extra_times_s = pic.numbers("times_s", lim::kTime_s);
-  sc.pictures.chase_distance_m = pic.number("camera_distance_m", sc.pictures.chase_distance_m, lim::kCameraDistance_m);
-  sc.pictures.elevation_deg = pic.number("camera_elevation_deg", sc.pictures.elevation_deg, lim::kCameraElevation_deg);
-  sc.pictures.azimuth_deg = pic.number("camera_azimuth_deg", sc.pictures.azimuth_deg, lim::kCameraAzimuth_deg);
-  sc.pictures.fov_y_deg = pic.number("fov_deg", sc.pictures.fov_y_deg, lim::kFieldOfView_deg);
+  sc.pictures.width_px = pic.integer("width_px", sc.pictures.width_px, limits::kImageSide_px);
+  sc.pictures.height_px = pic.integer("height_px", sc.pictures.height_px, limits::kImageSide_px);
+  sc.pictures.extra_times_s = pic.numbers("times_s", limits::kTime_s);
+  sc.pictures.chase_distance_m =
+      pic.number("camera_distance_m", sc.pictures.chase_distance_m, limits::kCameraDistance_m);
+  sc.pictures.elevation_deg =
+      pic.number("camera_elevation_deg", sc.pictures.elevation_deg, limits::kCameraElevation_deg);
+  sc.pictures.azimuth_deg =
+      pic.number("camera_azimuth_deg", sc.pictures.azimuth_deg, limits::kCameraAzimuth_deg);
+  sc.pictures.fov_y_deg = pic.number("fov_deg", sc.pictures.fov_y_deg, limits::kFieldOfView_deg);
   pic.finish();
 
   const YamlMap sim = y.map("sim");
-  run.dt_s = sim.number("dt_s", 1e-3, lim::kTimeStep_s);
-  run.log_interval_s = sim.number("log_interval_s", 0.01, lim::kLogInterval_s);
-  run.analytic.g_m_s2 = sim.number("gravity_m_s2", 9.81, lim::kGravity_m_s2);
+  run.dt_s = sim.number("dt_s", 1e-3, limits::kTimeStep_s);
+  run.log_interval_s = sim.number("log_interval_s", 0.01, limits::kLogInterval_s);
+  run.analytic.g_m_s2 = sim.number("gravity_m_s2", 9.81, limits::kGravity_m_s2);
   if (run.log_interval_s < run.dt_s) throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
   sim.finish();
   y.finish();
@@ -166,8 +200,10 @@ Scenario loadScenario(const std::string& path) {
   sc.datasheet = referenced(sc.motor_path, robot.at("motor"), loadMotorDatasheet);
   sc.motor_derivation = deriveMotor(sc.datasheet);
   run.motor = sc.motor_derivation.params;
-  requireInRange(run.motor.efficiency, {sc.motor_path, 0, "gearbox efficiency Kt/Ke from stall_torque, stall_current_A, no_load_speed_rpm"},
-                 lim::kGearboxEfficiency);
+  requireInRange(run.motor.efficiency,
+                 {sc.motor_path, 0,
+                  "gearbox efficiency Kt/Ke from stall_torque, stall_current_A, no_load_speed_rpm"},
+                 limits::kGearboxEfficiency);
   if (sc.datasheet.quoted_torque_constant_Nm_per_A)
     run.paper_torque_constant_Nm_per_A = *sc.datasheet.quoted_torque_constant_Nm_per_A;
   else
@@ -188,7 +224,9 @@ Scenario loadScenario(const std::string& path) {
   }
   const Eigen::Vector2d d = sc.route.waypoints_m[1] - sc.route.waypoints_m[0];
   run.start = {sc.route.waypoints_m[0].x(), sc.route.waypoints_m[0].y(), std::atan2(d.y(), d.x())};
-  checkTimeStep(run, sim, lim);
+  checkStepLimits(run, sim);
+  checkMotions(run, lim);
+  checkWork(run, sim);
   return sc;
 }
 

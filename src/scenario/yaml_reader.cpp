@@ -39,7 +39,8 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
     YAML::Node n = YAML::Load(text);
     if (!n.IsMap()) throw InputError({file, lineOf(n), ""}, "a YAML mapping of keys to values");
     if (depthOf(n, 0) > limits::kMaxYamlDepth)
-      throw InputError({file, 0, ""}, "collections nested at most " + std::to_string(limits::kMaxYamlDepth) + " deep");
+      throw InputError({file, 0, ""}, "collections nested at most " +
+                                          std::to_string(limits::kMaxYamlDepth) + " deep");
     return n;
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line + 1, ""}, "valid YAML", e.msg);

@@ -33,7 +33,8 @@ class YamlMap {
   std::string choice(const std::string& key, const std::vector<std::string>& options,
                      const std::string& fallback) const;
   bool flag(const std::string& key, bool fallback) const;
-  std::vector<Eigen::Vector2d> points(const std::string& key, const Range& range) const;  // [[x, y], ...]
+  std::vector<Eigen::Vector2d> points(const std::string& key,
+                                      const Range& range) const;                  // [[x, y], ...]
   std::vector<double> numbers(const std::string& key, const Range& range) const;  // absent: empty
   YamlMap map(const std::string& key) const;  // an absent key gives an empty map
   InputLocation at(const std::string& key) const;  // where the key's value is

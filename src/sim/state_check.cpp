@@ -29,27 +29,33 @@ std::vector<StepLimit> timeStepLimits(const RunConfig& cfg, bool contact) {
     const double k = cfg.physics.contact_stiffness_N_per_m;
     const double period = kTwoPi * std::sqrt(m / k);
     out.push_back({period / kStepsPerContactPeriod,
-                   "the contact stiffness: period 2*pi*sqrt(m/k) = " + showNumber(period) + " s (wheel " +
-                       showNumber(m) + " kg, k = " + showNumber(k) + " N/m) over " + showNumber(kStepsPerContactPeriod) + " steps"});
+                   "the contact stiffness: period 2*pi*sqrt(m/k) = " + showNumber(period) +
+                       " s (wheel " + showNumber(m) + " kg, k = " + showNumber(k) + " N/m) over " +
+                       showNumber(kStepsPerContactPeriod) + " steps"});
   }
   const AnalyticParams& a = cfg.analytic;
   const MotorParams& mp = cfg.motor;
   // The body's mass or yaw inertia as one wheel feels it, whichever is lighter, and its own spin.
-  const double J = std::min(a.m_kg * a.R_m * a.R_m / 4, a.Iz_kgm2 * a.R_m * a.R_m / (a.L_m * a.L_m)) +
-                   a.wheel_inertia_kgm2;
-  const double tau = J * mp.Ra_ohm / (mp.Kt_Nm_per_A() * (mp.Ke_V_s_per_rad + cfg.gains.Kp_V_per_rad_s));
+  const double J =
+      std::min(a.m_kg * a.R_m * a.R_m / 4, a.Iz_kgm2 * a.R_m * a.R_m / (a.L_m * a.L_m)) +
+      a.wheel_inertia_kgm2;
+  const double tau =
+      J * mp.Ra_ohm / (mp.Kt_Nm_per_A() * (mp.Ke_V_s_per_rad + cfg.gains.Kp_V_per_rad_s));
   out.push_back({tau / kStepsPerDriveTimeConstant,
-                 "the wheel speed loop: time constant J*Ra/(Kt*(Ke+Kp)) = " + showNumber(tau) + " s over " +
-                     showNumber(kStepsPerDriveTimeConstant) + " steps"});
-  std::sort(out.begin(), out.end(), [](const StepLimit& x, const StepLimit& y) { return x.dt_max_s < y.dt_max_s; });
+                 "the wheel speed loop: time constant J*Ra/(Kt*(Ke+Kp)) = " + showNumber(tau) +
+                     " s over " + showNumber(kStepsPerDriveTimeConstant) + " steps"});
+  std::sort(out.begin(), out.end(),
+            [](const StepLimit& x, const StepLimit& y) { return x.dt_max_s < y.dt_max_s; });
   return out;
 }
 
-RunDiverged::RunDiverged(const std::string& backend, long step, double t_s, const std::string& quantity,
-                         double value, double bound, const std::string& cause)
-    : std::runtime_error(backend + ": run stopped at step " + std::to_string(step) + " (t = " + showNumber(t_s) +
-                         " s): " + quantity + " = " + showNumber(value) + " beyond its physical bound " +
-                         showNumber(bound) + "; likely cause: " + cause) {}
+RunDiverged::RunDiverged(const std::string& backend, long step, double t_s,
+                         const std::string& quantity, double value, double bound,
+                         const std::string& cause)
+    : std::runtime_error(backend + ": run stopped at step " + std::to_string(step) +
+                         " (t = " + showNumber(t_s) + " s): " + quantity + " = " +
+                         showNumber(value) + " beyond its physical bound " + showNumber(bound) +
+                         "; likely cause: " + cause) {}
 
 StateCheck::StateCheck(const RunConfig& cfg, std::string backend, bool contact)
     : backend_(std::move(backend)), start_(cfg.start) {
@@ -62,19 +68,22 @@ StateCheck::StateCheck(const RunConfig& cfg, std::string backend, bool contact)
   distance_max_ = 2 * pathLength(cfg.profile) + 1.0;
   const StepLimit tightest = timeStepLimits(cfg, contact).front();
   cause_ = cfg.dt_s > tightest.dt_max_s
-               ? "time step too large for " + tightest.reason + ": use dt <= " + showNumber(tightest.dt_max_s) + " s"
+               ? "time step too large for " + tightest.reason +
+                     ": use dt <= " + showNumber(tightest.dt_max_s) + " s"
                : "an input outside what the model was built for; the tightest step limit is " +
                      tightest.reason + " (dt <= " + showNumber(tightest.dt_max_s) + " s)";
 }
 
-void StateCheck::require(long step, double t_s, const char* quantity, double value, double bound) const {
-  if (!(std::abs(value) <= bound)) throw RunDiverged(backend_, step, t_s, quantity, value, bound, cause_);
+void StateCheck::require(long step, double t_s, const char* quantity, double value,
+                         double bound) const {
+  if (!(std::abs(value) <= bound))
+    throw RunDiverged(backend_, step, t_s, quantity, value, bound, cause_);
 }
 
 void StateCheck::step(long step, double t_s, const Pose2& pose, double v_m_s, double w_rad_s,
                       const std::array<WheelStep, kWheels>& wheels) const {
-  require(step, t_s, "distance from the start [m]", std::hypot(pose.x_m - start_.x_m, pose.y_m - start_.y_m),
-          distance_max_);
+  require(step, t_s, "distance from the start [m]",
+          std::hypot(pose.x_m - start_.x_m, pose.y_m - start_.y_m), distance_max_);
   require(step, t_s, "heading [rad]", std::isfinite(pose.theta_rad) ? 0.0 : pose.theta_rad, 0.0);
   require(step, t_s, "forward speed [m/s]", v_m_s, speed_max_);
   require(step, t_s, "yaw rate [rad/s]", w_rad_s, yaw_rate_max_);

@@ -46,7 +46,8 @@ std::vector<double> parseValues(const std::string& spec) {
       used = 0;
     }
     if (t.empty() || used != t.size() || !std::isfinite(x))
-      throw std::invalid_argument("sweep values '" + spec + "': '" + t + "' is not a finite number" +
+      throw std::invalid_argument("sweep values '" + spec + "': '" + t +
+                                  "' is not a finite number" +
                                   (t.empty() ? " (an empty item)" : ""));
     return x;
   };

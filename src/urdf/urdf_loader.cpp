@@ -3,13 +3,12 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <cmath>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
-
-#include <Eigen/Eigenvalues>
 
 #include "common/input_error.h"
 #include "common/input_limits.h"
@@ -27,27 +26,33 @@ void requireShallowXml(const std::string& xml, const std::string& source) {
     if (xml[i] != '<' || i + 1 >= xml.size()) continue;
     const char next = xml[i + 1];
     if (next == '!' || next == '?') {  // <!-- ... -->, <![CDATA[ ... ]]>, <!DOCTYPE>, <? ... ?>
-      const char* close = xml.compare(i, 4, "<!--") == 0 ? "-->" : xml.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
+      const char* close = xml.compare(i, 4, "<!--") == 0        ? "-->"
+                          : xml.compare(i, 9, "<![CDATA[") == 0 ? "]]>"
+                                                                : ">";
       const size_t end = xml.find(close, i);
       if (end == std::string::npos) return;  // TinyXML reports the unterminated construct
-      line += static_cast<int>(std::count(xml.begin() + static_cast<long>(i), xml.begin() + static_cast<long>(end), '\n'));
+      line += static_cast<int>(std::count(xml.begin() + static_cast<long>(i),
+                                          xml.begin() + static_cast<long>(end), '\n'));
       i = end;
       continue;
     }
     const size_t end = xml.find('>', i);
     if (end == std::string::npos) return;
-    if (next == '/') --depth;
-    else if (xml[end - 1] != '/') ++depth;
+    if (next == '/')
+      --depth;
+    else if (xml[end - 1] != '/')
+      ++depth;
     if (depth > limits::kMaxXmlDepth)
-      throw InputError({source, line, "<" + xml.substr(i + 1, std::min<size_t>(end - i - 1, 32)) + ">"},
-                       "XML elements nested at most " + std::to_string(limits::kMaxXmlDepth) + " deep");
+      throw InputError(
+          {source, line, "<" + xml.substr(i + 1, std::min<size_t>(end - i - 1, 32)) + ">"},
+          "XML elements nested at most " + std::to_string(limits::kMaxXmlDepth) + " deep");
   }
 }
 
 // Elements a URDF allows once in their parent: urdfdom silently keeps one of two.
 bool single(const std::string& tag) {
-  for (const char* t : {"inertial", "mass", "inertia", "origin", "geometry", "axis", "parent", "child",
-                        "limit", "contact"})
+  for (const char* t : {"inertial", "mass", "inertia", "origin", "geometry", "axis", "parent",
+                        "child", "limit", "contact"})
     if (tag == t) return true;
   return false;
 }
@@ -65,8 +70,10 @@ struct XmlChecker {
     const std::string file_uri = "file://";
     if (name.find("://") != std::string::npos && name.rfind(file_uri, 0) != 0) return "";
     if (source.rfind("<embedded>", 0) == 0) return "";
-    const std::filesystem::path p(name.rfind(file_uri, 0) == 0 ? name.substr(file_uri.size()) : name);
-    const std::filesystem::path full = std::filesystem::weakly_canonical(p.is_absolute() ? p : folder / p);
+    const std::filesystem::path p(name.rfind(file_uri, 0) == 0 ? name.substr(file_uri.size())
+                                                               : name);
+    const std::filesystem::path full =
+        std::filesystem::weakly_canonical(p.is_absolute() ? p : folder / p);
     const auto rel = full.lexically_relative(folder);
     if (rel.empty() || *rel.begin() == "..") return "";
     return full.string();
@@ -94,7 +101,8 @@ struct XmlChecker {
     return out;
   }
   // Each of `count` numbers in r (absent: nothing to check); returns them.
-  std::vector<double> inRange(const TiXmlElement* e, const char* attr, size_t count, const Range& r) const {
+  std::vector<double> inRange(const TiXmlElement* e, const char* attr, size_t count,
+                              const Range& r) const {
     const std::vector<double> xs = numbers(e, attr, count);
     for (double x : xs) requireInRange(x, at(e, attr), r);
     return xs;
@@ -104,16 +112,21 @@ struct XmlChecker {
     double v[6] = {0, 0, 0, 0, 0, 0};
     const char* names[6] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
     for (int k = 0; k < 6; ++k)
-      if (e->Attribute(names[k])) v[k] = inRange(e, names[k], 1, k < 3 ? limits::kPrincipalInertia_kgm2 : limits::kOffsetInertia_kgm2)[0];
+      if (e->Attribute(names[k]))
+        v[k] = inRange(e, names[k], 1,
+                       k < 3 ? limits::kPrincipalInertia_kgm2 : limits::kOffsetInertia_kgm2)[0];
     Eigen::Matrix3d I;
     I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
-    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+    const Eigen::Vector3d p =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
     const double tol = 1e-9 * p.cwiseAbs().maxCoeff();  // a thin rod or plate sits on the bound
     if (!(p.minCoeff() > 0) || p(0) + p(1) < p(2) - tol)
-      throw InputError({source, e->Row(), "<inertia>"},
-                       "a positive-definite inertia whose principal moments obey the triangle inequality "
-                       "(each <= the sum of the other two)",
-                       "principal moments " + showNumber(p(0)) + ", " + showNumber(p(1)) + ", " + showNumber(p(2)) + " kg*m^2");
+      throw InputError(
+          {source, e->Row(), "<inertia>"},
+          "a positive-definite inertia whose principal moments obey the triangle inequality "
+          "(each <= the sum of the other two)",
+          "principal moments " + showNumber(p(0)) + ", " + showNumber(p(1)) + ", " +
+              showNumber(p(2)) + " kg*m^2");
   }
 
   void checkTree(const TiXmlElement* e) const {
@@ -121,8 +134,10 @@ struct XmlChecker {
     for (; e; e = e->NextSiblingElement()) {
       const std::string tag = e->Value();
       if (single(tag) && !seen.emplace(tag, e->Row()).second)
-        throw InputError({source, e->Row(), "<" + tag + ">"},
-                         "one <" + tag + "> here (the first is on line " + std::to_string(seen[tag]) + ")", "a second");
+        throw InputError(
+            {source, e->Row(), "<" + tag + ">"},
+            "one <" + tag + "> here (the first is on line " + std::to_string(seen[tag]) + ")",
+            "a second");
       if (tag == "origin") {
         inRange(e, "xyz", 3, limits::kOffset_m);
         inRange(e, "rpy", 3, limits::kAngle_rad);
@@ -143,10 +158,11 @@ struct XmlChecker {
         inRange(e, "scale", 3, limits::kMeshScale);
         const char* file = e->Attribute("filename");
         if (!file || meshPath(file).empty() || !std::filesystem::is_regular_file(meshPath(file)))
-          throw InputError(at(e, "filename"),
-                           "a mesh file that exists inside the URDF's folder tree, as a path relative "
-                           "to the URDF or file:// (package:// needs a ROS workspace)",
-                           file ? std::string("'") + file + "'" : "nothing");
+          throw InputError(
+              at(e, "filename"),
+              "a mesh file that exists inside the URDF's folder tree, as a path relative "
+              "to the URDF or file:// (package:// needs a ROS workspace)",
+              file ? std::string("'") + file + "'" : "nothing");
       } else if (tag == "lateral_friction") {
         inRange(e, "value", 1, limits::kFrictionCoefficient);
       } else if (tag == "rolling_friction" || tag == "spinning_friction") {
@@ -219,7 +235,8 @@ RobotDescription loadUrdf(const std::string& xml, const std::string& source) {
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot")
     throw InputError({source, robot ? robot->Row() : 0, "<robot>"}, "a <robot> root element");
-  XmlChecker check{source, std::filesystem::weakly_canonical(std::filesystem::absolute(source)).parent_path()};
+  XmlChecker check{
+      source, std::filesystem::weakly_canonical(std::filesystem::absolute(source)).parent_path()};
   check.checkTree(robot->FirstChildElement());
 
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
@@ -289,7 +306,8 @@ InputError withUrdfLine(const InputError& e, const std::string& xml) {
     if (f.rfind(prefix, 0) != 0 || close == std::string::npos) continue;
     const std::string name = f.substr(prefix.size(), close - prefix.size());
     const std::string child = close + 2 < f.size() ? f.substr(close + 2) : "";  // after "'."
-    for (const TiXmlElement* el = robot->FirstChildElement(kind); el; el = el->NextSiblingElement(kind))
+    for (const TiXmlElement* el = robot->FirstChildElement(kind); el;
+         el = el->NextSiblingElement(kind))
       if (el->Attribute("name") && name == el->Attribute("name")) {
         const TiXmlElement* c = child.empty() ? nullptr : el->FirstChildElement(child.c_str());
         where.line = (c ? c : el)->Row();

@@ -125,15 +125,19 @@ std::string edited(const TempDir& dir, const std::string& from, const std::strin
 std::string withUrdfEdit(const TempDir& dir, const std::string& from, const std::string& to) {
   return scenarioWith(dir, replaced(robotUrdf(), from, to));
 }
-bool mentions(const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; }
+bool mentions(const std::string& msg, const std::string& part) {
+  return msg.find(part) != std::string::npos;
+}
 }  // namespace
 
 TEST_CASE("a time step too large for the contact stiffness names the limit it breaks") {
   TempDir dir("dt");
-  const std::string msg = refusal(edited(dir, "dt_s: 0.001", "dt_s: 0.005"), "scenario.yaml", 29, "sim.dt_s");
+  const std::string msg =
+      refusal(edited(dir, "dt_s: 0.001", "dt_s: 0.005"), "scenario.yaml", 29, "sim.dt_s");
   CHECK(mentions(msg, "contact stiffness"));
   CHECK(mentions(msg, "0.001256637061"));  // 2π·√(0.4 kg / 1e5 N/m) / 10
-  const std::string huge = refusal(edited(dir, "dt_s: 0.001", "dt_s: 0.5"), "scenario.yaml", 29, "sim.dt_s");
+  const std::string huge =
+      refusal(edited(dir, "dt_s: 0.001", "dt_s: 0.5"), "scenario.yaml", 29, "sim.dt_s");
   CHECK(mentions(huge, "[1e-06, 0.1] s"));
 }
 
@@ -148,8 +152,11 @@ TEST_CASE("a time step too large for the wheel speed loop names its time constan
 TEST_CASE("a turn shorter than a few steps is refused, naming the limits that make it short") {
   TempDir dir("short-turn");
   // A 0.6° corner turned at 1e4 rad/s² lasts 2 ms: two steps.
-  const std::string sc = scenarioWith(dir, robotUrdf(), "[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]", "[[0, 0], [1, 0], [2, 0.01]]");
-  const std::string path = dir.write("scenario.yaml", replaced(readText(sc).text, "alpha_max_rad_s2: 6.0", "alpha_max_rad_s2: 10000"));
+  const std::string sc = scenarioWith(dir, robotUrdf(), "[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]",
+                                      "[[0, 0], [1, 0], [2, 0.01]]");
+  const std::string path =
+      dir.write("scenario.yaml",
+                replaced(readText(sc).text, "alpha_max_rad_s2: 6.0", "alpha_max_rad_s2: 10000"));
   const std::string msg = refusal(path, "scenario.yaml", 18, "limits.w_max_rad_s");
   CHECK(mentions(msg, "alpha_max_rad_s2"));
   CHECK(mentions(msg, "a turn of"));
@@ -158,15 +165,17 @@ TEST_CASE("a turn shorter than a few steps is refused, naming the limits that ma
 TEST_CASE("work beyond the stated bounds is refused before it starts") {
   TempDir dir("work");
   // 9 km at 0.3 m/s: 3e4 s, 3e7 steps of 1 ms.
-  const std::string msg = refusal(edited(dir, "[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]", "[[0, 0], [9000, 0]]"),
-                                  "scenario.yaml", 29, "sim.dt_s");
+  const std::string msg =
+      refusal(edited(dir, "[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]", "[[0, 0], [9000, 0]]"),
+              "scenario.yaml", 29, "sim.dt_s");
   CHECK(mentions(msg, "at most 20000000 steps"));
 }
 
 TEST_CASE("integer keys are read as integers") {
   TempDir dir("integer");
   const std::string half = edited(dir, "sim:\n", "physics:\n  solver_iterations: 0.5\nsim:\n");
-  CHECK(mentions(refusal(half, "scenario.yaml", 29, "physics.solver_iterations"), "a whole number in [1, 1000]"));
+  CHECK(mentions(refusal(half, "scenario.yaml", 29, "physics.solver_iterations"),
+                 "a whole number in [1, 1000]"));
   const std::string huge = edited(dir, "sim:\n", "physics:\n  solver_iterations: 1e10\nsim:\n");
   refusal(huge, "scenario.yaml", 29, "physics.solver_iterations");
   const std::string wide = edited(dir, "sim:\n", "pictures:\n  width_px: 1e10\nsim:\n");
@@ -175,13 +184,19 @@ TEST_CASE("integer keys are read as integers") {
 
 TEST_CASE("physical ranges: an absurd value names the accepted range and its unit") {
   TempDir dir("ranges");
-  CHECK(mentions(refusal(edited(dir, "supply_V: 12", "supply_V: 1e-300"), "scenario.yaml", 21, "driver.supply_V"),
+  CHECK(mentions(refusal(edited(dir, "supply_V: 12", "supply_V: 1e-300"), "scenario.yaml", 21,
+                         "driver.supply_V"),
                  "[1, 1000] V"));
-  refusal(edited(dir, "viscous_N_s_per_m: 0.2", "viscous_N_s_per_m: 1e6"), "scenario.yaml", 8, "robot.viscous_N_s_per_m");
-  refusal(edited(dir, "rolling_friction_m: 0.0", "rolling_friction_m: 1"), "scenario.yaml", 11, "floor.rolling_friction_m");
-  refusal(edited(dir, "w_max_rad_s: 2.7", "w_max_rad_s: 1e6"), "scenario.yaml", 18, "limits.w_max_rad_s");
-  refusal(edited(dir, "sim:\n", "sim:\n  gravity_m_s2: 1e4\n"), "scenario.yaml", 29, "sim.gravity_m_s2");
-  refusal(edited(dir, "sim:\n", "pictures:\n  fov_deg: 1e-300\nsim:\n"), "scenario.yaml", 29, "pictures.fov_deg");
+  refusal(edited(dir, "viscous_N_s_per_m: 0.2", "viscous_N_s_per_m: 1e6"), "scenario.yaml", 8,
+          "robot.viscous_N_s_per_m");
+  refusal(edited(dir, "rolling_friction_m: 0.0", "rolling_friction_m: 1"), "scenario.yaml", 11,
+          "floor.rolling_friction_m");
+  refusal(edited(dir, "w_max_rad_s: 2.7", "w_max_rad_s: 1e6"), "scenario.yaml", 18,
+          "limits.w_max_rad_s");
+  refusal(edited(dir, "sim:\n", "sim:\n  gravity_m_s2: 1e4\n"), "scenario.yaml", 29,
+          "sim.gravity_m_s2");
+  refusal(edited(dir, "sim:\n", "pictures:\n  fov_deg: 1e-300\nsim:\n"), "scenario.yaml", 29,
+          "pictures.fov_deg");
 }
 
 TEST_CASE("a key or a section given twice is refused at the second") {
@@ -203,38 +218,45 @@ TEST_CASE("a byte-order mark and a NUL byte are refused with their line") {
   const std::string text = readText(sc).text;
   const std::string bom = dir.write("bom.yaml", "\xEF\xBB\xBF" + text);
   CHECK(mentions(refusal(bom, "bom.yaml", 1, ""), "UTF-8 byte-order mark"));
-  const std::string nul = dir.write("nul.yaml", replaced(text, "dt_s: 0.001", std::string("dt_s: 0\0.1", 10)));
+  const std::string nul =
+      dir.write("nul.yaml", replaced(text, "dt_s: 0.001", std::string("dt_s: 0\0.1", 10)));
   CHECK(mentions(refusal(nul, "nul.yaml", 29, ""), "NUL byte"));
 }
 
 TEST_CASE("a name that would leave the output folder is refused") {
   TempDir dir("name");
   for (const std::string bad : {"../escaped", "/abs/name", "\"\"", ".hidden", "a/b"})
-    CHECK(mentions(refusal(edited(dir, "name: square_sharp_corners", "name: " + bad), "scenario.yaml", 4, "name"),
+    CHECK(mentions(refusal(edited(dir, "name: square_sharp_corners", "name: " + bad),
+                           "scenario.yaml", 4, "name"),
                    "[A-Za-z0-9][A-Za-z0-9._-]*"));
   CHECK_NOTHROW(loadScenario(edited(dir, "name: square_sharp_corners", "name: run-2.b_1")));
 }
 
 TEST_CASE("a device or FIFO named as a robot is refused at the scenario's line") {
   TempDir dir("device");
-  const std::string msg = refusal(edited(dir, "urdf: robot.urdf", "urdf: /dev/zero"), "scenario.yaml", 6, "robot.urdf");
+  const std::string msg =
+      refusal(edited(dir, "urdf: robot.urdf", "urdf: /dev/zero"), "scenario.yaml", 6, "robot.urdf");
   CHECK(mentions(msg, "a regular file"));
 }
 
-TEST_CASE("URDF: a second <inertial>, a non-physical inertia, deep nesting, a mesh outside its folder") {
+TEST_CASE(
+    "URDF: a second <inertial>, a non-physical inertia, deep nesting, a mesh outside its folder") {
   TempDir dir("urdf");
-  const std::string twice = withUrdfEdit(dir, "<inertial>", "<inertial><mass value=\"1\"/></inertial><inertial>");
+  const std::string twice =
+      withUrdfEdit(dir, "<inertial>", "<inertial><mass value=\"1\"/></inertial><inertial>");
   refusal(twice, "robot.urdf", 16, "<inertial>");
   const std::string tri = withUrdfEdit(dir, "izz=\"0.0904533\"", "izz=\"0.2\"");
   CHECK(mentions(refusal(tri, "robot.urdf", 20, "<inertia>"), "triangle inequality"));
   std::string deep;
   for (int i = 0; i < 50000; ++i) deep += "<a>";
   for (int i = 0; i < 50000; ++i) deep += "</a>";
-  CHECK(mentions(refusal(withUrdfEdit(dir, "</robot>", deep + "</robot>"), "robot.urdf", 120, "<a>"),
-                 "nested at most 32 deep"));
+  CHECK(
+      mentions(refusal(withUrdfEdit(dir, "</robot>", deep + "</robot>"), "robot.urdf", 120, "<a>"),
+               "nested at most 32 deep"));
   const std::string mesh = withUrdfEdit(dir, "<cylinder radius=\"0.06\" length=\"0.04\"/>",
                                         "<mesh filename=\"../../../../etc/passwd\"/>");
-  CHECK(mentions(refusal(mesh, "robot.urdf", 41, "<mesh filename"), "inside the URDF's folder tree"));
+  CHECK(
+      mentions(refusal(mesh, "robot.urdf", 41, "<mesh filename"), "inside the URDF's folder tree"));
   const std::string zero = withUrdfEdit(dir, "<mass value=\"0.4\"/>", "<mass value=\"0\"/>");
   refusal(zero, "robot.urdf", 35, "<mass");
 }
@@ -248,9 +270,11 @@ TEST_CASE("URDF: robot-model errors name the line of the element") {
 TEST_CASE("a datasheet whose gearbox would output more than it takes is refused by run") {
   TempDir dir("efficiency");
   const std::string sc = scenarioWith(dir, robotUrdf());
-  dir.write("motor.yaml", replaced(slurp("urdf/motors/pololu_37d_12v_50to1.yaml"), "stall_torque_kgcm: 21 ", "stall_torque_kgcm: 70 "));
+  dir.write("motor.yaml", replaced(slurp("urdf/motors/pololu_37d_12v_50to1.yaml"),
+                                   "stall_torque_kgcm: 21 ", "stall_torque_kgcm: 70 "));
   CHECK(mentions(refusal(sc, "motor.yaml", 0, "gearbox efficiency"), "(0, 1]"));
-  dir.write("motor.yaml", replaced(slurp("urdf/motors/pololu_37d_12v_50to1.yaml"), "no_load_speed_rpm: 200", "no_load_speed_rpm: 1e-300"));
+  dir.write("motor.yaml", replaced(slurp("urdf/motors/pololu_37d_12v_50to1.yaml"),
+                                   "no_load_speed_rpm: 200", "no_load_speed_rpm: 1e-300"));
   CHECK(mentions(refusal(sc, "motor.yaml", 5, "no_load_speed_rpm"), "rpm"));
 }
 

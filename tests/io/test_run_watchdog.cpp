@@ -47,7 +47,8 @@ TEST_CASE("the watchdog names the step, time and quantity of an injected non-fin
   } catch (const RunDiverged& e) {
     const std::string msg = e.what();
     INFO(msg);
-    CHECK(msg.find("test: run stopped at step 7 (t = 0.007 s): motor current [A] = nan") != std::string::npos);
+    CHECK(msg.find("test: run stopped at step 7 (t = 0.007 s): motor current [A] = nan") !=
+          std::string::npos);
     CHECK(msg.find("likely cause") != std::string::npos);
   }
   wheels[2].motor.i_end_A = 0;
@@ -55,7 +56,8 @@ TEST_CASE("the watchdog names the step, time and quantity of an injected non-fin
   CHECK_THROWS_AS(check.step(8, 0.008, cfg.start, 0.1, 0.0, wheels), RunDiverged);
 }
 
-TEST_CASE("a physics run with a step too large for its contacts is stopped or flagged, never silent") {
+TEST_CASE(
+    "a physics run with a step too large for its contacts is stopped or flagged, never silent") {
   RunConfig cfg = loadScenario(kSharp).run;
   cfg.dt_s = 0.01;  // the ledger missed by -219 % here
   try {
@@ -71,7 +73,8 @@ TEST_CASE("the time-step limits of the default robot") {
   const RunConfig cfg = loadScenario(kSharp).run;
   const std::vector<StepLimit> limits = timeStepLimits(cfg, true);
   REQUIRE(limits.size() == 2);
-  CHECK(limits[0].dt_max_s == Approx(6.283185307179586 * std::sqrt(0.4 / 1e5) / kStepsPerContactPeriod));
+  CHECK(limits[0].dt_max_s ==
+        Approx(6.283185307179586 * std::sqrt(0.4 / 1e5) / kStepsPerContactPeriod));
   CHECK(limits[0].dt_max_s <= limits[1].dt_max_s);
   CHECK(cfg.dt_s <= limits[0].dt_max_s);  // the shipped scenarios pass their own checks
 }
