@@ -174,7 +174,12 @@ int main(int argc, char** argv) {
   merge->add_option("files", shard_files, "sweep.csv of every shard")->required();
   merge->add_option("--out", merged, "output folder");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {  // a flag value that is not a number is bad input too
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;  // --help exits 0
+  }
   try {
     if (*inv) return cmdInverse(profile, scenario, inv_out, inv_variant);
     if (*params) {

@@ -96,8 +96,12 @@ flag_case fov-tiny-flag "'--fov': expected a value in [5, 160] deg" --fov 1e-300
 flag_case distance-inf "'--camera-distance'" --camera-distance inf
 flag_case snapshot-inf "'--snapshot-times'" --snapshot-times inf
 flag_case width-flag "'--image-width'" --image-width 100000
+flag_case width-half-flag "--image-width = 0.5" --image-width 0.5
 expect_refusal values-empty-item "'1,,2': '' is not a finite number (an empty item)" "$work/out-sweep" \
   "$amrtwin" sweep "$work/good.yaml" --param payload --values 1,,2 --out "$work/out-sweep"
+
+expect_refusal jobs-zero "--jobs: Value 0 not in range 1 to 1024" "$work/out-sweep" \
+  "$amrtwin" sweep "$work/good.yaml" --param payload --values 1,2 --jobs 0 --out "$work/out-sweep"
 
 printf 't,v,w\n0,0,0\n1,1e308,0\n' >"$work/huge.csv"
 expect_refusal inverse-huge "huge.csv:3: 'v': expected a value in [-20, 20] m/s" "$work/inv1.csv" \
