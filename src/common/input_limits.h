@@ -24,10 +24,10 @@ constexpr std::size_t kMaxNameLength = 64;
 
 // --- Work bounds (a later --allow-large may raise them) ------------------------------------------
 // Simulation steps of one run (settling + profile): 2e7 is 5.5 h of robot time at 1 ms, about
-// 10 min of physics at the measured ~25 µs a step.
+// 7 min of physics at the README's 43-58 k steps/s.
 constexpr double kMaxSteps = 2e7;
-// Rows of a time series held in memory (~300 bytes each; a run's log, a profile CSV and its
-// inverse): 1e6 rows is 300 MB.
+// Rows of a time series held in memory (a run's log, a profile CSV and its inverse): at the
+// README's 216 bytes a log row, 1e6 rows is 216 MB.
 constexpr double kMaxLogRows = 1e6;
 // Snapshot side, as the --image-width/--image-height flags accept: 8192² RGBA is 256 MB.
 constexpr Range kImageSide_px{16, 8192, "px", "a snapshot side the renderer can allocate"};

@@ -10,14 +10,10 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 constexpr double kWheelSpeedMargin = 3;  // × the no-load speed at the supply voltage
 
-// ∫|v| dt of the commanded profile: the path length it drives.
-double pathLength(const Profile& p) {
-  double d = 0;
-  for (const ProfilePiece& k : p.pieces()) {
-    const double v1 = k.v0_m_s + k.a_m_s2 * k.duration_s;
-    d += 0.5 * (std::abs(k.v0_m_s) + std::abs(v1)) * k.duration_s;  // exact unless v changes sign
-  }
-  return d;
+// ∫|x| dt over a piece where x ramps linearly from x0 at slope dx: exact unless x changes sign,
+// and an upper bound then.
+double absIntegral(double x0, double dx, double duration_s) {
+  return 0.5 * (std::abs(x0) + std::abs(x0 + dx * duration_s)) * duration_s;
 }
 }  // namespace
 
@@ -65,7 +61,13 @@ StateCheck::StateCheck(const RunConfig& cfg, std::string backend, bool contact)
   current_max_ = (V + m.Ke_V_s_per_rad * wheel_speed_max_) / m.Ra_ohm;
   speed_max_ = wheel_speed_max_ * cfg.analytic.R_m;
   yaw_rate_max_ = 2 * speed_max_ / cfg.analytic.L_m;
-  distance_max_ = 2 * pathLength(cfg.profile) + 1.0;
+  double path_m = 0, turn_rad = 0;  // what the profile commands
+  for (const ProfilePiece& k : cfg.profile.pieces()) {
+    path_m += absIntegral(k.v0_m_s, k.a_m_s2, k.duration_s);
+    turn_rad += absIntegral(k.w0_rad_s, k.alpha_rad_s2, k.duration_s);
+  }
+  distance_max_ = 2 * path_m + 1.0;
+  heading_change_max_ = 2 * turn_rad + 2 * kTwoPi;  // room for a wrapped angle
   const StepLimit tightest = timeStepLimits(cfg, contact).front();
   cause_ = cfg.dt_s > tightest.dt_max_s
                ? "time step too large for " + tightest.reason +
@@ -84,7 +86,7 @@ void StateCheck::step(long step, double t_s, const Pose2& pose, double v_m_s, do
                       const std::array<WheelStep, kWheels>& wheels) const {
   require(step, t_s, "distance from the start [m]",
           std::hypot(pose.x_m - start_.x_m, pose.y_m - start_.y_m), distance_max_);
-  require(step, t_s, "heading [rad]", std::isfinite(pose.theta_rad) ? 0.0 : pose.theta_rad, 0.0);
+  require(step, t_s, "heading change [rad]", pose.theta_rad - start_.theta_rad, heading_change_max_);
   require(step, t_s, "forward speed [m/s]", v_m_s, speed_max_);
   require(step, t_s, "yaw rate [rad/s]", w_rad_s, yaw_rate_max_);
   for (const WheelStep& w : wheels) {

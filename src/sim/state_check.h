@@ -25,7 +25,7 @@ constexpr double kStepsPerDriveTimeConstant = 5;
 // turned at all).
 constexpr double kStepsPerMotion = 10;
 // A ledger that misses by more than this fraction of the battery energy is flagged: the analytic
-// backend closes to 1e-6 and the physics to 2 % at the default step (both tested).
+// backend closes to ~1e-4 and the physics to 2 % at the default step (both tested).
 constexpr double kLedgerResidualBound = 0.05;
 
 struct StepLimit {
@@ -46,7 +46,8 @@ class StateCheck {
  public:
   // Bounds from the run: wheels at most 3× the no-load speed at the supply voltage, currents what
   // that speed's back-EMF and the supply can drive, the body what those wheels can carry it, and
-  // its position within twice the route's length of the start (+1 m).
+  // its position within twice the route's length of the start (+1 m), its heading within twice
+  // the profile's turning (+2 turns).
   StateCheck(const RunConfig& cfg, std::string backend, bool contact);
   // Throws RunDiverged for a quantity that is not finite or beyond its bound.
   void step(long step, double t_s, const Pose2& pose, double v_m_s, double w_rad_s,
@@ -55,7 +56,8 @@ class StateCheck {
  private:
   std::string backend_, cause_;
   Pose2 start_;
-  double wheel_speed_max_, current_max_, speed_max_, yaw_rate_max_, distance_max_;
+  double wheel_speed_max_, current_max_, speed_max_, yaw_rate_max_, distance_max_,
+      heading_change_max_;
   void require(long step, double t_s, const char* quantity, double value, double bound) const;
 };
 

@@ -54,6 +54,10 @@ TEST_CASE("the watchdog names the step, time and quantity of an injected non-fin
   wheels[2].motor.i_end_A = 0;
   wheels[1].w_rad_s = 1e6;  // far past 3x the no-load speed
   CHECK_THROWS_AS(check.step(8, 0.008, cfg.start, 0.1, 0.0, wheels), RunDiverged);
+  wheels[1].w_rad_s = 0;
+  Pose2 spun = cfg.start;
+  spun.theta_rad += 100;  // 16 turns on a square that turns 3 quarter turns
+  CHECK_THROWS_AS(check.step(9, 0.009, spun, 0.1, 0.0, wheels), RunDiverged);
 }
 
 TEST_CASE(
