@@ -12,6 +12,7 @@ add_executable(amrtwin_tests
   sim/test_inverse_run.cpp
   io/test_bad_input.cpp
   io/test_robot_model.cpp
+  io/test_run_watchdog.cpp
   physics/test_engine_vs_model.cpp
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
@@ -28,6 +29,8 @@ find_program(BASH bash REQUIRED)
 add_test(NAME cli.bad_input COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.output_safety COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.bad_input_ranges COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_ranges.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.run_default COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_default.sh
          $<TARGET_FILE:amrtwin>)

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "common/input_limits.h"
 #include "io/embedded.h"
 #include "common/interrupt.h"
 #include "io/output_file.h"
@@ -16,6 +17,7 @@
 #include "motor/datasheet_loader.h"
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
+#include "sim/state_check.h"
 #include "sweep/feasibility.h"
 
 namespace {
@@ -61,11 +63,36 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
   for (const auto& sc : loaded) {
     std::fprintf(stderr, "running %s\n", sc.run.name.c_str());
     runs.push_back(amr::runScenario(sc, opt));
+    for (const auto& r : runs.back().results)
+      if (!amr::ledgerResidualWithinBound(r.ledger))
+        std::fprintf(stderr,
+                     "warning: %s %s: energy ledger residual %.1f%% exceeds %.0f%%: the time step "
+                     "or contact law does not conserve energy here (residual_within_bound false)\n",
+                     sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(),
+                     100 * amr::kLedgerResidualBound);
     if (feasibility) runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
   }
   amr::writeRunFolder(runs, target, pictures, stderr);
   std::cout << amr::comparisonTable(runs) << "wrote " << out << "/\n";
   return 0;
+}
+
+// The camera and snapshot flags through the same range checks as a scenario's pictures section.
+void checkPictureFlags(const amr::PictureOverrides& p) {
+  namespace lim = amr::limits;
+  const auto at = [](const char* flag) { return amr::InputLocation{"command line", 0, flag}; };
+  using amr::requireInRange;
+  if (p.width_px) amr::requireIntegerInRange(*p.width_px, at("--image-width"), lim::kImageSide_px);
+  if (p.height_px)
+    amr::requireIntegerInRange(*p.height_px, at("--image-height"), lim::kImageSide_px);
+  if (p.chase_distance_m)
+    requireInRange(*p.chase_distance_m, at("--camera-distance"), lim::kCameraDistance_m);
+  if (p.elevation_deg)
+    requireInRange(*p.elevation_deg, at("--camera-elevation"), lim::kCameraElevation_deg);
+  if (p.azimuth_deg)
+    requireInRange(*p.azimuth_deg, at("--camera-azimuth"), lim::kCameraAzimuth_deg);
+  if (p.fov_y_deg) requireInRange(*p.fov_y_deg, at("--fov"), lim::kFieldOfView_deg);
+  for (double t : p.extra_times_s) requireInRange(t, at("--snapshot-times"), lim::kTime_s);
 }
 
 int cmdInverse(const std::string& profile_path, const std::string& scenario, const std::string& out,
@@ -122,13 +149,14 @@ int main(int argc, char** argv) {
   bool no_pictures = false, no_feasibility = false;
   run->add_flag("--no-feasibility", no_feasibility, "skip the search for the fastest limits the motors can follow");
   run->add_flag("--no-pictures", no_pictures, "write data only: no snapshots, charts or report");
-  run->add_option("--image-width", pictures.width_px, "snapshot width [px]")->check(CLI::Range(16, 8192));
-  run->add_option("--image-height", pictures.height_px, "snapshot height [px]")->check(CLI::Range(16, 8192));
+  // Ranges: checkPictureFlags.
+  run->add_option("--image-width", pictures.width_px, "snapshot width [px]");
+  run->add_option("--image-height", pictures.height_px, "snapshot height [px]");
   run->add_option("--snapshot-times", pictures.extra_times_s, "extra snapshot times [s]");
-  run->add_option("--camera-distance", pictures.chase_distance_m, "event views: camera distance [m]")->check(CLI::PositiveNumber);
-  run->add_option("--camera-elevation", pictures.elevation_deg, "camera elevation [deg]")->check(CLI::Range(1.0, 89.0));
+  run->add_option("--camera-distance", pictures.chase_distance_m, "event views: camera distance [m]");
+  run->add_option("--camera-elevation", pictures.elevation_deg, "camera elevation [deg]");
   run->add_option("--camera-azimuth", pictures.azimuth_deg, "camera azimuth about +z [deg], 0: from +x");
-  run->add_option("--fov", pictures.fov_y_deg, "vertical field of view [deg]")->check(CLI::Range(5.0, 160.0));
+  run->add_option("--fov", pictures.fov_y_deg, "vertical field of view [deg]");
 
   std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
   CLI::App* inv = app.add_subcommand("inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");
@@ -186,10 +214,14 @@ int main(int argc, char** argv) {
     }
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged, command);
     pictures.enabled = !no_pictures;
+    checkPictureFlags(pictures);
     return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility, command);  // `run`, or none
   } catch (const amr::Interrupted& e) {
     std::cerr << "amrtwin: " << e.what() << ": nothing was written; an earlier result is unchanged\n";
     return e.exitStatus();
+  } catch (const amr::RunDiverged& e) {
+    std::cerr << "amrtwin: error: " << e.what() << "; nothing was written\n";
+    return 4;
   } catch (const amr::InputError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
