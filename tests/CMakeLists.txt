@@ -15,6 +15,7 @@ add_executable(amrtwin_tests
   physics/test_engine_vs_model.cpp
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
+  physics/test_contact_law.cpp
   render/test_renderer.cpp
   render/test_mesh_visuals.cpp
   sweep/test_sweep.cpp

@@ -24,10 +24,16 @@ AnalyticCoeffs coefficients(const AnalyticParams& p) {
     c.c_rot_Nm_s = p.mu_v;
     c.roll_per_side = false;
   } else {
+    // k = μ_lat/μ_long; the sides' centres of rotation b_eff = (b² + k²a²)/b from the centre line.
+    const double k = p.contact_law == ContactLaw::Ellipse ? 1.0 / p.longitudinal_friction_ratio : 1.0;
+    const double h = std::hypot(b, k * p.a_m);
+    const bool pyramid = p.contact_law == ContactLaw::Pyramid;
+    const double b_eff = pyramid ? b : h * h / b;
+    c.L_m = 2.0 * b_eff;
     c.m_eff_kg = p.m_kg + J4;
-    c.Iz_eff_kgm2 = p.Iz_kgm2 + J4 * b * b;
-    c.M_slide_Nm = p.mu_s * mg * p.a_m;
-    c.c_rot_Nm_s = p.mu_v * b * b;
+    c.Iz_eff_kgm2 = p.Iz_kgm2 + J4 * b_eff * b_eff;
+    c.M_slide_Nm = p.mu_s * mg * p.a_m * (pyramid ? 1.0 : h / b);
+    c.c_rot_Nm_s = p.mu_v * b_eff * b_eff;
     c.roll_per_side = true;
   }
   return c;

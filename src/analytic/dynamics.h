@@ -3,16 +3,29 @@
 //  - Paper: exactly as the paper writes them. Rolling resistance μr·m·g has no sign (8); the
 //    sliding moment uses the half-track L/2 as lever arm (7),(9); μv serves both (10) and (11);
 //    no wheel or rotor inertia.
-//  - Extended: what a four-wheel skid-steer adds. Sliding moment μs·m·g·a (lateral friction
-//    μs·N at the four wheels, lever arm a = half-wheelbase); rolling resistance μr·m·g/2 on each
-//    side opposes that side's rolling (so it also resists turning in place, by μr·m·g·b);
-//    wheel and rotor spin inertia J add m_eff = m + 4J/R² and Iz_eff = Iz + 4J·b²/R²; viscous
-//    drag μv per unit wheel-rim speed gives μv·b² for rotation.
+//  - Extended: what a four-wheel skid-steer with wheels at (±a, ±b) and equal loads N = m·g/4
+//    adds, for the wheel contact law it runs on (contact_law.h). The wheels slide in every turn;
+//    with Coulomb's circle each wheel's friction opposes its slip velocity, so in a turn about a
+//    point the wheels must spin faster than unicycle kinematics say: the slips that balance the
+//    forces make the friction at every wheel point at the turn's centre and leave the same slip
+//    pattern on any arc as in place (a translation at v adds no slip). The sides then move as if
+//    the track were L_eff = 2·b_eff, b_eff = (b² + k²a²)/b with k = μ_lat/μ_long (1 for the circle;
+//    the instantaneous centres of rotation of the two sides lie b_eff from the centre line), and
+//    turning costs, at any radius, a drive force μs·N·a/√(b² + k²a²) per wheel: the sliding
+//    moment M = (L_eff/2R)(τr − τl) = μs·m·g·a·√(b² + k²a²)/b, and M·|ω| of sliding power. The
+//    pyramid (both friction directions clamped on their own) gives b_eff = b
+//    and M = μs·m·g·a, the unicycle kinematics. Rolling resistance μr·m·g/2 on each side opposes
+//    that side's rolling (so it also resists turning in place, by μr·m·g·b_eff); wheel and rotor
+//    spin inertia J add m_eff = m + 4J/R² and Iz_eff = Iz + 4J·b_eff²/R²; viscous drag μv per
+//    unit wheel-rim speed gives μv·b_eff² for rotation. Not modelled: the centripetal force m·v·ω,
+//    which takes a share of order v·ω/(μs·g) of the same friction budget on tight arcs.
 // Signs: τl, τr are side totals (two motors a side), positive driving forward. sgn(0) = 0 in the
 // inverse, as written; the forward step reads the sliding term as stick-slip (zero yaw rate holds
 // while the drive is below the friction bound) and regularises the extended rolling sign over
 // kRollingSignEps.
 #pragma once
+
+#include "analytic/contact_law.h"
 
 namespace amr {
 
@@ -31,6 +44,8 @@ struct AnalyticParams {
   double mu_v = 0;          // μv, viscous coefficient [N·s/m] (the paper reuses it in N·m·s (11))
   double g_m_s2 = 9.81;     // g
   double wheel_inertia_kgm2 = 0;  // J per wheel: spin + reflected rotor (Extended only)
+  ContactLaw contact_law = ContactLaw::Circle;  // the wheel friction law (Extended only)
+  double longitudinal_friction_ratio = 1.0;     // μ_long/μ_lat, Ellipse only
 
 };
 
@@ -44,12 +59,13 @@ struct InverseResult {
 // The lumped coefficients a variant uses, computed once per run (not per step).
 struct AnalyticCoeffs {
   double m_eff_kg;        // m (Paper) or m + 4J/R² (Extended)
-  double Iz_eff_kgm2;     // Iz (Paper) or Iz + 4J·b²/R² (Extended)
+  double Iz_eff_kgm2;     // Iz (Paper) or Iz + 4J·b_eff²/R² (Extended)
   double F_roll_N;        // μr·m·g, (8)
-  double M_slide_Nm;      // (L/2)·μs·m·g, (7),(9); or μs·m·g·a (Extended)
+  double M_slide_Nm;      // (L/2)·μs·m·g, (7),(9); or μs·m·g·a·√(b² + k²a²)/b (Extended)
   double c_lin_N_s_per_m; // μv, (10)
-  double c_rot_Nm_s;      // μv (11); or μv·b² (Extended)
-  double R_m, L_m;
+  double c_rot_Nm_s;      // μv (11); or μv·b_eff² (Extended)
+  double R_m;
+  double L_m;             // the track of (4),(5),(18),(19): L (Paper) or L_eff = 2·b_eff (Extended)
   bool roll_per_side;     // Extended: each side's rolling resistance opposes that side's motion
 };
 AnalyticCoeffs coefficients(const AnalyticParams& p);

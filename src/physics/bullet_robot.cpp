@@ -42,10 +42,13 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<WheelAlignedSolver>();
+  solver_->setContactLaw(s.contact_law, s.longitudinal_friction_ratio);
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   world_->setGravity(btVector3(0, 0, -g));
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = s.solver_iterations;
+  // Two friction rows a contact, and Bullet's pyramid mode for its row layout (rolling friction a
+  // single row among the friction rows); the wheels' pairs are solved under s.contact_law.
   info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
 
   // Links: the four wheels first (Bullet link k is amrtwin wheel k), then fixed children.

@@ -4,7 +4,7 @@
 // Choices, each guarding a trap of Bullet 3.24's multibody path:
 //  - linear and angular damping zero (the default 0.04 added ~23 % to straight-line torque);
 //  - joint-speed clamp raised from 100 rad/s to 1000 rad/s;
-//  - wheel friction rows aligned with the wheel (WheelAlignedSolver), pyramid friction;
+//  - wheel friction rows aligned with the wheel and solved under the contact law (WheelAlignedSolver);
 //  - soft wheel contacts (PhysicsSettings), contact processing threshold 0 (no speculative points);
 //  - inertias passed explicitly from the URDF; the base is placed at its CoM.
 #pragma once

@@ -11,9 +11,11 @@ namespace amr {
 BackendResult runPhysics(const RunConfig& cfg) {
   const double dt = cfg.dt_s;
   const AnalyticCoeffs ff = coefficients(cfg.analyticAs(cfg.feedforward));
-  const double R = cfg.analytic.R_m, L = cfg.analytic.L_m;
+  // Wheel-speed targets from the feed-forward model's kinematics: the extended variant's track
+  // L_eff is the one the wheels' contact law makes the robot turn with (b_eff, dynamics.h).
+  const double R = cfg.analytic.R_m, L = ff.L_m;
   // Viscous drag μv as bearing drag at each wheel, c·(R·ω) per unit rim speed with c = μv/4:
-  // μv·v on a straight line and μv·b²·ω in a turn, the extended variant's terms.
+  // μv·v on a straight line and μv·b_eff²·ω in a turn, the extended variant's terms.
   const double c_bearing_Nm_s = 0.25 * cfg.analytic.mu_v * R * R;
   const MotorIntegrator motor(cfg.motor, dt);
   BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start,

@@ -3,6 +3,8 @@
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "physics/friction_law.h"
+
 namespace amr {
 
 int WheelAlignedSolver::wheelOf(const btCollisionObject* o) const {
@@ -27,6 +29,8 @@ void WheelAlignedSolver::convertContacts(btPersistentManifold** manifolds, int c
   }
   // The multibody constraints (none in amrtwin's worlds, but keep Bullet's behaviour).
   btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);
+  is_wheel_row_.assign(m_multiBodyFrictionContactConstraints.size(), 0);
+  for (const Pending& p : pending_) is_wheel_row_[p.friction_row] = is_wheel_row_[p.friction_row + 1] = 1;
 }
 
 // One wheel manifold: a normal row, two friction rows along the wheel and across it, and rolling
@@ -71,14 +75,11 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
     across.normalize();
     cp.m_lateralFrictionDir1 = across.cross(n).normalized();  // rolling direction
     cp.m_lateralFrictionDir2 = across;
-    // Rolling friction about the axle. With pyramid friction Bullet files it among the friction
-    // rows, so the two sliding rows come after it and the normal row points at them.
-    RowRef torsional;
+    // Rolling friction about the axle. In pyramid mode (set by BulletRobot) Bullet files it among
+    // the friction rows, so the two sliding rows come after it and the normal row points at them.
+    int torsional_row = -1;
     if (cp.m_combinedRollingFriction > 0) {
-      const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) &&
-                        !(info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION);
-      torsional = {cone ? &m_multiBodyTorsionalFrictionContactConstraints : &m_multiBodyFrictionContactConstraints, 0};
-      torsional.row = torsional.array->size();
+      torsional_row = m_multiBodyFrictionContactConstraints.size();
       addMultiBodyTorsionalFrictionConstraint(across, m, normal_row, cp, cp.m_combinedRollingFriction,
                                               col0, col1, relaxation, info);
     }
@@ -86,7 +87,7 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
       addMultiBodySpinningFrictionConstraint(n, m, normal_row, cp, cp.m_combinedSpinningFriction, col0,
                                              col1, relaxation, info);
     const int friction_row = m_multiBodyFrictionContactConstraints.size();
-    c.m_frictionIndex = friction_row;
+    m_multiBodyNormalContactConstraints[normal_row].m_frictionIndex = friction_row;
     addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir1, cp.m_appliedImpulseLateral1, m, normal_row,
                                    cp, col0, col1, relaxation, info);
     addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir2, cp.m_appliedImpulseLateral2, m, normal_row,
@@ -100,8 +101,107 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
     r.dir_rolling = cp.m_lateralFrictionDir1;
     r.dir_axle = across;
     records_.push_back(r);
-    pending_.push_back({records_.size() - 1, normal_row, friction_row, torsional, wheel_is_a});
+
+    Pending p{records_.size() - 1, normal_row, friction_row, torsional_row, wheel_is_a, {}, {}};
+    const btMultiBodySolverConstraint* rows[2] = {&m_multiBodyFrictionContactConstraints[friction_row],
+                                                  &m_multiBodyFrictionContactConstraints[friction_row + 1]};
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) p.W(a, b) = coupling(*rows[a], *rows[b]);
+      // Bullet's friction row wants the impulse rhs = −v_free·jacDiagABInv (friction CFM is 0).
+      p.free_slip[a] = -rows[a]->m_rhs / rows[a]->m_jacDiagABInv;
+    }
+    p.W = 0.5 * (p.W + p.W.transpose());  // symmetric up to rounding
+    pending_.push_back(p);
   }
+}
+
+// Both sides of a row: a multibody side by its Jacobian; a static side (the floor) moves not.
+double WheelAlignedSolver::velocityChange(const btMultiBodySolverConstraint& i) const {
+  double s = 0;
+  if (i.m_multiBodyA)
+    for (int k = 0; k < i.m_multiBodyA->getNumDofs() + 6; ++k)
+      s += m_data.m_jacobians[i.m_jacAindex + k] * m_data.m_deltaVelocities[i.m_deltaVelAindex + k];
+  if (i.m_multiBodyB)
+    for (int k = 0; k < i.m_multiBodyB->getNumDofs() + 6; ++k)
+      s += m_data.m_jacobians[i.m_jacBindex + k] * m_data.m_deltaVelocities[i.m_deltaVelBindex + k];
+  return s;
+}
+
+double WheelAlignedSolver::coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const {
+  double s = 0;
+  if (i.m_multiBodyA)
+    for (int k = 0; k < i.m_multiBodyA->getNumDofs() + 6; ++k)
+      s += m_data.m_jacobians[i.m_jacAindex + k] * m_data.m_deltaVelocitiesUnitImpulse[j.m_jacAindex + k];
+  if (i.m_multiBodyB)
+    for (int k = 0; k < i.m_multiBodyB->getNumDofs() + 6; ++k)
+      s += m_data.m_jacobians[i.m_jacBindex + k] * m_data.m_deltaVelocitiesUnitImpulse[j.m_jacBindex + k];
+  return s;
+}
+
+// As Bullet's row solver does: the solver's velocity deltas, and the multibody's velocities
+// directly (Bullet 3.24 builds with DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS).
+void WheelAlignedSolver::applyImpulse(const btMultiBodySolverConstraint& row, double impulse) {
+  if (row.m_multiBodyA) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+    applyDeltaVee(dv, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
+    row.m_multiBodyA->applyDeltaVeeMultiDof2(dv, impulse);
+  }
+  if (row.m_multiBodyB) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
+    applyDeltaVee(dv, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
+    row.m_multiBodyB->applyDeltaVeeMultiDof2(dv, impulse);
+  }
+}
+
+btScalar WheelAlignedSolver::solveWheelFriction(Pending& p) {
+  btMultiBodySolverConstraint& along = m_multiBodyFrictionContactConstraints[p.friction_row];
+  btMultiBodySolverConstraint& across = m_multiBodyFrictionContactConstraints[p.friction_row + 1];
+  const Eigen::Vector2d lambda(along.m_appliedImpulse, across.m_appliedImpulse);
+  const Eigen::Vector2d slip = p.free_slip + Eigen::Vector2d(velocityChange(along), velocityChange(across));
+  const double mu = along.m_friction;  // the combined wheel × floor friction
+  const double mu_long = law_ == ContactLaw::Ellipse ? longitudinal_ratio_ * mu : mu;
+  const Eigen::Vector2d next = frictionImpulse(law_, lambda, slip, p.W,
+                                               m_multiBodyNormalContactConstraints[p.normal_row].m_appliedImpulse,
+                                               mu_long, mu);
+  const Eigen::Vector2d delta = next - lambda;
+  applyImpulse(along, delta[0]);
+  applyImpulse(across, delta[1]);
+  along.m_appliedImpulse = next[0];
+  across.m_appliedImpulse = next[1];
+  // Bullet's residual: the velocity change the update made, per row.
+  return std::max(std::abs(delta[0] * p.W(0, 0)), std::abs(delta[1] * p.W(1, 1)));
+}
+
+btScalar WheelAlignedSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                                  btPersistentManifold** manifolds, int numManifolds,
+                                                  btTypedConstraint** constraints, int numConstraints,
+                                                  const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
+  // Rigid bodies and typed constraints (none in amrtwin's worlds), as Bullet does.
+  btScalar r2 = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  auto row = [this, &r2](btMultiBodySolverConstraint& c) {
+    const btScalar r = resolveSingleConstraintRowGeneric(c);
+    r2 = btMax(r2, r * r);
+  };
+  for (int inner = 0; inner < info.m_numNonContactInnerIterations; ++inner)
+    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) row(m_multiBodyNonContactConstraints[i]);
+  if (iteration >= info.m_numIterations) return r2;
+  for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) row(m_multiBodyNormalContactConstraints[i]);
+  // Bullet's friction rows other than the wheels' sliding pairs: rolling friction, chassis contacts.
+  for (int i = 0; i < m_multiBodyFrictionContactConstraints.size(); ++i) {
+    if (is_wheel_row_[i]) continue;
+    btMultiBodySolverConstraint& c = m_multiBodyFrictionContactConstraints[i];
+    const btScalar normal = m_multiBodyNormalContactConstraints[c.m_frictionIndex].m_appliedImpulse;
+    if (normal <= 0) continue;
+    c.m_lowerLimit = -c.m_friction * normal;
+    c.m_upperLimit = c.m_friction * normal;
+    row(c);
+  }
+  for (Pending& p : pending_) {
+    const btScalar r = solveWheelFriction(p);
+    r2 = btMax(r2, r * r);
+  }
+  return r2;
 }
 
 btScalar WheelAlignedSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int count,
@@ -113,8 +213,8 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyFinish(btCollisionObject** b
     r.normal_impulse_N_s = m_multiBodyNormalContactConstraints[p.normal_row].m_appliedImpulse;
     r.rolling_impulse_N_s = s * m_multiBodyFrictionContactConstraints[p.friction_row].m_appliedImpulse;
     r.lateral_impulse_N_s = s * m_multiBodyFrictionContactConstraints[p.friction_row + 1].m_appliedImpulse;
-    if (p.torsional.array)
-      r.rolling_friction_impulse_Nm_s = s * (*p.torsional.array)[p.torsional.row].m_appliedImpulse;
+    if (p.torsional_row >= 0)
+      r.rolling_friction_impulse_Nm_s = s * m_multiBodyFrictionContactConstraints[p.torsional_row].m_appliedImpulse;
   }
   pending_.clear();
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, count, info);

@@ -1,11 +1,18 @@
 // Bullet's multibody contact solver with the two friction rows of every wheel contact aligned with
-// the wheel (rolling direction, axle direction) instead of world axes.
+// the wheel (rolling direction, axle direction) instead of world axes, and solved together, as
+// one 2D impulse, under the scenario's contact law (friction_law.h) at every iteration.
 //
-// Why: Debian's Bullet 3.24 sets multibody friction directions with btPlaneSpace1 of the contact
-// normal, i.e. fixed world axes, overwriting user directions. With pyramid friction that makes a
-// turn depend on the robot's heading (a 4-fold oscillation of the yaw rate); the implicit cone
-// instead collapsed in-place rotation. Aligned rows make the lateral bound μN act across the wheel
-// and the longitudinal one along it, whatever the heading.
+// Why aligned: Debian's Bullet 3.24 sets multibody friction directions with btPlaneSpace1 of the
+// contact normal, i.e. fixed world axes, overwriting user directions. With pyramid friction that
+// makes a turn depend on the robot's heading (a 4-fold oscillation of the yaw rate). Aligned rows
+// make the longitudinal bound act along the wheel and the lateral one across it, whatever the
+// heading (for the circle it only names the components).
+//
+// Why its own iteration: Bullet's row loop solves friction rows one by one (pyramid) or clips a
+// pair radially after solving each alone (its implicit cone), which is not Coulomb's law for a
+// wheel (see friction_law.h). The iteration here is Bullet's sequence (joints, normal rows,
+// Bullet's other friction rows) with the wheels' friction pairs then solved as blocks. Rolling
+// friction stays a single row (Bullet's pyramid mode files it among the friction rows).
 //
 // It also records, per wheel contact, the impulses the solver found (normal, the two friction
 // rows and rolling friction about the axle), which Bullet does not keep for rolling friction.
@@ -13,7 +20,10 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
+#include <Eigen/Core>
 #include <vector>
+
+#include "analytic/contact_law.h"
 
 class btMultiBodyLinkCollider;
 
@@ -32,33 +42,47 @@ struct WheelContactRecord {
 
 class WheelAlignedSolver : public btMultiBodyConstraintSolver {
  public:
-  // colliders[k] is wheel k's collider.
+  // colliders[k] is wheel k's collider. Wheels touch only static bodies (the floor).
   void setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders) { wheels_ = colliders; }
+  void setContactLaw(ContactLaw law, double longitudinal_friction_ratio) {
+    law_ = law;
+    longitudinal_ratio_ = longitudinal_friction_ratio;
+  }
   const std::vector<WheelContactRecord>& records() const { return records_; }
   void clearRecords() { records_.clear(); }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                btPersistentManifold** manifolds, int numManifolds,
+                                btTypedConstraint** constraints, int numConstraints,
+                                const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
   btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int count,
                                          const btContactSolverInfo& info) override;
 
  private:
-  struct RowRef {
-    btMultiBodyConstraintArray* array = nullptr;  // null when absent
-    int row = 0;
-  };
   struct Pending {
     size_t record;
     int normal_row, friction_row;  // friction_row and friction_row + 1: along, across the wheel
-    RowRef torsional;              // rolling friction about the axle
+    int torsional_row;             // rolling friction about the axle, −1 when absent
     bool wheel_is_a;
+    Eigen::Matrix2d W;             // slip velocity change per unit impulse of the two rows [1/kg]
+    Eigen::Vector2d free_slip;     // slip velocity before any contact impulse [m/s]
   };
   void convertWheelContact(btPersistentManifold* m, int wheel, bool wheel_is_a, const btContactSolverInfo& info);
   int wheelOf(const btCollisionObject* o) const;
+  // Row i's velocity change from the impulses so far, and per unit impulse of row j (W_ij).
+  double velocityChange(const btMultiBodySolverConstraint& i) const;
+  double coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const;
+  void applyImpulse(const btMultiBodySolverConstraint& row, double impulse_N_s);
+  btScalar solveWheelFriction(Pending& p);
 
+  ContactLaw law_ = ContactLaw::Circle;
+  double longitudinal_ratio_ = 1.0;
   std::vector<const btMultiBodyLinkCollider*> wheels_;
   std::vector<WheelContactRecord> records_;
   std::vector<Pending> pending_;
+  std::vector<char> is_wheel_row_;  // per row of m_multiBodyFrictionContactConstraints
 };
 
 }  // namespace amr

@@ -5,7 +5,9 @@
 //   {accepts_regeneration}, controller {Kp_V_per_rad_s, Ki_V_per_rad, feedforward:
 //   paper|extended|none, pose_tracking {k_x_per_s, k_y_per_m2, k_theta_per_m,
 //   deadband_m, deadband_rad}}, physics
-//   {contact_stiffness_N_per_m, contact_damping_N_s_per_m, solver_iterations, settle_s},
+//   {contact_law: circle|ellipse|pyramid (default circle, Coulomb's friction circle at each
+//   wheel), longitudinal_friction_ratio (ellipse only: μ_longitudinal/μ_lateral, dimensionless,
+//   default 1), contact_stiffness_N_per_m, contact_damping_N_s_per_m, solver_iterations, settle_s},
 //   pictures {width_px, height_px, times_s: [..], camera_distance_m, camera_elevation_deg,
 //   camera_azimuth_deg, fov_deg}, sim {dt_s, log_interval_s, gravity_m_s2}.
 // The analytic backend runs both variants (paper, extended) unless told one.

@@ -70,6 +70,11 @@ Scenario loadScenario(const std::string& path) {
   ctl.finish();
 
   const YamlMap phy = y.map("physics");
+  const std::string law = phy.choice("contact_law", {"circle", "ellipse", "pyramid"}, "circle");
+  run.physics.contact_law = law == "circle" ? ContactLaw::Circle : law == "ellipse" ? ContactLaw::Ellipse : ContactLaw::Pyramid;
+  run.physics.longitudinal_friction_ratio = phy.positive("longitudinal_friction_ratio", run.physics.longitudinal_friction_ratio);
+  if (run.physics.contact_law != ContactLaw::Ellipse && run.physics.longitudinal_friction_ratio != 1.0)
+    throw InputError(phy.at("longitudinal_friction_ratio"), "contact_law: ellipse (the circle and the pyramid grip alike both ways)");
   run.physics.contact_stiffness_N_per_m = phy.positive("contact_stiffness_N_per_m", run.physics.contact_stiffness_N_per_m);
   run.physics.contact_damping_N_s_per_m = phy.nonNegative("contact_damping_N_s_per_m", run.physics.contact_damping_N_s_per_m);
   run.physics.solver_iterations = static_cast<int>(phy.positive("solver_iterations", run.physics.solver_iterations));

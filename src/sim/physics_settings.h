@@ -2,9 +2,15 @@
 // Debian's Bullet 3.24 in the README).
 #pragma once
 
+#include "analytic/contact_law.h"
+
 namespace amr {
 
 struct PhysicsSettings {
+  ContactLaw contact_law = ContactLaw::Circle;  // Coulomb's law: see analytic/contact_law.h
+  // Ellipse only: μ_longitudinal / μ_lateral [-], μ_lateral being the combined wheel × floor
+  // friction. A ratio, so that it stays a tyre property when the floor's friction changes.
+  double longitudinal_friction_ratio = 1.0;
   // Soft wheel contacts. Rigid four-wheel contact is statically indeterminate: the solver settled
   // on a diagonal load split (~12/33/33/12 N) and the wheel speed loops fought. A tyre-like
   // stiffness spreads the load evenly; static deflection m·g/(4k) = 0.2 mm here.

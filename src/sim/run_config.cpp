@@ -12,12 +12,19 @@ void setRobot(RunConfig& cfg, RobotModel robot) {
   a.L_m = r.track_m;
   a.a_m = r.halfWheelbase();
   a.wheel_inertia_kgm2 = r.wheel_spin_inertia_kgm2 + cfg.motor.rotor_inertia_kgm2;
+  a.contact_law = cfg.physics.contact_law;
+  a.longitudinal_friction_ratio = cfg.physics.longitudinal_friction_ratio;
   // Bullet combines friction as the product μ_wheel·μ_floor and rolling friction as
   // rf_w·μ_f + rf_f·μ_w [m]; a rolling-friction length c resists with a torque c·N, a force c·N/R.
   const ContactParams& w = r.wheel_contact;
   a.mu_s = w.lateral_friction * cfg.floor.lateral_friction;
   a.mu_r = (w.rolling_friction_m * cfg.floor.lateral_friction +
             cfg.floor.rolling_friction_m * w.lateral_friction) / r.wheel_radius_m;
+}
+
+void setContactLaw(RunConfig& cfg, ContactLaw law, double longitudinal_friction_ratio) {
+  cfg.physics.contact_law = cfg.analytic.contact_law = law;
+  cfg.physics.longitudinal_friction_ratio = cfg.analytic.longitudinal_friction_ratio = longitudinal_friction_ratio;
 }
 
 void addPayload(RunConfig& cfg, double kg) {

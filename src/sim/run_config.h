@@ -47,9 +47,13 @@ struct RunConfig {
   }
 };
 
-// Sets the robot and the analytic parameters lumped from it, the floor and the motor (which must
-// be set first): m, Iz, R, L, a, J and, from Bullet's friction combination rules, μs and μr.
+// Sets the robot and the analytic parameters lumped from it, the floor, the motor and the physics
+// settings (which must be set first): m, Iz, R, L, a, J, the contact law and, from Bullet's
+// friction combination rules, μs and μr.
 void setRobot(RunConfig& cfg, RobotModel robot);
+
+// The wheel contact law for the physics backend and the extended variant that models it.
+void setContactLaw(RunConfig& cfg, ContactLaw law, double longitudinal_friction_ratio = 1.0);
 
 // Adds a payload [kg] to the root link, spread like its own mass (inertia scaled in proportion),
 // and re-lumps the model.

@@ -35,15 +35,45 @@ TEST_CASE("the paper's rolling resistance has no sign; sgn(0) = 0 for sliding") 
   CHECK(inverseDynamics(easy(Variant::Paper), -1.0, 0.0, 0.0, 0.0).F_total_N == Approx(1.0 - 0.5));
 }
 
-TEST_CASE("extended variant, by hand") {
-  // m_eff = 10 + 4·0.001/0.01 = 10.4 kg; b = 0.25, Iz_eff = 0.2 + 4·0.001·0.0625/0.01 = 0.225
+TEST_CASE("extended variant on pyramid friction, by hand") {
+  // m_eff = 10 + 4·0.001/0.01 = 10.4 kg; b_eff = b = 0.25, Iz_eff = 0.2 + 4·0.001·0.0625/0.01 = 0.225
   // F = 10.4·0.5 + 1·sgn(1) + 0.5·1 = 6.7 N
   // τ = 0.225·1 + 0.1·10·10·0.2·1 + 0.5·0.0625·2 = 0.225 + 2 + 0.0625 = 2.2875 N·m
-  const InverseResult r = inverseDynamics(easy(Variant::Extended), 1.0, 2.0, 0.5, 1.0);
+  AnalyticParams p = easy(Variant::Extended);
+  p.contact_law = ContactLaw::Pyramid;
+  const InverseResult r = inverseDynamics(p, 1.0, 2.0, 0.5, 1.0);
   CHECK(r.F_total_N == Approx(6.7).epsilon(kExact));
   CHECK(r.tau_total_Nm == Approx(2.2875).epsilon(kExact));
-  CHECK(inverseDynamics(easy(Variant::Extended), -1.0, 0.0, 0.0, 0.0).F_total_N == Approx(-1.5));
-  CHECK(inverseDynamics(easy(Variant::Extended), 0.0, 0.0, 0.0, 0.0).F_total_N == 0.0);
+  CHECK(inverseDynamics(p, -1.0, 0.0, 0.0, 0.0).F_total_N == Approx(-1.5));
+  CHECK(inverseDynamics(p, 0.0, 0.0, 0.0, 0.0).F_total_N == 0.0);
+}
+
+TEST_CASE("extended variant on Coulomb's circle, by hand") {
+  // a = 0.2, b = 0.25: a² + b² = 0.1025, b_eff = 0.1025/0.25 = 0.41 m, L_eff = 0.82 m
+  // Iz_eff = 0.2 + 0.4·0.41² = 0.26724; M = 0.1·10·10·0.2·√0.1025/0.25 = 2.561249695 N·m
+  // F = 10.4·0.5 + 1 + 0.5 = 6.7 N (both sides roll forward: 1 ± 2·0.41 > 0)
+  // τ = 0.26724·1 + 2.561249695 + 0.5·0.41²·2 = 2.996589695 N·m
+  // (18) F_r = 3.35 + τ/0.82 = 7.004377677 N
+  const AnalyticParams p = easy(Variant::Extended);
+  const InverseResult r = inverseDynamics(p, 1.0, 2.0, 0.5, 1.0);
+  CHECK(r.F_total_N == Approx(6.7).epsilon(kExact));
+  CHECK(r.tau_total_Nm == Approx(2.996589695).epsilon(1e-9));
+  CHECK(r.F_right_N == Approx(7.004377677).epsilon(1e-9));
+  // The sides turn about their centres of rotation b_eff from the centre line: (4),(5) with L_eff.
+  const AnalyticCoeffs c = coefficients(p);
+  const SideSpeeds s = wheelSpeedsFor(1.0, 2.0, c.R_m, c.L_m);
+  CHECK(s.right_rad_s == Approx(18.2).epsilon(kExact));
+  CHECK(s.left_rad_s == Approx(1.8).epsilon(kExact));
+}
+
+TEST_CASE("extended variant on an ellipse: equal coefficients are the circle; more grip along the wheel brings the unicycle closer") {
+  AnalyticParams circle = easy(Variant::Extended), ellipse = circle;
+  ellipse.contact_law = ContactLaw::Ellipse;
+  CHECK(coefficients(ellipse).L_m == coefficients(circle).L_m);
+  CHECK(coefficients(ellipse).M_slide_Nm == coefficients(circle).M_slide_Nm);
+  // μ_long = 2·μ_lat: k = 1/2, b_eff = (0.0625 + 0.25·0.04)/0.25 = 0.29 m.
+  ellipse.longitudinal_friction_ratio = 2.0;
+  CHECK(coefficients(ellipse).L_m == Approx(0.58).epsilon(kExact));
 }
 
 TEST_CASE("forward (14)-(15) under the inverse torques reproduces the imposed accelerations") {

@@ -18,13 +18,17 @@ constexpr double kStraightTorque = 0.02;
 // Acceleration: the total force does not depend on the front/rear load transfer; the motor
 // current lags the ramp by La/Ra and the PI corrects within ~30 ms of each ramp change.
 constexpr double kRampTorque = 0.03;
-// In place: the skid moment μ·N·a per wheel with aligned pyramid friction is exact; the residue is
-// the yaw-rate loop's settling and the front/rear normal-force split (CoM on the axle midline).
+// In place, pyramid: the skid moment μ·N·a per wheel with aligned pyramid friction is exact; the
+// residue is the yaw-rate loop's settling and the front/rear normal-force split (CoM on the axle
+// midline).
 constexpr double kInPlaceTorque = 0.02;
-// Arc: the centripetal force m·v·ω is carried by lateral friction, shifting sliding between the
-// axles and load between the sides, which the lumped model ignores; its share of the turning
-// moment is of order v·ω/(μs·g) = 4 % at v = 0.2 m/s, r = 0.2 m.
+// Arc: the centripetal force m·v·ω is carried by the same friction, shifting sliding between the
+// axles and load between the sides, which the lumped model ignores; its share of the friction
+// budget is of order v·ω/(μs·g) = 2 % at v = 0.1 m/s, r = 0.1 m.
 constexpr double kArcTurningTorque = 0.04;
+// ... and it turns the wheels' slip pattern, so the yaw rate at the model's wheel speeds differs
+// by a share of the same order.
+constexpr double kArcYawRate = 0.02;
 // Squares: the extended model's charge against contact physics, the design target.
 constexpr double kSquareCharge = 0.05;
 
@@ -52,8 +56,9 @@ TEST_CASE("acceleration ramp: wheel torque = (m_eff·a + μr·m·g + μv·v)·R/
     CHECK(wheelTorque(phys, 0.1, 0.5, k) == Approx(wheelTorque(model, 0.1, 0.5, k)).epsilon(kRampTorque));
 }
 
-TEST_CASE("turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R + viscous, at any heading") {
+TEST_CASE("pyramid, turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R + viscous, at any heading") {
   RunConfig c = test::defaultRun();
+  setContactLaw(c, ContactLaw::Pyramid);  // a pyramid fact: the circle's is in test_contact_law
   c.profile = test::turnInPlace(2.0, 6.0, 3.0);
   const AnalyticParams& a = c.analytic;
   const double N = a.m_kg * a.g_m_s2 / 4, b = a.L_m / 2;
@@ -69,19 +74,27 @@ TEST_CASE("turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R + viscous
   }
 }
 
-TEST_CASE("constant-radius arc: the turning torque follows the extended model") {
-  for (double radius : {0.4, 0.2}) {
+TEST_CASE("constant-radius arcs from 0.1 to 5 m: turning torque, yaw rate and wheel power follow the extended model") {
+  for (double radius : {0.1, 0.3, 1.0, 5.0}) {
     RunConfig c = test::defaultRun();
-    c.profile = test::arc(0.2, radius, 0.5, 4.0, 4.0);
+    c.profile = test::arc(0.1, radius, 0.5, 4.0, 4.0);
     c.analytic.variant = Variant::Extended;
     const BackendResult phys = runPhysics(c), model = runAnalytic(c);
     auto turning = [](const BackendResult& r) {
-      return wheelTorque(r, 2.0, 4.5, kFrontRight) + wheelTorque(r, 2.0, 4.5, kRearRight) -
-             wheelTorque(r, 2.0, 4.5, kFrontLeft) - wheelTorque(r, 2.0, 4.5, kRearLeft);
+      return wheelTorque(r, 1.5, 4.0, kFrontRight) + wheelTorque(r, 1.5, 4.0, kRearRight) -
+             wheelTorque(r, 1.5, 4.0, kFrontLeft) - wheelTorque(r, 1.5, 4.0, kRearLeft);
+    };
+    auto power = [](const BackendResult& r) {
+      return mean(r, 1.5, 4.0, [](const LogRow& x) {
+        double p = 0;
+        for (int k = 0; k < kWheels; ++k) p += x.torque_Nm[k] * x.wheel_speed_rad_s[k];
+        return p;
+      });
     };
     INFO("radius " << radius);
     CHECK(turning(phys) == Approx(turning(model)).epsilon(kArcTurningTorque));
-    CHECK(mean(phys, 2.0, 4.5, [](const LogRow& x) { return x.w_rad_s; }) == Approx(0.2 / radius).epsilon(1e-2));
+    CHECK(power(phys) == Approx(power(model)).epsilon(kArcTurningTorque));
+    CHECK(mean(phys, 1.5, 4.0, [](const LogRow& x) { return x.w_rad_s; }) == Approx(0.1 / radius).epsilon(kArcYawRate));
   }
 }
 

@@ -49,19 +49,21 @@ TEST_CASE("a payload raises the charge") {
   CHECK(runPhysics(heavy).charge_Ah > 1.3 * runPhysics(sc.run).charge_Ah);
 }
 
-TEST_CASE("a wider track lowers the in-place turning torque as a/b says") {
+TEST_CASE("a wider track lowers the in-place turning torque as a/√(a²+b²) says (Coulomb circle)") {
   RunConfig narrow = test::defaultRun(), wide = narrow;
   RobotDescription d = wide.robot.description;
   for (auto& j : d.joints) j.origin.p.y() *= 0.18 / 0.14;  // b: 0.14 → 0.18 m
   setRobot(wide, buildRobotModel(d));
   narrow.profile = wide.profile = test::turnInPlace(2.0, 6.0, 3.0);
   const BackendResult rn = runPhysics(narrow), rw = runPhysics(wide);
-  // The sliding part μ·N·R·a/b scales with 1/b; rolling resistance μr·N·R does not, and the
-  // viscous bearing drag grows with the wheel speed ω·b/R.
+  // The sliding part μ·N·R·a/√(a²+b²) falls with b (the pyramid's μ·N·R·a/b would fall faster);
+  // rolling resistance μr·N·R does not, and the viscous bearing drag grows with the rim speed
+  // ω·(a²+b²)/b.
   const AnalyticParams& a = narrow.analytic;
   const double N = a.m_kg * a.g_m_s2 / 4;
   auto predicted = [&](double b) {
-    return a.mu_s * N * a.R_m * a.a_m / b + a.mu_r * N * a.R_m + 0.25 * a.mu_v * a.R_m * 2.0 * b;
+    const double h2 = a.a_m * a.a_m + b * b;
+    return a.mu_s * N * a.R_m * a.a_m / std::sqrt(h2) + a.mu_r * N * a.R_m + 0.25 * a.mu_v * a.R_m * 2.0 * h2 / b;
   };
   CHECK(turningTorque(rw) / turningTorque(rn) == Approx(predicted(0.18) / predicted(0.14)).epsilon(0.01));
 }

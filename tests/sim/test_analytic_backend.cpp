@@ -57,12 +57,13 @@ TEST_CASE("both squares: ledger closes, tracking is tight, paper figure matches 
 }
 
 TEST_CASE("the extended variant costs less than the paper's on this robot, for known reasons") {
-  // a = 0.10 m < b = 0.14 m: the skid moment μ·m·g·a is below the paper's μ·m·g·L/2, and the
-  // paper's rolling resistance keeps pushing at rest while rotating in place.
+  // a = 0.10 m < b = 0.14 m: on Coulomb's circle the skid moment μ·m·g·a·√(a²+b²)/b is 0.88× the
+  // paper's μ·m·g·L/2, and the paper's rolling resistance keeps pushing at rest while rotating in
+  // place.
   const Scenario sc = loadScenario(kSharp);
   const ScenarioRun run = runScenario(sc, analyticOnly());
   CHECK(run.results[1].ledger.sliding_friction_J <
-        run.results[0].ledger.sliding_friction_J * (0.10 / 0.14) * 1.01);
+        run.results[0].ledger.sliding_friction_J * (0.10 * std::hypot(0.10, 0.14) / (0.14 * 0.14)) * 1.01);
   CHECK(run.results[1].charge_Ah < run.results[0].charge_Ah);
 }
 

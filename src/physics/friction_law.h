@@ -1,0 +1,67 @@
+// The friction law of one wheel contact (analytic/contact_law.h), as the solver applies it once
+// per iteration: the 2D friction impulse λ = (λ_long, λ_lat) [N·s] along the wheel's rolling
+// direction and its axle. Circle: |λ| <= μ·λn, and while sliding λ opposes the slip velocity.
+// Ellipse: (λ_long/μ_long)² + (λ_lat/μ_lat)² <= λn², the force normal to the ellipse against the
+// slip (maximum dissipation). Pyramid: each row clamped to ±μ·λn on its own, one after the other
+// (what Bullet's rows do); the force then need not oppose the slip.
+//
+// Why the projection uses the block W and not a radial clip (Bullet's implicit cone does the
+// latter): solving each row alone and clipping the pair radially reaches a fixed point where the
+// force opposes D·c, the slip c scaled row by row by each row's effective mass D = 1/W_ii, not c.
+// Along the wheel the effective mass is small (the wheel spins freely, J/R²), across it large (the
+// chassis), so the force turns sideways and traction collapses (the measured in-place yaw of a
+// few percent). Minimising ½(λ−λ*)ᵀW(λ−λ*) over the disk instead gives W(λ−λ*) = −κλ, κ >= 0:
+// the slip after the impulse is −κλ, i.e. the force opposes the slip, which is Coulomb's law.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "analytic/contact_law.h"
+
+namespace amr {
+
+// lambda: the impulse so far; slip: the slip velocity it leaves [m/s]; W: slip velocity change per
+// unit impulse [1/kg], symmetric positive definite; normal: λn [N·s]; mu_long, mu_lat [-].
+inline Eigen::Vector2d frictionImpulse(ContactLaw law, const Eigen::Vector2d& lambda,
+                                       const Eigen::Vector2d& slip, const Eigen::Matrix2d& W,
+                                       double normal, double mu_long, double mu_lat) {
+  if (normal <= 0) return Eigen::Vector2d::Zero();  // no load, no friction
+  if (law == ContactLaw::Pyramid) {
+    Eigen::Vector2d l = lambda, c = slip;
+    const double bound[2] = {mu_long * normal, mu_lat * normal};
+    for (int i = 0; i < 2; ++i) {
+      const double next = std::clamp(l[i] - c[i] / W(i, i), -bound[i], bound[i]);
+      c += W.col(i) * (next - l[i]);
+      l[i] = next;
+    }
+    return l;
+  }
+  // In scaled coordinates u = S⁻¹λ, S = diag(μ_long, μ_lat)·λn, the bound is the unit disk and
+  // the metric W' = S·W·S. Project u* = S⁻¹λ* in W': u(κ) = (W' + κI)⁻¹W'u*, |u(κ)| = 1.
+  const Eigen::Vector2d lambda_free = lambda - W.inverse() * slip;
+  const Eigen::Vector2d s(mu_long * normal, mu_lat * normal);
+  const Eigen::Vector2d u_free = lambda_free.cwiseQuotient(s);
+  if (u_free.squaredNorm() <= 1.0) return lambda_free;  // sticking
+  const Eigen::Matrix2d Ws = s.asDiagonal() * W * s.asDiagonal();
+  const Eigen::Vector2d Wu = Ws * u_free;
+  // φ(κ) = 1/|u(κ)| − 1 rises from φ(0) < 0, concave: Newton from κ = 0 approaches the root from
+  // below; the bracket [0, |W'u*|] (where |u| <= |W'u*|/κ <= 1) catches any stray step.
+  double lo = 0, hi = Wu.norm(), kappa = 0;
+  Eigen::Vector2d u = u_free;
+  for (int it = 0; it < 50; ++it) {
+    const Eigen::Matrix2d A = Ws + kappa * Eigen::Matrix2d::Identity();
+    u = A.inverse() * Wu;
+    const double n = u.norm(), phi = 1.0 / n - 1.0;
+    if (std::abs(phi) < 1e-14) break;
+    (phi < 0 ? lo : hi) = kappa;
+    const double dphi = u.dot(A.inverse() * u) / (n * n * n);
+    const double next = kappa - phi / dphi;
+    kappa = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
+  }
+  return s.cwiseProduct(u / u.norm());  // on the boundary exactly
+}
+
+}  // namespace amr
