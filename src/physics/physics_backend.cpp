@@ -21,7 +21,13 @@ BackendResult runPhysics(const RunConfig& cfg) {
   BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start,
                     cfg.motor.rotor_inertia_kgm2);
   RunAccumulator acc(cfg, cfg.pose_tracking ? "physics:tracked" : "physics");
-  std::array<WheelSpeedController, kWheels> controllers;
+  // One speed controller a side, measuring the side's mean wheel speed and commanding both its
+  // motors, as the analytic plant's sides are driven. Four integrators, one a wheel, wind up
+  // against each other on Coulomb contact: in a corner the front and rear wheels of a side carry
+  // different traction, and on the straight after it both wheels stick to the floor at the same
+  // speed, so no speed error ever unwinds them (measured on the rounded square: ±0.15-0.2 N·m
+  // held front against rear on every straight, +33 % charge on the straights).
+  std::array<WheelSpeedController, 2> controllers;  // left, right
   std::array<double, kWheels> current{};
   std::array<WheelStep, kWheels> wheels;
   std::array<double, kWheels> joint_torque{};
@@ -34,15 +40,20 @@ BackendResult runPhysics(const RunConfig& cfg) {
     const SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, L);
     InverseResult inv;
     if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2);
+    VoltageCommand side_command[2];
+    for (int side = 0; side < 2; ++side) {
+      const int front = side == 0 ? kFrontLeft : kFrontRight, rear = side == 0 ? kRearLeft : kRearRight;
+      const double w_side = 0.5 * (robot.wheelSpeed(front) + robot.wheelSpeed(rear));
+      side_command[side] = controllers[side].update(motor, cfg.driver, cfg.gains,
+                                                    side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
+                                                    0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+    }
     for (int k = 0; k < kWheels; ++k) {
-      const bool left = isLeft(k);
       const double w = robot.wheelSpeed(k);
       WheelStep& ws = wheels[k];
       ws.w_rad_s = w;
       ws.i0_A = current[k];
-      ws.command = controllers[k].update(motor, cfg.driver, cfg.gains,
-                                         left ? target.left_rad_s : target.right_rad_s, w,
-                                         0.5 * (left ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+      ws.command = side_command[isLeft(k) ? 0 : 1];
       ws.motor = motor.step(current[k], ws.command.V, w);
       current[k] = ws.motor.i_end_A;
       joint_torque[k] = ws.motor.torque_Nm - c_bearing_Nm_s * w;
