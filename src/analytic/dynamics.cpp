@@ -1,5 +1,6 @@
 #include "analytic/dynamics.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -87,6 +88,68 @@ BodyVelocity ForwardStepper::step(const BodyVelocity& s, double tl, double tr) c
   const double turn = turn_arm_ * (tr - tl);  // (15): (L/2R)(τr − τl)
   n.w_rad_s = coulombAxisStep(s.w_rad_s, w_.gain, w_.decay, turn - roll.M_Nm, c_.M_slide_Nm);
   return n;
+}
+
+namespace {
+SideSlip lumpedSideSlip(const AnalyticCoeffs& c, double v, double w) {
+  return {v - 0.5 * w * c.L_m, v + 0.5 * w * c.L_m, 0.0};
+}
+
+// The residual of the three balances at x = (u_left, u_right, v_y): friction minus demand.
+Eigen::Vector3d slipResidual(const AnalyticParams& p, const Eigen::Vector3d& x, double v, double w,
+                             double dv, double dw) {
+  const double b = 0.5 * p.L_m, N = 0.25 * p.m_kg * p.g_m_s2, eps = kSlipRegularisation_m_s;
+  const double mu_lat = p.mu_s, mu_long = p.contact_law == ContactLaw::Ellipse ? p.longitudinal_friction_ratio * p.mu_s : p.mu_s;
+  Eigen::Vector3d r(-p.m_kg * (dv - w * x[2]), -p.m_kg * v * w, -p.Iz_kgm2 * dw);
+  for (const double xi : {p.a_m, -p.a_m})
+    for (const double yi : {b, -b}) {
+      const double u = yi > 0 ? x[0] : x[1];
+      // Slip of the contact over the floor, and the force on the robot normal to the friction
+      // ellipse against it (the circle when μ_long = μ_lat).
+      const double sx = v - w * yi - u, sy = x[2] + w * xi;
+      const double gx = mu_long * mu_long * sx, gy = mu_lat * mu_lat * sy;
+      const double n = std::sqrt(mu_long * mu_long * sx * sx + mu_lat * mu_lat * sy * sy + mu_lat * mu_lat * eps * eps);
+      const double fx = -N * gx / n, fy = -N * gy / n;
+      r += Eigen::Vector3d(fx, fy, xi * fy - yi * fx);
+    }
+  return r;
+}
+}  // namespace
+
+SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv, double dw, const SideSlip& guess) {
+  const SideSlip lumped = lumpedSideSlip(coefficients(p), v, w);
+  if (p.contact_law == ContactLaw::Pyramid) return lumped;
+  // Start from the better of the guess and the lumped kinematics.
+  Eigen::Vector3d x(guess.u_left_m_s, guess.u_right_m_s, guess.v_lateral_m_s);
+  Eigen::Vector3d r = slipResidual(p, x, v, w, dv, dw);
+  const Eigen::Vector3d x_lumped(lumped.u_left_m_s, lumped.u_right_m_s, 0.0);
+  const Eigen::Vector3d r_lumped = slipResidual(p, x_lumped, v, w, dv, dw);
+  if (r_lumped.norm() < r.norm()) {
+    x = x_lumped;
+    r = r_lumped;
+  }
+  const double scale = p.mu_s * p.m_kg * p.g_m_s2;  // the friction budget [N]
+  for (int it = 0; it < 30 && r.norm() > 1e-12 * scale; ++it) {
+    Eigen::Matrix3d J;
+    const double h = 1e-3 * kSlipRegularisation_m_s;
+    for (int j = 0; j < 3; ++j) {
+      Eigen::Vector3d xh = x;
+      xh[j] += h;
+      J.col(j) = (slipResidual(p, xh, v, w, dv, dw) - r) / h;
+    }
+    const Eigen::Vector3d step = J.fullPivLu().solve(-r);
+    double t = 1;  // halve the step until the residual falls
+    for (; t > 1e-6; t *= 0.5) {
+      const Eigen::Vector3d r_t = slipResidual(p, x + t * step, v, w, dv, dw);
+      if (r_t.norm() < r.norm()) {
+        x += t * step;
+        r = r_t;
+        break;
+      }
+    }
+    if (t <= 1e-6) break;  // no descent: the demand exceeds the friction
+  }
+  return {x[0], x[1], x[2]};
 }
 
 }  // namespace amr

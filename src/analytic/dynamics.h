@@ -114,6 +114,28 @@ class ForwardStepper {
   double inv_R_, turn_arm_;  // 1/R and L/(2R)
 };
 
+// The extended variant's wheel kinematics beyond the lumped track L_eff: the side rim speeds
+// [m/s] and the lateral velocity of the centre [m/s, +left] at which the Coulomb forces of the
+// four wheels (circle or ellipse, equal loads m·g/4) supply m·(dv/dt − ω·v_y) along the robot,
+// the centripetal m·v·ω across it and Iz·dω/dt about z, quasi-steadily (dv_y/dt neglected).
+// Without accelerations and centripetal load it is L_eff exactly; in a yaw ramp the wheels must
+// spin ahead of ω·b_eff for the friction to turn the robot, and on an arc the centripetal force
+// takes friction from the turn (the chassis slips outwards; the sides' centres of rotation move
+// in or out with a/b). Above some lateral acceleration no steady state exists (the robot
+// spirals out): 9 % of μs·g for a = 0.2, b = 0.25 m at 2 rad/s, beyond 16 % for a = 0.10,
+// b = 0.14 m (the rounded square's corners), found by continuation in v.
+// The pyramid's longitudinal friction sticks at the unicycle speeds: L_eff = L, v_y from the rest.
+struct SideSlip {
+  double u_left_m_s = 0, u_right_m_s = 0, v_lateral_m_s = 0;
+};
+// Slip speeds [m/s] below which Coulomb's force direction is regularised (a stiff creep): far
+// below the slips of any turn (ω·a, 1 mm/s at 0.01 rad/s), far above the solve's rounding.
+constexpr double kSlipRegularisation_m_s = 1e-5;
+// Newton's method from the better of `guess` (the previous step's answer) and the lumped
+// kinematics v ∓ ω·L_eff/2; returns the best iterate when the demand exceeds what the friction
+// can supply.
+SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv_dt, double dw_dt, const SideSlip& guess);
+
 inline BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tau_left,
                                 double tau_right, double dt) {
   return ForwardStepper(c, dt).step(s, tau_left, tau_right);

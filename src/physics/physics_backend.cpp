@@ -36,8 +36,17 @@ BackendResult runPhysics(const RunConfig& cfg) {
   // targets follow `cmd` (tracking-corrected or not); the feed-forward follows the plan `ref`:
   // its Coulomb terms switch with sgn(ω), and a tracker's small ω corrections would toggle the
   // whole sliding moment (±0.42 N·m a motor here), doubling the charge with no gain in tracking.
+  // The extended model's side speeds also carry the slip that yaw accelerations and the
+  // centripetal load ask of Coulomb friction (sideSlip, dynamics.h), warm-started step to step.
+  const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
+  const bool slip_aware = cfg.feedforward == Variant::Extended;
+  SideSlip slip;
   auto control = [&](const Command& cmd, const Command& ref) {
-    const SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, L);
+    SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, L);
+    if (slip_aware) {
+      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip);
+      target = {slip.u_left_m_s / R, slip.u_right_m_s / R};
+    }
     InverseResult inv;
     if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2);
     VoltageCommand side_command[2];

@@ -107,3 +107,20 @@ TEST_CASE("kinematics (4)-(5) and their inverse") {
   CHECK(v == Approx(1.0));
   CHECK(w == Approx(2.0));
 }
+
+TEST_CASE("side slip on Coulomb's circle: L_eff in a steady turn in place; ahead of it in a yaw ramp; outwards on an arc") {
+  const AnalyticParams p = easy(Variant::Extended);  // b_eff = 0.41 m
+  // The regularisation over 1e-5 m/s against slips of ω·a = 0.4 m/s: a 1e-10 effect.
+  constexpr double kRegularised = 1e-8;
+  const SideSlip steady = sideSlip(p, 0.0, 2.0, 0.0, 0.0, {});
+  CHECK(steady.u_right_m_s == Approx(2.0 * 0.41).epsilon(kRegularised));
+  CHECK(steady.u_left_m_s == Approx(-2.0 * 0.41).epsilon(kRegularised));
+  CHECK(std::abs(steady.v_lateral_m_s) < 1e-9);
+  // A yaw acceleration needs a friction moment Iz·dω/dt: the wheels spin faster than ω·b_eff.
+  CHECK(sideSlip(p, 0.0, 2.0, 0.0, 1.0, steady).u_right_m_s > 2.0 * 0.41 * 1.001);
+  // On an arc the centripetal force m·v·ω takes friction from the turn: the chassis slips
+  // outwards (to the right in a left turn) and the sides' centres of rotation move.
+  const SideSlip arc = sideSlip(p, 0.02, 2.0, 0.0, 0.0, steady);  // v·ω = 4 % of μs·g
+  CHECK(arc.u_right_m_s - arc.u_left_m_s != Approx(2.0 * 0.82).epsilon(1e-3));
+  CHECK(arc.v_lateral_m_s < 0);
+}
