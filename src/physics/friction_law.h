@@ -9,9 +9,12 @@
 // latter): solving each row alone and clipping the pair radially reaches a fixed point where the
 // force opposes D·c, the slip c scaled row by row by each row's effective mass D = 1/W_ii, not c.
 // Along the wheel the effective mass is small (the wheel spins freely, J/R²), across it large (the
-// chassis), so the force turns sideways and traction collapses (the measured in-place yaw of a
-// few percent). Minimising ½(λ−λ*)ᵀW(λ−λ*) over the disk instead gives W(λ−λ*) = −κλ, κ >= 0:
-// the slip after the impulse is −κλ, i.e. the force opposes the slip, which is Coulomb's law.
+// chassis), so the contact tolerates the wrong slip. Measured in place with aligned rows, the
+// wheels held at the circle's rim speed 0.423 m/s: the radial clip yawed at 0.555 rad/s, this
+// projection at the 2.000 rad/s Coulomb's law gives, at the same torque (the steady force points
+// at the centre either way; only the slip under it differs). Minimising ½(λ−λ*)ᵀW(λ−λ*) over the
+// disk gives W(λ−λ*) = −κλ, κ >= 0: the slip after the impulse is −κλ, i.e. the force opposes the
+// slip, which is Coulomb's law (maximum dissipation).
 #pragma once
 
 #include <Eigen/Core>

@@ -11,9 +11,7 @@ namespace amr {
 BackendResult runPhysics(const RunConfig& cfg) {
   const double dt = cfg.dt_s;
   const AnalyticCoeffs ff = coefficients(cfg.analyticAs(cfg.feedforward));
-  // Wheel-speed targets from the feed-forward model's kinematics: the extended variant's track
-  // L_eff is the one the wheels' contact law makes the robot turn with (b_eff, dynamics.h).
-  const double R = cfg.analytic.R_m, L = ff.L_m;
+  const double R = cfg.analytic.R_m;
   // Viscous drag μv as bearing drag at each wheel, c·(R·ω) per unit rim speed with c = μv/4:
   // μv·v on a straight line and μv·b_eff²·ω in a turn, the extended variant's terms.
   const double c_bearing_Nm_s = 0.25 * cfg.analytic.mu_v * R * R;
@@ -36,16 +34,19 @@ BackendResult runPhysics(const RunConfig& cfg) {
   // targets follow `cmd` (tracking-corrected or not); the feed-forward follows the plan `ref`:
   // its Coulomb terms switch with sgn(ω), and a tracker's small ω corrections would toggle the
   // whole sliding moment (±0.42 N·m a motor here), doubling the charge with no gain in tracking.
-  // The extended model's side speeds also carry the slip that yaw accelerations and the
-  // centripetal load ask of Coulomb friction (sideSlip, dynamics.h), warm-started step to step.
+  // Wheel-speed targets from the feed-forward model's kinematics: the paper's unicycle (4)-(5),
+  // or the extended model's side speeds, which carry the slip that the contact law, the yaw
+  // accelerations and the centripetal load ask of the friction (sideSlip, dynamics.h; warm-started
+  // step to step).
   const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
-  const bool slip_aware = cfg.feedforward == Variant::Extended;
   SideSlip slip;
   auto control = [&](const Command& cmd, const Command& ref) {
-    SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, L);
-    if (slip_aware) {
+    SideSpeeds target;
+    if (cfg.feedforward == Variant::Extended) {
       slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip);
       target = {slip.u_left_m_s / R, slip.u_right_m_s / R};
+    } else {
+      target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, ff.L_m);
     }
     InverseResult inv;
     if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2);

@@ -26,7 +26,7 @@ TEST_CASE("eqs (16)-(21) as written, by hand") {
   CHECK(r.tau_left_Nm == Approx(-0.415).epsilon(kExact));
 }
 
-TEST_CASE("the paper's rolling resistance has no sign; sgn(0) = 0 for sliding") {
+TEST_CASE("the paper's rolling resistance has no sign, and sgn(0) = 0 for sliding") {
   // At rest: F = μr·m·g = 1 N pushes forward to hold against (8) as written; no sliding moment.
   const InverseResult r = inverseDynamics(easy(Variant::Paper), 0.0, 0.0, 0.0, 0.0);
   CHECK(r.F_total_N == Approx(1.0).epsilon(kExact));
@@ -66,7 +66,7 @@ TEST_CASE("extended variant on Coulomb's circle, by hand") {
   CHECK(s.left_rad_s == Approx(1.8).epsilon(kExact));
 }
 
-TEST_CASE("extended variant on an ellipse: equal coefficients are the circle; more grip along the wheel brings the unicycle closer") {
+TEST_CASE("extended variant on an ellipse: equal coefficients are the circle, more grip along the wheel brings the unicycle closer") {
   AnalyticParams circle = easy(Variant::Extended), ellipse = circle;
   ellipse.contact_law = ContactLaw::Ellipse;
   CHECK(coefficients(ellipse).L_m == coefficients(circle).L_m);
@@ -108,7 +108,7 @@ TEST_CASE("kinematics (4)-(5) and their inverse") {
   CHECK(w == Approx(2.0));
 }
 
-TEST_CASE("side slip on Coulomb's circle: L_eff in a steady turn in place; ahead of it in a yaw ramp; outwards on an arc") {
+TEST_CASE("side slip on Coulomb's circle: L_eff in a steady turn in place, ahead of it in a yaw ramp, outwards on an arc") {
   const AnalyticParams p = easy(Variant::Extended);  // b_eff = 0.41 m
   // The regularisation over 1e-5 m/s against slips of ω·a = 0.4 m/s: a 1e-10 effect.
   constexpr double kRegularised = 1e-8;

@@ -94,7 +94,7 @@ TEST_CASE("the ellipse with equal coefficients along and across the wheel is the
   CHECK(backendJson(runPhysics(ellipse)).dump() == backendJson(runPhysics(circle)).dump());
 }
 
-TEST_CASE("Coulomb: each wheel's resultant friction stays within μN and opposes its slip; the pyramid exceeds μN") {
+TEST_CASE("Coulomb: each wheel's resultant friction stays within μN and opposes its slip, while the pyramid exceeds μN") {
   const RunConfig base = test::defaultRun();
   const double mu = base.analytic.mu_s;  // the combined wheel × floor friction
   auto worst = [&](ContactLaw law, double& min_cos) {

@@ -98,7 +98,7 @@ TEST_CASE("constant-radius arcs from 0.1 to 5 m: turning torque, yaw rate and wh
   }
 }
 
-TEST_CASE("the 1 m squares: extended charge within 5 % of physics; ledger measured, closing") {
+TEST_CASE("the 1 m squares: extended charge within 5 % of physics, ledger measured and closing") {
   for (const char* file : {"square_sharp_corners", "square_rounded_corners"}) {
     const Scenario sc = loadScenario(std::string(AMRTWIN_SOURCE_DIR "/worlds/") + file + ".yaml");
     RunOptions opt;
