@@ -1,7 +1,8 @@
 // The wheel contact law: Coulomb's friction circle (the default), the ellipse, and the pyramid
-// kept as a named option. Closed forms of the in-place turn for wheels at (±a, ±b) with equal
-// loads N, turning at ω (the friction at each wheel then points at the centre, its slip
-// velocity is radial, and no yaw moment remains from sliding friction):
+// kept as a named option (its in-place fact is in test_engine_vs_model). Closed forms of the
+// circle's in-place turn for wheels at (±a, ±b) with equal loads N, turning at ω (the friction at
+// each wheel then points at the centre, its slip velocity is radial, and no yaw moment remains
+// from sliding friction):
 //   rim speed u = ω(a²+b²)/b,  drive torque μ·N·R·a/√(a²+b²),  sliding power μ·N·ω·a·√(a²+b²)/b.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -54,22 +55,27 @@ RunConfig longRobot() {
 }
 }  // namespace
 
-TEST_CASE("circle, in place: rim speed, drive torque and power follow Coulomb's closed forms at any heading") {
-  const RunConfig c = test::defaultRun();
-  const AnalyticParams& p = c.analytic;
-  const double a = p.a_m, b = p.L_m / 2, R = p.R_m, N = p.m_kg * p.g_m_s2 / 4;
-  const double c_bearing = 0.25 * p.mu_v * R * R;  // as the backend applies it [N·m·s]
-  const double hyp = std::hypot(a, b);
-  for (double heading : {0.0, 0.5, 1.2}) {
-    const InPlace t = turnInPlace(c, heading);
-    INFO("heading " << heading << ", yaw rate " << t.yaw_rad_s);
-    for (int k = 0; k < kWheels; ++k) {
-      const double w = t.speed_rad_s[k];
-      const double parasitic_Nm = p.mu_r * N * R + c_bearing * w;  // rolling resistance, bearing drag
-      CHECK(R * w == Approx(t.yaw_rad_s * hyp * hyp / b).epsilon(kInPlaceClosedForm));
-      CHECK(t.torque_Nm[k] == Approx(p.mu_s * N * R * a / hyp + parasitic_Nm).epsilon(kInPlaceClosedForm));
-      CHECK(t.torque_Nm[k] * w ==
-            Approx(p.mu_s * N * t.yaw_rad_s * a * hyp / b + parasitic_Nm * w).epsilon(kInPlaceClosedForm));
+TEST_CASE("circle and ellipse, in place: rim speed, drive torque and power follow the closed forms at any heading") {
+  // The ellipse with k = μ_lat/μ_long: the same balance with b² + k²a² for a² + b², so
+  // u = ω(b² + k²a²)/b, torque μ_lat·N·R·a/√(b² + k²a²), power μ_lat·N·ω·a·√(b² + k²a²)/b.
+  for (const double ratio : {1.0, 1.25}) {
+    RunConfig c = test::defaultRun();
+    if (ratio != 1.0) setContactLaw(c, ContactLaw::Ellipse, ratio);
+    const AnalyticParams& p = c.analytic;
+    const double a = p.a_m, b = p.L_m / 2, R = p.R_m, N = p.m_kg * p.g_m_s2 / 4;
+    const double c_bearing = 0.25 * p.mu_v * R * R;  // as the backend applies it [N·m·s]
+    const double hyp = std::hypot(b, a / ratio);
+    for (double heading : {0.0, 0.5, 1.2}) {
+      const InPlace t = turnInPlace(c, heading);
+      INFO("μ_long/μ_lat " << ratio << ", heading " << heading << ", yaw rate " << t.yaw_rad_s);
+      for (int k = 0; k < kWheels; ++k) {
+        const double w = t.speed_rad_s[k];
+        const double parasitic_Nm = p.mu_r * N * R + c_bearing * w;  // rolling resistance, bearing drag
+        CHECK(R * w == Approx(t.yaw_rad_s * hyp * hyp / b).epsilon(kInPlaceClosedForm));
+        CHECK(t.torque_Nm[k] == Approx(p.mu_s * N * R * a / hyp + parasitic_Nm).epsilon(kInPlaceClosedForm));
+        CHECK(t.torque_Nm[k] * w ==
+              Approx(p.mu_s * N * t.yaw_rad_s * a * hyp / b + parasitic_Nm * w).epsilon(kInPlaceClosedForm));
+      }
     }
   }
 }
