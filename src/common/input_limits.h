@@ -84,6 +84,7 @@ constexpr Range kGearboxEfficiency{0, 1.0 + 1e-9, "", "a gearbox cannot output m
 // --- Contact physics -----------------------------------------------------------------------------
 constexpr Range kContactStiffness_N_per_m{1e2, 1e9, "N/m", "from a soft tyre to steel on steel"};
 constexpr Range kContactDamping_N_s_per_m{0, 1e7, "N*s/m", "critical damping of the stiffest"};
+constexpr Range kLongitudinalFrictionRatio{0.2, 5, "", "mu_long/mu_lat of real tyres lies near 1"};
 constexpr Range kSolverIterations{1, 1000, "", "20 gives the torque to 1e-5 N*m (measured)"};
 constexpr Range kSettle_s{0, 10, "s", "soft contacts settle in a fraction of a second"};
 

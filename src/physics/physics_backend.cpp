@@ -12,16 +12,22 @@ namespace amr {
 BackendResult runPhysics(const RunConfig& cfg) {
   const double dt = cfg.dt_s;
   const AnalyticCoeffs ff = coefficients(cfg.analyticAs(cfg.feedforward));
-  const double R = cfg.analytic.R_m, L = cfg.analytic.L_m;
+  const double R = cfg.analytic.R_m;
   // Viscous drag μv as bearing drag at each wheel, c·(R·ω) per unit rim speed with c = μv/4:
-  // μv·v on a straight line and μv·b²·ω in a turn, the extended variant's terms.
+  // μv·v on a straight line and μv·b_eff²·ω in a turn, the extended variant's terms.
   const double c_bearing_Nm_s = 0.25 * cfg.analytic.mu_v * R * R;
   const MotorIntegrator motor(cfg.motor, dt);
   BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start,
                     cfg.motor.rotor_inertia_kgm2);
   RunAccumulator acc(cfg, cfg.pose_tracking ? "physics:tracked" : "physics");
   const StateCheck check(cfg, acc.result().backend, true);
-  std::array<WheelSpeedController, kWheels> controllers;
+  // One speed controller a side, measuring the side's mean wheel speed and commanding both its
+  // motors, as the analytic plant's sides are driven. Four integrators, one a wheel, wind up
+  // against each other on Coulomb contact: in a corner the front and rear wheels of a side carry
+  // different traction, and on the straight after it both wheels stick to the floor at the same
+  // speed, so no speed error ever unwinds them (measured on the rounded square: ±0.15-0.2 N·m
+  // held front against rear on every straight, +33 % charge on the straights).
+  std::array<WheelSpeedController, 2> controllers;  // left, right
   std::array<double, kWheels> current{};
   std::array<WheelStep, kWheels> wheels;
   std::array<double, kWheels> joint_torque{};
@@ -30,19 +36,36 @@ BackendResult runPhysics(const RunConfig& cfg) {
   // targets follow `cmd` (tracking-corrected or not); the feed-forward follows the plan `ref`:
   // its Coulomb terms switch with sgn(ω), and a tracker's small ω corrections would toggle the
   // whole sliding moment (±0.42 N·m a motor here), doubling the charge with no gain in tracking.
+  // Wheel-speed targets from the feed-forward model's kinematics: the paper's unicycle (4)-(5),
+  // or the extended model's side speeds, which carry the slip that the contact law, the yaw
+  // accelerations and the centripetal load ask of the friction (sideSlip, dynamics.h; warm-started
+  // step to step).
+  const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
+  SideSlip slip;
   auto control = [&](const Command& cmd, const Command& ref) {
-    const SideSpeeds target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, L);
+    SideSpeeds target;
+    if (cfg.feedforward == Variant::Extended) {
+      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip);
+      target = {slip.u_left_m_s / R, slip.u_right_m_s / R};
+    } else {
+      target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, ff.L_m);
+    }
     InverseResult inv;
     if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2);
+    VoltageCommand side_command[2];
+    for (int side = 0; side < 2; ++side) {
+      const int front = side == 0 ? kFrontLeft : kFrontRight, rear = side == 0 ? kRearLeft : kRearRight;
+      const double w_side = 0.5 * (robot.wheelSpeed(front) + robot.wheelSpeed(rear));
+      side_command[side] = controllers[side].update(motor, cfg.driver, cfg.gains,
+                                                    side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
+                                                    0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+    }
     for (int k = 0; k < kWheels; ++k) {
-      const bool left = isLeft(k);
       const double w = robot.wheelSpeed(k);
       WheelStep& ws = wheels[k];
       ws.w_rad_s = w;
       ws.i0_A = current[k];
-      ws.command = controllers[k].update(motor, cfg.driver, cfg.gains,
-                                         left ? target.left_rad_s : target.right_rad_s, w,
-                                         0.5 * (left ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+      ws.command = side_command[isLeft(k) ? 0 : 1];
       ws.motor = motor.step(current[k], ws.command.V, w);
       current[k] = ws.motor.i_end_A;
       joint_torque[k] = ws.motor.torque_Nm - c_bearing_Nm_s * w;

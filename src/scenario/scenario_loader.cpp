@@ -163,6 +163,12 @@ Scenario loadScenario(const std::string& path) {
   ctl.finish();
 
   const YamlMap phy = y.map("physics");
+  const std::string law = phy.choice("contact_law", {"circle", "ellipse", "pyramid"}, "circle");
+  run.physics.contact_law = law == "circle" ? ContactLaw::Circle : law == "ellipse" ? ContactLaw::Ellipse : ContactLaw::Pyramid;
+  run.physics.longitudinal_friction_ratio = phy.number("longitudinal_friction_ratio", run.physics.longitudinal_friction_ratio,
+                                                       limits::kLongitudinalFrictionRatio);
+  if (run.physics.contact_law != ContactLaw::Ellipse && run.physics.longitudinal_friction_ratio != 1.0)
+    throw InputError(phy.at("longitudinal_friction_ratio"), "contact_law: ellipse (the circle and the pyramid grip alike both ways)");
   run.physics.contact_stiffness_N_per_m =
       phy.number("contact_stiffness_N_per_m", run.physics.contact_stiffness_N_per_m,
                  limits::kContactStiffness_N_per_m);
