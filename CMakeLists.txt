@@ -25,6 +25,10 @@ endif()
 # Determinism: no fused multiply-add contraction, so the same inputs give the same bits.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -ffp-contract=off)
+option(AMRTWIN_WERROR "treat warnings as errors (the CI's checked build)" OFF)
+if(AMRTWIN_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
