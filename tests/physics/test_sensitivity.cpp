@@ -10,6 +10,16 @@ using namespace amr;
 using test::mean;
 
 namespace {
+// μ 1.0 → 0.6 scales the sliding part of the in-place torque by 0.6 and leaves rolling
+// resistance and bearing drag (~10 % of it) alone: the torque falls below 0.7×.
+constexpr double kLowFrictionTorqueAtMost = 0.7;
+// 5 kg on 8 kg is +62 % mass: sliding, rolling and acceleration forces scale with it and copper
+// loss with their square, the motors' idle friction does not: at least +30 % charge.
+constexpr double kPayloadChargeAtLeast = 1.3;
+// In place, the lumped sliding, rolling and drag terms are the circle's closed forms; 1 % covers
+// the soft contacts' small load shift under the turning torque.
+constexpr double kTrackScaling = 0.01;
+
 double turningTorque(const BackendResult& r) {
   double s = 0;
   for (int k = 0; k < kWheels; ++k) s += std::abs(mean(r, 1.0, 3.0, [k](const LogRow& x) { return x.torque_Nm[k]; }));
@@ -33,7 +43,7 @@ TEST_CASE("a lower floor friction lowers the turning torque and raises the slip"
   hi.profile = lo.profile = test::turnInPlace(2.0, 6.0, 3.0);
   const BackendResult rh = runPhysics(hi), rl = runPhysics(lo);
   // The skid moment scales with μ: 0.6× on the sliding part of the torque.
-  CHECK(turningTorque(rl) < 0.7 * turningTorque(rh));
+  CHECK(turningTorque(rl) < kLowFrictionTorqueAtMost * turningTorque(rh));
   const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
   RunConfig a = sc.run, b = sc.run;
   b.floor.lateral_friction = 0.4;
@@ -46,7 +56,7 @@ TEST_CASE("a payload raises the charge") {
   RunConfig heavy = sc.run;
   addPayload(heavy, 5.0);
   CHECK(heavy.analytic.m_kg == Approx(13.0));
-  CHECK(runPhysics(heavy).charge_Ah > 1.3 * runPhysics(sc.run).charge_Ah);
+  CHECK(runPhysics(heavy).charge_Ah > kPayloadChargeAtLeast * runPhysics(sc.run).charge_Ah);
 }
 
 TEST_CASE("a wider track lowers the in-place turning torque as a/√(a²+b²) says (Coulomb circle)") {
@@ -65,7 +75,7 @@ TEST_CASE("a wider track lowers the in-place turning torque as a/√(a²+b²) sa
     const double h2 = a.a_m * a.a_m + b * b;
     return a.mu_s * N * a.R_m * a.a_m / std::sqrt(h2) + a.mu_r * N * a.R_m + 0.25 * a.mu_v * a.R_m * 2.0 * h2 / b;
   };
-  CHECK(turningTorque(rw) / turningTorque(rn) == Approx(predicted(0.18) / predicted(0.14)).epsilon(0.01));
+  CHECK(turningTorque(rw) / turningTorque(rn) == Approx(predicted(0.18) / predicted(0.14)).epsilon(kTrackScaling));
 }
 
 TEST_CASE("two identical physics runs give identical results") {
