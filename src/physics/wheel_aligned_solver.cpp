@@ -115,27 +115,24 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
   }
 }
 
-// Both sides of a row: a multibody side by its Jacobian; a static side (the floor) moves not.
-double WheelAlignedSolver::velocityChange(const btMultiBodySolverConstraint& i) const {
+// Σ J·x over both sides of row i, x read from index xa for side A and xb for side B; a static side
+// (the floor) moves not.
+double WheelAlignedSolver::jacobianDot(const btMultiBodySolverConstraint& i, const btAlignedObjectArray<btScalar>& x,
+                                       int xa, int xb) const {
   double s = 0;
   if (i.m_multiBodyA)
-    for (int k = 0; k < i.m_multiBodyA->getNumDofs() + 6; ++k)
-      s += m_data.m_jacobians[i.m_jacAindex + k] * m_data.m_deltaVelocities[i.m_deltaVelAindex + k];
+    for (int k = 0; k < i.m_multiBodyA->getNumDofs() + 6; ++k) s += m_data.m_jacobians[i.m_jacAindex + k] * x[xa + k];
   if (i.m_multiBodyB)
-    for (int k = 0; k < i.m_multiBodyB->getNumDofs() + 6; ++k)
-      s += m_data.m_jacobians[i.m_jacBindex + k] * m_data.m_deltaVelocities[i.m_deltaVelBindex + k];
+    for (int k = 0; k < i.m_multiBodyB->getNumDofs() + 6; ++k) s += m_data.m_jacobians[i.m_jacBindex + k] * x[xb + k];
   return s;
 }
 
+double WheelAlignedSolver::velocityChange(const btMultiBodySolverConstraint& i) const {
+  return jacobianDot(i, m_data.m_deltaVelocities, i.m_deltaVelAindex, i.m_deltaVelBindex);
+}
+
 double WheelAlignedSolver::coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const {
-  double s = 0;
-  if (i.m_multiBodyA)
-    for (int k = 0; k < i.m_multiBodyA->getNumDofs() + 6; ++k)
-      s += m_data.m_jacobians[i.m_jacAindex + k] * m_data.m_deltaVelocitiesUnitImpulse[j.m_jacAindex + k];
-  if (i.m_multiBodyB)
-    for (int k = 0; k < i.m_multiBodyB->getNumDofs() + 6; ++k)
-      s += m_data.m_jacobians[i.m_jacBindex + k] * m_data.m_deltaVelocitiesUnitImpulse[j.m_jacBindex + k];
-  return s;
+  return jacobianDot(i, m_data.m_deltaVelocitiesUnitImpulse, j.m_jacAindex, j.m_jacBindex);
 }
 
 // As Bullet's row solver does: the solver's velocity deltas, and the multibody's velocities

@@ -72,6 +72,8 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   void convertWheelContact(btPersistentManifold* m, int wheel, bool wheel_is_a, const btContactSolverInfo& info);
   int wheelOf(const btCollisionObject* o) const;
   // Row i's velocity change from the impulses so far, and per unit impulse of row j (W_ij).
+  double jacobianDot(const btMultiBodySolverConstraint& i, const btAlignedObjectArray<btScalar>& x, int xa,
+                     int xb) const;
   double velocityChange(const btMultiBodySolverConstraint& i) const;
   double coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const;
   void applyImpulse(const btMultiBodySolverConstraint& row, double impulse_N_s);

@@ -3,29 +3,7 @@
 # and no output folder or file, not even a half-written one.
 set -u
 amrtwin=$1 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-
-expect_refusal() {  # name, expected message part, output path that must not appear, command...
-  local name=$1 want=$2 out=$3
-  shift 3
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local rc=$?
-  if ((rc == 0)); then echo "FAIL $name: exit 0"; fail=1; fi
-  if ! grep -qF -- "$want" "$work/stderr"; then
-    echo "FAIL $name: stderr lacks '$want':"; cat "$work/stderr"; fail=1
-  fi
-  if [[ -e $out ]] || compgen -G "$(dirname "$out")/.$(basename "$out").amrtwin-*" >/dev/null; then
-    echo "FAIL $name: '$out' (or its staging folder) exists"; fail=1
-  fi
-  ((fail)) || echo "ok   $name"
-}
-
-cp "$src/urdf/amr_skid4.urdf" "$work/robot.urdf"
-cp "$src/urdf/motors/pololu_37d_12v_50to1.yaml" "$work/motor.yaml"
-sed -e 's#../urdf/amr_skid4.urdf#robot.urdf#' -e 's#../urdf/motors/pololu_37d_12v_50to1.yaml#motor.yaml#' \
-  "$src/worlds/square_sharp_corners.yaml" >"$work/good.yaml"
+source "$(dirname "$0")/refusal_lib.sh"
 
 expect_refusal missing-file "no/such.yaml: expected an existing, readable file" "$work/out1" \
   "$amrtwin" run "$work/no/such.yaml" --out "$work/out1"

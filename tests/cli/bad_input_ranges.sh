@@ -4,28 +4,7 @@
 # never printed) and with no output file or folder.
 set -u
 amrtwin=$1 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-
-expect_refusal() {  # name, expected message part, output path that must not appear, command...
-  local name=$1 want=$2 out=$3 bad=0
-  shift 3
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local rc=$?
-  if ((rc != 2)); then echo "FAIL $name: exit $rc, expected 2"; bad=1; fi
-  if ! grep -qF -- "$want" "$work/stderr"; then echo "FAIL $name: stderr lacks '$want':"; cat "$work/stderr"; bad=1; fi
-  if grep -q "^running " "$work/stderr"; then echo "FAIL $name: refused only after work started"; bad=1; fi
-  if [[ -e $out ]] || compgen -G "$(dirname "$out")/.$(basename "$out").partial*" >/dev/null; then
-    echo "FAIL $name: '$out' (or its staging) exists"; bad=1
-  fi
-  ((bad)) && fail=1 || echo "ok   $name"
-}
-
-cp "$src/urdf/amr_skid4.urdf" "$work/robot.urdf"
-cp "$src/urdf/motors/pololu_37d_12v_50to1.yaml" "$work/motor.yaml"
-sed -e 's#../urdf/amr_skid4.urdf#robot.urdf#' -e 's#../urdf/motors/pololu_37d_12v_50to1.yaml#motor.yaml#' \
-  "$src/worlds/square_sharp_corners.yaml" >"$work/good.yaml"
+source "$(dirname "$0")/refusal_lib.sh"
 
 n=0
 scenario() {  # sed expression -> a scenario file, run: expect_refusal name want
