@@ -79,6 +79,9 @@ add_library(amrtwin_physics STATIC
   src/physics/bullet_robot.cpp
   src/physics/physics_backend.cpp)
 target_link_libraries(amrtwin_physics PUBLIC amrtwin_core PRIVATE PkgConfig::BULLET)
+# The skidpad: steady circles in physics beside the extended model.
+add_library(amrtwin_skidpad STATIC src/sim/skidpad.cpp)
+target_link_libraries(amrtwin_skidpad PUBLIC amrtwin_physics)
 
 add_library(amrtwin_urdf STATIC src/urdf/urdf_loader.cpp)
 target_link_libraries(amrtwin_urdf PUBLIC amrtwin_core PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML)
@@ -129,10 +132,11 @@ add_library(amrtwin_report STATIC
   src/report/figures.cpp
   src/report/html_report.cpp
   src/report/run_folder.cpp
-  src/report/sweep_chart.cpp)
-target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render PRIVATE PkgConfig::PLPLOT)
+  src/report/sweep_chart.cpp
+  src/report/skidpad_chart.cpp)
+target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render amrtwin_skidpad PRIVATE PkgConfig::PLPLOT)
 
-add_executable(amrtwin src/cli/main.cpp src/cli/sweep_commands.cpp)
+add_executable(amrtwin src/cli/main.cpp src/cli/sweep_commands.cpp src/cli/characterize_command.cpp)
 target_link_libraries(amrtwin PRIVATE amrtwin_report CLI11::CLI11)
 
 add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)

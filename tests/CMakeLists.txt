@@ -17,6 +17,7 @@ add_executable(amrtwin_tests
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
   physics/test_contact_law.cpp
+  physics/test_skidpad.cpp
   render/test_renderer.cpp
   render/test_mesh_visuals.cpp
   sweep/test_sweep.cpp
@@ -37,6 +38,8 @@ add_test(NAME cli.run_default COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/ru
          $<TARGET_FILE:amrtwin>)
 add_test(NAME cli.sweep_shards COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_shards.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.characterize COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/characterize.sh
+         $<TARGET_FILE:amrtwin>)
 # An independent implementation of eqs (16)-(21), in Python, against `amrtwin inverse`.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.inverse_independent

@@ -11,6 +11,7 @@
 #include "io/output_target.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
+#include "cli/characterize_command.h"
 #include "cli/sweep_commands.h"
 #include "report/run_folder.h"
 #include "io/summary_json.h"
@@ -193,6 +194,14 @@ int main(int argc, char** argv) {
   merge->add_option("files", shard_files, "sweep.csv of every shard")->required();
   merge->add_option("--out", merged, "output folder");
 
+  amr::cli::CharacterizeArgs ch;
+  CLI::App* characterize = app.add_subcommand("characterize", "skidpad: steady circles in physics, effective track, ROS diff_drive parameters");
+  characterize->add_option("scenario", ch.scenario, "scenario file (default: the default robot)");
+  characterize->add_option("--radii", ch.radii_m, "circle radii [m], comma-separated (in place is added)")->delimiter(',');
+  characterize->add_option("--speed", ch.speed_m_s, "speed on the circles [m/s]");
+  characterize->add_option("--yaw-rate", ch.yaw_rate_rad_s, "yaw rate in place [rad/s]");
+  characterize->add_option("--out", ch.out, "output folder");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -212,6 +221,7 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("--param2 and --values2 go together");
       return amr::cli::runSweepCommand(sw, command);
     }
+    if (*characterize) return amr::cli::characterizeCommand(ch, command);
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged, command);
     pictures.enabled = !no_pictures;
     checkPictureFlags(pictures);

@@ -55,6 +55,9 @@ constexpr Range kCornerRadius_m{0, 1e3, "m", "a rounded corner of a route", true
 constexpr Range kSpeed_m_s{1e-3, 20, "m/s", "from 1 mm/s to faster than any indoor robot"};
 constexpr Range kAcceleration_m_s2{1e-3, 100, "m/s^2", "up to 10 g"};
 constexpr Range kYawRate_rad_s{1e-3, 100, "rad/s", "up to 16 turns a second"};
+// A skidpad circle (amrtwin characterize): tighter than 1 cm is turning in place, which it
+// measures anyway; beyond 1 km the yaw rate at any speed is below what the contacts resolve.
+constexpr Range kSkidpadRadius_m{0.01, 1e3, "m", "a circle a robot drives on a skidpad"};
 constexpr Range kYawAcceleration_rad_s2{1e-3, 1e4, "rad/s^2", "what a wheel's grip can give"};
 
 // --- Drive ---------------------------------------------------------------------------------------

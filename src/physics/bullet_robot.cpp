@@ -186,10 +186,20 @@ Pose2 BulletRobot::pose() const {
   return {origin.x(), origin.y(), std::atan2(b.R_WB[1][0], b.R_WB[0][0])};
 }
 
+namespace {
+btVector3 originVelocity(const RigidState& b, const btVector3& com_offset_L) {
+  return b.v_W + b.omega_W.cross(-(b.R_WB * com_offset_L));
+}
+}  // namespace
+
 double BulletRobot::forwardSpeed() const {
   const RigidState b = base();
-  const btVector3 v_origin = b.v_W + b.omega_W.cross(-(b.R_WB * base_com_offset_L_));
-  return v_origin.dot(b.R_WB.getColumn(0));
+  return originVelocity(b, base_com_offset_L_).dot(b.R_WB.getColumn(0));
+}
+
+double BulletRobot::lateralSpeed() const {
+  const RigidState b = base();
+  return originVelocity(b, base_com_offset_L_).dot(b.R_WB.getColumn(1));
 }
 
 double BulletRobot::yawRate() const { return body_->getBaseOmega().z(); }

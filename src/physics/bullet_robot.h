@@ -48,6 +48,7 @@ class BulletRobot {
   double wheelSpeed(int k) const;  // joint speed [rad/s], + forward
   Pose2 pose() const;              // planar pose of the base link origin
   double forwardSpeed() const;     // base-link-origin velocity along its +x [m/s]
+  double lateralSpeed() const;     // ... along its +y (left) [m/s]
   double yawRate() const;          // [rad/s]
   RigidState base() const;
   btVector3 wheelCentre(int k) const;

@@ -9,7 +9,7 @@
 
 namespace amr {
 
-BackendResult runPhysics(const RunConfig& cfg) {
+BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   const double dt = cfg.dt_s;
   const AnalyticCoeffs ff = coefficients(cfg.analyticAs(cfg.feedforward));
   const double R = cfg.analytic.R_m;
@@ -109,6 +109,15 @@ BackendResult runPhysics(const RunConfig& cfg) {
     const Pose2 pose = robot.pose();
     check.step(s, t, pose, robot.forwardSpeed(), robot.yawRate(), wheels);
     acc.step(t, cmd, cmd_pose.pose(), pose, robot.forwardSpeed(), robot.yawRate(), wheels);
+    if (observe) {
+      PhysicsSample x{t + dt, robot.forwardSpeed(), robot.lateralSpeed(), robot.yawRate(), {}, {}, {}};
+      for (int k = 0; k < kWheels; ++k) {
+        x.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
+        x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm;
+        x.electrical_W[k] = wheels[k].command.V * wheels[k].motor.i_mean_A;
+      }
+      observe(x);
+    }
   }
   Lg.kinetic_energy_change_J = robot.kineticEnergy() - E_kin0;
   Lg.potential_energy_change_J = robot.potentialEnergy() - E_pot0;

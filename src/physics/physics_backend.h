@@ -4,11 +4,24 @@
 // velocities, not taken as a residual.
 #pragma once
 
+#include <array>
+#include <functional>
+
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
 namespace amr {
 
-BackendResult runPhysics(const RunConfig& cfg);
+// The state at the end of one profile step, for measurements the run's figures do not hold
+// (the skidpad's steady circles, sim/skidpad.h).
+struct PhysicsSample {
+  double t_s;
+  double v_m_s, v_lateral_m_s, w_rad_s;  // base-link origin in the body's axes (+x forward, +y left)
+  std::array<double, kWheels> wheel_speed_rad_s, motor_torque_Nm;  // motor torque at the axle
+  std::array<double, kWheels> electrical_W;  // V·i over the step, each motor
+};
+using PhysicsObserver = std::function<void(const PhysicsSample&)>;
+
+BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe = nullptr);
 
 }  // namespace amr

@@ -6,6 +6,7 @@
 
 #include "scenario/scenario.h"
 #include "sim/run_result.h"
+#include "trajectory/maneuvers.h"
 
 namespace amr::test {
 
@@ -22,24 +23,8 @@ inline Profile straight(double v, double a, double cruise_s) {
   return p;
 }
 
-// Turn in place: ramp to w at alpha, hold for `hold_s`, ramp down.
-inline Profile turnInPlace(double w, double alpha, double hold_s) {
-  Profile p;
-  p.append(w / alpha, 0, 0, 0, alpha);
-  p.append(hold_s, 0, 0, w, 0);
-  p.append(w / alpha, 0, 0, w, -alpha);
-  return p;
-}
-
-// Accelerate to v, then ramp ω to v/r and hold the arc for `hold_s`.
-inline Profile arc(double v, double r, double a, double alpha, double hold_s) {
-  Profile p;
-  const double w = v / r;
-  p.append(v / a, 0, a, 0, 0);
-  p.append(w / alpha, v, 0, 0, alpha);
-  p.append(hold_s, v, 0, w, 0);
-  return p;
-}
+using amr::arc;
+using amr::turnInPlace;
 
 // Mean of f(row) over log rows with t in [t0, t1].
 inline double mean(const BackendResult& r, double t0, double t1, const std::function<double(const LogRow&)>& f) {

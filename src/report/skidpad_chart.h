@@ -1,0 +1,13 @@
+// The skidpad's charts against the circle's radius (in place at 0), measured and modelled:
+// resistance moment, wheel and bus power, effective-track ratio.
+#pragma once
+
+#include "io/output_dir.h"
+#include "sim/skidpad.h"
+
+namespace amr {
+
+// Writes resistance_moment.png, power.png and track_ratio.png into `out`.
+void writeSkidpadCharts(const SkidpadResult& r, const OutputDir& out);
+
+}  // namespace amr

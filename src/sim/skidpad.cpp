@@ -1,0 +1,122 @@
+#include "sim/skidpad.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/physics_backend.h"
+#include "trajectory/maneuvers.h"
+
+namespace amr {
+namespace {
+
+// The figures that follow from the speeds and torques: track, ICRs, resistance moment.
+CircleFigures& derive(CircleFigures& f, double b, double R) {
+  f.track_m = (f.u_right_m_s - f.u_left_m_s) / f.w_rad_s;
+  f.track_ratio = f.track_m / (2 * b);
+  f.icr_left_m = (f.v_m_s - f.u_left_m_s) / f.w_rad_s;
+  f.icr_right_m = (f.v_m_s - f.u_right_m_s) / f.w_rad_s;
+  f.icr_x_m = -f.v_lateral_m_s / f.w_rad_s;
+  f.resistance_moment_Nm = b * (f.tau_right_Nm - f.tau_left_Nm) / R;
+  return f;
+}
+
+// Means over samples [first, last) of the measured speeds, torques and powers.
+CircleFigures windowMean(const std::vector<PhysicsSample>& s, size_t first, size_t last, double R) {
+  CircleFigures f;
+  for (size_t i = first; i < last; ++i) {
+    const PhysicsSample& x = s[i];
+    f.v_m_s += x.v_m_s;
+    f.v_lateral_m_s += x.v_lateral_m_s;
+    f.w_rad_s += x.w_rad_s;
+    for (int k = 0; k < kWheels; ++k) {
+      const bool left = isLeft(k);
+      (left ? f.u_left_m_s : f.u_right_m_s) += 0.5 * R * x.wheel_speed_rad_s[k];
+      (left ? f.tau_left_Nm : f.tau_right_Nm) += x.motor_torque_Nm[k];
+      f.wheel_power_W += x.motor_torque_Nm[k] * x.wheel_speed_rad_s[k];
+      f.bus_power_W += x.electrical_W[k];
+    }
+  }
+  const double n = static_cast<double>(last - first);
+  for (double* q : {&f.v_m_s, &f.v_lateral_m_s, &f.w_rad_s, &f.u_left_m_s, &f.u_right_m_s, &f.tau_left_Nm,
+                    &f.tau_right_Nm, &f.wheel_power_W, &f.bus_power_W})
+    *q /= n;
+  return f;
+}
+
+// Whether two windows agree within kSteadyChange of each quantity's scale.
+bool agree(const CircleFigures& p, const CircleFigures& q, double w_scale) {
+  const double u = std::max(std::abs(q.u_left_m_s), std::abs(q.u_right_m_s));
+  const double tau = std::max(std::abs(q.tau_left_Nm), std::abs(q.tau_right_Nm));
+  auto close = [](double x, double y, double scale) { return std::abs(x - y) <= kSteadyChange * scale; };
+  return close(p.w_rad_s, q.w_rad_s, w_scale) && close(p.u_left_m_s, q.u_left_m_s, u) &&
+         close(p.u_right_m_s, q.u_right_m_s, u) && close(p.tau_left_Nm, q.tau_left_Nm, tau) &&
+         close(p.tau_right_Nm, q.tau_right_Nm, tau);
+}
+
+SkidpadCircle driveCircle(const RunConfig& base, const SkidpadOptions& o, double radius) {
+  SkidpadCircle c;
+  c.radius_m = radius;
+  c.v_cmd_m_s = radius > 0 ? o.speed_m_s : 0.0;
+  c.w_cmd_rad_s = radius > 0 ? o.speed_m_s / radius : o.in_place_yaw_rate_rad_s;
+  RunConfig cfg = base;
+  const double ramps = c.w_cmd_rad_s / o.yaw_accel_rad_s2 + c.v_cmd_m_s / o.accel_m_s2;
+  cfg.profile = radius > 0 ? arc(o.speed_m_s, radius, o.accel_m_s2, o.yaw_accel_rad_s2, o.hold_s)
+                           : turnInPlace(c.w_cmd_rad_s, o.yaw_accel_rad_s2, o.hold_s);
+  std::vector<PhysicsSample> held;
+  runPhysics(cfg, [&](const PhysicsSample& x) {
+    if (x.t_s > ramps && x.t_s <= ramps + o.hold_s) held.push_back(x);
+  });
+  const double R = cfg.analytic.R_m, b = 0.5 * cfg.analytic.L_m;
+  const size_t n = std::max<size_t>(1, static_cast<size_t>(std::lround(o.window_s / cfg.dt_s)));
+  const size_t windows = held.size() / n;
+  // The first window that agrees with the one before it; else the last one.
+  size_t k = windows > 0 ? windows - 1 : 0;
+  for (size_t i = 1; i < windows; ++i)
+    if (agree(windowMean(held, (i - 1) * n, i * n, R), windowMean(held, i * n, (i + 1) * n, R), c.w_cmd_rad_s)) {
+      k = i;
+      c.steady = true;
+      break;
+    }
+  c.window_start_s = ramps + static_cast<double>(k * n) * cfg.dt_s;
+  c.measured = windowMean(held, k * n, std::min(held.size(), (k + 1) * n), R);
+  derive(c.measured, b, R);
+  c.model = modelCircle(cfg, c.v_cmd_m_s, c.w_cmd_rad_s);
+  return c;
+}
+
+}  // namespace
+
+CircleFigures modelCircle(const RunConfig& cfg, double v, double w) {
+  const AnalyticParams p = cfg.analyticAs(Variant::Extended);
+  const SideSlip slip = sideSlip(p, v, w, 0, 0, SideSlip{});
+  const InverseResult inv = inverseDynamics(p, v, w, 0, 0);
+  const double R = p.R_m;
+  CircleFigures f;
+  f.v_m_s = v;
+  f.w_rad_s = w;
+  f.v_lateral_m_s = slip.v_lateral_m_s;
+  f.u_left_m_s = slip.u_left_m_s;
+  f.u_right_m_s = slip.u_right_m_s;
+  f.tau_left_Nm = inv.tau_left_Nm;
+  f.tau_right_Nm = inv.tau_right_Nm;
+  const MotorParams& m = cfg.motor;
+  for (const auto& [tau, u] : {std::pair{f.tau_left_Nm, f.u_left_m_s}, std::pair{f.tau_right_Nm, f.u_right_m_s}}) {
+    const double omega = u / R, i = currentForTorque(m, 0.5 * tau, omega);  // two motors a side
+    f.wheel_power_W += tau * omega;
+    f.bus_power_W += 2 * (m.Ra_ohm * i + m.Ke_V_s_per_rad * omega) * i;
+  }
+  return derive(f, 0.5 * p.L_m, R);
+}
+
+SkidpadResult runSkidpad(const RunConfig& base, const SkidpadOptions& o) {
+  SkidpadResult r;
+  r.contact_law = contactLawName(base.physics.contact_law);
+  r.track_m = base.analytic.L_m;
+  r.wheel_radius_m = base.analytic.R_m;
+  r.half_wheelbase_m = base.analytic.a_m;
+  r.circles.push_back(driveCircle(base, o, 0.0));
+  for (const double radius : o.radii_m) r.circles.push_back(driveCircle(base, o, radius));
+  return r;
+}
+
+}  // namespace amr
