@@ -18,6 +18,7 @@ add_executable(amrtwin_tests
   physics/test_bullet_traps.cpp
   physics/test_contact_law.cpp
   physics/test_skidpad.cpp
+  physics/test_slope.cpp
   render/test_renderer.cpp
   render/test_mesh_visuals.cpp
   sweep/test_sweep.cpp

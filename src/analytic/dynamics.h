@@ -46,6 +46,7 @@ struct AnalyticParams {
   double wheel_inertia_kgm2 = 0;  // J per wheel: spin + reflected rotor (Extended only)
   ContactLaw contact_law = ContactLaw::Circle;  // the wheel friction law (Extended only)
   double longitudinal_friction_ratio = 1.0;     // μ_long/μ_lat, Ellipse only
+  double grade_rad = 0, grade_heading_rad = 0;  // the floor's slope and uphill direction (Extended only)
 
 };
 
@@ -67,12 +68,19 @@ struct AnalyticCoeffs {
   double R_m;
   double L_m;             // the track of (4),(5),(18),(19): L (Paper) or L_eff = 2·b_eff (Extended)
   bool roll_per_side;     // Extended: each side's rolling resistance opposes that side's motion
+  double F_grade_N;       // Extended: m·g·sinθ down the slope (the loads above carry cosθ)
+  double grade_heading_rad;
 };
 AnalyticCoeffs coefficients(const AnalyticParams& p);
 
 // Side speed below which the extended rolling resistance is ramped to zero in the forward step
 // (its sign is undefined at rest; 1 mm/s is far below any commanded speed).
 constexpr double kRollingSignEps_m_s = 1e-3;
+
+// The slope's pull against forward motion at a heading in the floor's frame: m·g·sinθ·cos(ψ − ψ_up).
+// Its component across the path is not modelled (the friction holds it; a tilted floor is a ramp,
+// driven along or across, not a skidpad).
+double gradeForce(const AnalyticCoeffs& c, double heading_rad);
 
 // Rolling resistance (8) as a force against v and a moment about z.
 // Paper: F = μr·m·g whatever the motion, M = 0. Extended: μr·m·g/2 on each side against the
@@ -84,12 +92,13 @@ RollingLoad rollingLoad(const AnalyticCoeffs& c, double v, double w, double eps_
 
 double sgn(double x);  // −1, 0, +1
 
-// (16)-(21): the side torques that impose v(t), ω(t) with accelerations dv/dt, dω/dt.
+// (16)-(21): the side torques that impose v(t), ω(t) with accelerations dv/dt, dω/dt, at a heading
+// in the floor's frame (it matters on a slope only).
 InverseResult inverseDynamics(const AnalyticCoeffs& c, double v, double w, double dv_dt,
-                              double dw_dt);
+                              double dw_dt, double heading_rad = 0);
 inline InverseResult inverseDynamics(const AnalyticParams& p, double v, double w, double dv_dt,
-                                     double dw_dt) {
-  return inverseDynamics(coefficients(p), v, w, dv_dt, dw_dt);
+                                     double dw_dt, double heading_rad = 0) {
+  return inverseDynamics(coefficients(p), v, w, dv_dt, dw_dt, heading_rad);
 }
 
 struct BodyVelocity {
@@ -102,7 +111,7 @@ struct BodyVelocity {
 class ForwardStepper {
  public:
   ForwardStepper(const AnalyticCoeffs& c, double dt);
-  BodyVelocity step(const BodyVelocity& s, double tau_left, double tau_right) const;
+  BodyVelocity step(const BodyVelocity& s, double tau_left, double tau_right, double heading_rad = 0) const;
 
  private:
   struct Axis {
@@ -134,7 +143,8 @@ constexpr double kSlipRegularisation_m_s = 1e-5;
 // Newton's method from the better of `guess` (the previous step's answer) and the lumped
 // kinematics v ∓ ω·L_eff/2; returns the best iterate when the demand exceeds what the friction
 // can supply.
-SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv_dt, double dw_dt, const SideSlip& guess);
+SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv_dt, double dw_dt, const SideSlip& guess,
+                  double heading_rad = 0);
 
 inline BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tau_left,
                                 double tau_right, double dt) {

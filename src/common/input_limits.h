@@ -47,6 +47,10 @@ constexpr Range kFloorFriction{0, 10, "", "a floor that gives some grip; 10 is g
 // is a millimetre or two; 5 cm would stop a 6 cm wheel from rolling at all.
 constexpr Range kFrictionLength_m{0, 0.05, "m", "a tyre's rolling-resistance arm is ~1 mm"};
 constexpr Range kViscous_N_s_per_m{0, 100, "N*s/m", "100 N at 1 m/s: more than the motors push"};
+// A ramp, not a wall: building ramps are 8-12 %, loading ramps about 20 %; 50 % (26.6°) already
+// asks a tyre for μ = 0.5 just to stand.
+constexpr Range kGrade_percent{0, 50, "%", "a ramp in a building is at most about 20 %"};
+constexpr Range kHeading_deg{-360, 360, "deg", "a direction about +z"};
 constexpr Range kGravity_m_s2{0.1, 30, "m/s^2", "from a small moon to well above Jupiter (24.8)"};
 
 // --- Route and motion limits ---------------------------------------------------------------------

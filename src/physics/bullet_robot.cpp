@@ -36,6 +36,11 @@ btVector3 principalInertia(const LinkDesc& l, const std::string& src) {
 BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, const PhysicsSettings& s,
                          double g, double dt, const Pose2& start, double rotor_inertia_kgm2)
     : g_(g), dt_(dt) {
+  // The floor tilted by θ about the horizontal axis normal to the uphill direction ψ_up: that
+  // direction rises at θ, gravity stays −z.
+  const double up = floor.grade_heading_rad;
+  R_WF_ = btMatrix3x3(floor.grade_rad > 0 ? btQuaternion(btVector3(std::sin(up), -std::cos(up), 0), floor.grade_rad)
+                                          : btQuaternion::getIdentity());
   const RobotDescription& d = robot.description;
   const std::string& src = d.source;
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
@@ -95,8 +100,10 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
 
   // Place it: wheels touching the floor (static deflection settles in PhysicsSettings::settle_s).
   const double axle_z = robot.wheel_radius_m - robot.wheels[0].p_B_m.z();
-  const btQuaternion q_WB(btVector3(0, 0, 1), start.theta_rad);
-  const btVector3 origin_W(start.x_m, start.y_m, axle_z);
+  btQuaternion q_WF;
+  R_WF_.getRotation(q_WF);
+  const btQuaternion q_WB = q_WF * btQuaternion(btVector3(0, 0, 1), start.theta_rad);
+  const btVector3 origin_W = R_WF_ * btVector3(start.x_m, start.y_m, axle_z);
   body_->setBasePos(origin_W + btMatrix3x3(q_WB) * base_com_offset_L_);
   body_->setWorldToBaseRot(q_WB.inverse());
   world_->addMultiBody(body_.get());
@@ -150,7 +157,7 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
   body_->forwardKinematics(scratch_q, scratch_m);
   body_->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 
-  auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+  auto plane = std::make_unique<btStaticPlaneShape>(R_WF_.getColumn(2), 0);
   auto ground = std::make_unique<btCollisionObject>();
   ground->setCollisionShape(plane.get());
   ground->setFriction(floor.lateral_friction);
@@ -182,8 +189,9 @@ RigidState BulletRobot::base() const {
 
 Pose2 BulletRobot::pose() const {
   const RigidState b = base();
-  const btVector3 origin = b.com_W - b.R_WB * base_com_offset_L_;
-  return {origin.x(), origin.y(), std::atan2(b.R_WB[1][0], b.R_WB[0][0])};
+  const btVector3 origin = R_WF_.transpose() * (b.com_W - b.R_WB * base_com_offset_L_);
+  const btMatrix3x3 R_FB = R_WF_.transpose() * b.R_WB;
+  return {origin.x(), origin.y(), std::atan2(R_FB[1][0], R_FB[0][0])};
 }
 
 namespace {
@@ -202,7 +210,7 @@ double BulletRobot::lateralSpeed() const {
   return originVelocity(b, base_com_offset_L_).dot(b.R_WB.getColumn(1));
 }
 
-double BulletRobot::yawRate() const { return body_->getBaseOmega().z(); }
+double BulletRobot::yawRate() const { return body_->getBaseOmega().dot(R_WF_.getColumn(2)); }
 
 btVector3 BulletRobot::wheelCentre(int k) const {
   return body_->getLink(link_of_wheel_[k]).m_collider->getWorldTransform().getOrigin();

@@ -7,6 +7,8 @@
 //  - wheel friction rows aligned with the wheel and solved under the contact law (WheelAlignedSolver);
 //  - soft wheel contacts (PhysicsSettings), contact processing threshold 0 (no speculative points);
 //  - inertias passed explicitly from the URDF; the base is placed at its CoM.
+// A sloped floor (FloorParams::grade_rad) tilts the ground plane, gravity staying vertical; poses,
+// yaw rate and the start pose are in the floor's frame (x, y on the plane, z along its normal).
 #pragma once
 
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -46,10 +48,10 @@ class BulletRobot {
   void step(const std::array<double, kWheels>& joint_torque_Nm);
 
   double wheelSpeed(int k) const;  // joint speed [rad/s], + forward
-  Pose2 pose() const;              // planar pose of the base link origin
+  Pose2 pose() const;              // planar pose of the base link origin, in the floor's frame
   double forwardSpeed() const;     // base-link-origin velocity along its +x [m/s]
   double lateralSpeed() const;     // ... along its +y (left) [m/s]
-  double yawRate() const;          // [rad/s]
+  double yawRate() const;          // about the floor's normal [rad/s]
   RigidState base() const;
   btVector3 wheelCentre(int k) const;
   btVector3 wheelAngularVelocity(int k) const;
@@ -63,6 +65,7 @@ class BulletRobot {
  private:
   int link_of_wheel_[kWheels];  // Bullet link index of wheel k
   btVector3 base_com_offset_L_;  // base CoM in the base link frame
+  btMatrix3x3 R_WF_;             // the floor's frame in the world (identity on a level floor)
   double g_;
   double dt_;
   std::vector<double> link_mass_;

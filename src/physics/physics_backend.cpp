@@ -42,16 +42,17 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   // step to step).
   const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
   SideSlip slip;
+  double ref_heading = cfg.start.theta_rad;  // the plan's heading in the floor's frame (a slope's pull)
   auto control = [&](const Command& cmd, const Command& ref) {
     SideSpeeds target;
     if (cfg.feedforward == Variant::Extended) {
-      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip);
+      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip, ref_heading);
       target = {slip.u_left_m_s / R, slip.u_right_m_s / R};
     } else {
       target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, ff.L_m);
     }
     InverseResult inv;
-    if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2);
+    if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, ref_heading);
     VoltageCommand side_command[2];
     for (int side = 0; side < 2; ++side) {
       const int front = side == 0 ? kFrontLeft : kFrontRight, rear = side == 0 ? kRearLeft : kRearRight;
@@ -90,6 +91,7 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
     throwIfInterrupted();
     const double t = static_cast<double>(s) * dt;
     const Command cmd = cursor.at(t);
+    ref_heading = cmd_pose.pose().theta_rad;
     control(cfg.pose_tracking ? trackPose(cmd, cmd_pose.pose(), robot.pose(), cfg.tracking) : cmd, cmd);
     for (int k = 0; k < kWheels; ++k) Lg.viscous_J += c_bearing_Nm_s * wheels[k].w_rad_s * wheels[k].w_rad_s * dt;
 

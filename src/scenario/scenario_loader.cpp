@@ -116,6 +116,8 @@ Scenario loadScenario(const std::string& path) {
   const YamlMap floor = y.map("floor");
   run.floor.lateral_friction = floor.number("lateral_friction", 1.0, limits::kFloorFriction);
   run.floor.rolling_friction_m = floor.number("rolling_friction_m", 0.0, limits::kFrictionLength_m);
+  run.floor.grade_rad = std::atan(0.01 * floor.number("grade_percent", 0.0, limits::kGrade_percent));
+  run.floor.grade_heading_rad = floor.number("grade_heading_deg", 0.0, limits::kHeading_deg) * M_PI / 180;
   floor.finish();
 
   const YamlMap route = y.map("route");

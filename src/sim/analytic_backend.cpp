@@ -54,7 +54,8 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     const SideSpeeds actual = wheelSpeedsFor(body.v_m_s, body.w_rad_s, plant.R_m, plant.L_m);
     double tau_ff[2] = {0, 0};
     if (cfg.use_feedforward) {
-      const InverseResult inv = inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2, cmd.dw_rad_s2);
+      const InverseResult inv =
+          inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2, cmd.dw_rad_s2, cmd_pose.pose().theta_rad);
       tau_ff[0] = 0.5 * inv.tau_left_Nm;  // two motors a side share the side torque
       tau_ff[1] = 0.5 * inv.tau_right_Nm;
     }
@@ -73,7 +74,8 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     }
     wheels[kRearLeft] = wheels[kFrontLeft];
     wheels[kRearRight] = wheels[kFrontRight];
-    const BodyVelocity next = plant_step.step(body, side_torque[0], side_torque[1]);
+    const double heading = pose.pose().theta_rad;
+    const BodyVelocity next = plant_step.step(body, side_torque[0], side_torque[1], heading);
     const double v_mid = 0.5 * (body.v_m_s + next.v_m_s), w_mid = 0.5 * (body.w_rad_s + next.w_rad_s);
     pose.step(v_mid, w_mid, dt);
     const Command cmd_mid = cursor.at(t + 0.5 * dt);
@@ -87,6 +89,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     L.rolling_resistance_J += (roll.F_N * v_mid + roll.M_Nm * w_mid) * dt;
     L.sliding_friction_J += plant.M_slide_Nm * std::abs(w_mid) * dt;
     L.viscous_J += (plant.c_lin_N_s_per_m * v_mid * v_mid + plant.c_rot_Nm_s * w_mid * w_mid) * dt;
+    L.potential_energy_change_J += gradeForce(plant, heading) * v_mid * dt;  // m·g·Δh on a slope
     body = next;
     check.step(s, t, pose.pose(), body.v_m_s, body.w_rad_s, wheels);
     acc.step(t, cmd, cmd_pose.pose(), pose.pose(), body.v_m_s, body.w_rad_s, wheels);

@@ -12,6 +12,8 @@ void setRobot(RunConfig& cfg, RobotModel robot) {
   a.L_m = r.track_m;
   a.a_m = r.halfWheelbase();
   a.wheel_inertia_kgm2 = r.wheel_spin_inertia_kgm2 + cfg.motor.rotor_inertia_kgm2;
+  a.grade_rad = cfg.floor.grade_rad;
+  a.grade_heading_rad = cfg.floor.grade_heading_rad;
   a.contact_law = cfg.physics.contact_law;
   a.longitudinal_friction_ratio = cfg.physics.longitudinal_friction_ratio;
   // Bullet combines friction as the product μ_wheel·μ_floor and rolling friction as
