@@ -57,6 +57,7 @@ scenario 's/^name: .*/name: \/tmp\/abs/' name-absolute "s20.yaml:4: 'name'"
 scenario 's/^name: .*/name: ""/' name-empty "s21.yaml:4: 'name'"
 scenario 's#urdf: robot.urdf#urdf: /dev/zero#' urdf-device "s22.yaml:6: 'robot.urdf': expected a regular file"
 scenario 's/dt_s: 0.001/dt_s: 0\x000.1/' nul-byte "s23.yaml:29: expected text without NUL bytes"
+scenario 's/rolling_friction_m: 0.0/rolling_friction_m: 0.0\n  grade_percent: 80/' grade "s24.yaml:12: 'floor.grade_percent': expected a value in [0, 50] %"
 printf '\xef\xbb\xbf' >"$work/bom.yaml"
 cat "$work/good.yaml" >>"$work/bom.yaml"
 expect_refusal bom "bom.yaml:1: expected text without a UTF-8 byte-order mark" "$work/out-bom" \
