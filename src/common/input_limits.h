@@ -47,6 +47,10 @@ constexpr Range kFloorFriction{0, 10, "", "a floor that gives some grip; 10 is g
 // is a millimetre or two; 5 cm would stop a 6 cm wheel from rolling at all.
 constexpr Range kFrictionLength_m{0, 0.05, "m", "a tyre's rolling-resistance arm is ~1 mm"};
 constexpr Range kViscous_N_s_per_m{0, 100, "N*s/m", "100 N at 1 m/s: more than the motors push"};
+// A ramp, not a wall: building ramps are 8-12 %, loading ramps about 20 %; 50 % (26.6°) already
+// asks a tyre for μ = 0.5 just to stand.
+constexpr Range kGrade_percent{0, 50, "%", "a ramp in a building is at most about 20 %"};
+constexpr Range kHeading_deg{-360, 360, "deg", "a direction about +z"};
 constexpr Range kGravity_m_s2{0.1, 30, "m/s^2", "from a small moon to well above Jupiter (24.8)"};
 
 // --- Route and motion limits ---------------------------------------------------------------------
@@ -55,6 +59,9 @@ constexpr Range kCornerRadius_m{0, 1e3, "m", "a rounded corner of a route", true
 constexpr Range kSpeed_m_s{1e-3, 20, "m/s", "from 1 mm/s to faster than any indoor robot"};
 constexpr Range kAcceleration_m_s2{1e-3, 100, "m/s^2", "up to 10 g"};
 constexpr Range kYawRate_rad_s{1e-3, 100, "rad/s", "up to 16 turns a second"};
+// A skidpad circle (amrtwin characterize): tighter than 1 cm is turning in place, which it
+// measures anyway; beyond 1 km the yaw rate at any speed is below what the contacts resolve.
+constexpr Range kSkidpadRadius_m{0.01, 1e3, "m", "a circle a robot drives on a skidpad"};
 constexpr Range kYawAcceleration_rad_s2{1e-3, 1e4, "rad/s^2", "what a wheel's grip can give"};
 
 // --- Drive ---------------------------------------------------------------------------------------

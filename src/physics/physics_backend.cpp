@@ -9,7 +9,7 @@
 
 namespace amr {
 
-BackendResult runPhysics(const RunConfig& cfg) {
+BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   const double dt = cfg.dt_s;
   const AnalyticCoeffs ff = coefficients(cfg.analyticAs(cfg.feedforward));
   const double R = cfg.analytic.R_m;
@@ -42,16 +42,17 @@ BackendResult runPhysics(const RunConfig& cfg) {
   // step to step).
   const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
   SideSlip slip;
+  double ref_heading = cfg.start.theta_rad;  // the plan's heading in the floor's frame (a slope's pull)
   auto control = [&](const Command& cmd, const Command& ref) {
     SideSpeeds target;
     if (cfg.feedforward == Variant::Extended) {
-      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip);
+      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip, ref_heading);
       target = {slip.u_left_m_s / R, slip.u_right_m_s / R};
     } else {
       target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, ff.L_m);
     }
     InverseResult inv;
-    if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2);
+    if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, ref_heading);
     VoltageCommand side_command[2];
     for (int side = 0; side < 2; ++side) {
       const int front = side == 0 ? kFrontLeft : kFrontRight, rear = side == 0 ? kRearLeft : kRearRight;
@@ -90,6 +91,7 @@ BackendResult runPhysics(const RunConfig& cfg) {
     throwIfInterrupted();
     const double t = static_cast<double>(s) * dt;
     const Command cmd = cursor.at(t);
+    ref_heading = cmd_pose.pose().theta_rad;
     control(cfg.pose_tracking ? trackPose(cmd, cmd_pose.pose(), robot.pose(), cfg.tracking) : cmd, cmd);
     for (int k = 0; k < kWheels; ++k) Lg.viscous_J += c_bearing_Nm_s * wheels[k].w_rad_s * wheels[k].w_rad_s * dt;
 
@@ -109,6 +111,15 @@ BackendResult runPhysics(const RunConfig& cfg) {
     const Pose2 pose = robot.pose();
     check.step(s, t, pose, robot.forwardSpeed(), robot.yawRate(), wheels);
     acc.step(t, cmd, cmd_pose.pose(), pose, robot.forwardSpeed(), robot.yawRate(), wheels);
+    if (observe) {
+      PhysicsSample x{t + dt, robot.forwardSpeed(), robot.lateralSpeed(), robot.yawRate(), {}, {}, {}};
+      for (int k = 0; k < kWheels; ++k) {
+        x.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
+        x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm;
+        x.electrical_W[k] = wheels[k].command.V * wheels[k].motor.i_mean_A;
+      }
+      observe(x);
+    }
   }
   Lg.kinetic_energy_change_J = robot.kineticEnergy() - E_kin0;
   Lg.potential_energy_change_J = robot.potentialEnergy() - E_pot0;
