@@ -102,11 +102,13 @@ int cmdInverse(const std::string& profile_path, const std::string& scenario, con
   target.inputs.push_back(profile_path);
   amr::OutputFile file(target, {amr::inverseCsvHeader(), overwrite});  // checked before the work
   const amr::SampledProfile prof = amr::readProfileCsv(profile_path);
-  const amr::InverseOutput res =
-      amr::runInverse(prof, sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended),
-                      sc.run.motor, sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
-  file.commit(amr::inverseCsv(res));
-  std::cout << amr::inverseTotalsJson(res.totals).dump(2) << "\n";
+  file.write(amr::inverseCsvHeader() + "\n");
+  const amr::InverseTotals totals = amr::runInverse(
+      prof, sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended), sc.run.motor,
+      sc.run.driver, sc.run.paper_torque_constant_Nm_per_A,
+      [&](const amr::InverseRow& r) { file.write(amr::inverseCsvLine(r)); });  // streamed: no rows held
+  file.commit();
+  std::cout << amr::inverseTotalsJson(totals).dump(2) << "\n";
   return 0;
 }
 

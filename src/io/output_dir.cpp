@@ -126,11 +126,19 @@ void OutputDir::commit() {
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
+  writeStreamedFile(path, [&](std::ostream& out) { out << text; });
+}
+
+void writeStreamedFile(const std::string& path, const std::function<void(std::ostream&)>& fill) {
   errno = 0;
   std::ofstream out(path, std::ios::binary);
-  out << text;
+  if (out) fill(out);
   out.close();  // a full disk shows up here, when the buffer is flushed
-  if (!out) throw std::runtime_error("cannot write '" + path + "'" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
+  if (!out) throw std::runtime_error(cannotWrite(path));
+}
+
+std::string cannotWrite(const std::string& path) {
+  return "cannot write '" + path + "'" + (errno ? std::string(" (") + std::strerror(errno) + ")" : "");
 }
 
 }  // namespace amr

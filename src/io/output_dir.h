@@ -8,6 +8,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -35,5 +37,9 @@ class OutputDir {
 
 // Writes a whole text file or throws std::runtime_error naming it (a full disk included).
 void writeTextFile(const std::string& path, const std::string& text);
+// The same for a file streamed by `fill`, piece by piece, so that it is never held whole.
+void writeStreamedFile(const std::string& path, const std::function<void(std::ostream&)>& fill);
+// "cannot write 'PATH'", with errno's reason when it has one.
+std::string cannotWrite(const std::string& path);
 
 }  // namespace amr

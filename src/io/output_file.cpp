@@ -1,6 +1,6 @@
 #include "io/output_file.h"
 
-#include <fstream>
+#include <cerrno>
 #include <stdexcept>
 
 #include "common/interrupt.h"
@@ -31,19 +31,32 @@ OutputFile::OutputFile(OutputTarget target, FileTargetRules rules)
 
 OutputFile::~OutputFile() {
   if (committed_) return;
+  out_.close();
   std::error_code ec;
   fs::remove(partial_, ec);
   removeEmptyFolders(created_);
 }
 
-void OutputFile::commit(const std::string& text) {
+void OutputFile::write(const std::string& text) {
+  if (!out_.is_open()) {
+    created_ = createFolders(destination_.parent_path());
+    std::error_code ec;
+    for (const fs::path& p : staleSiblings(destination_, "partial"))
+      if (isOwnPartial(p, rules_.own_first_line)) fs::remove(p, ec);
+    errno = 0;
+    out_.open(partial_, std::ios::binary);
+  }
+  out_ << text;
+  if (!out_) throw std::runtime_error(cannotWrite(partial_.string()));
+}
+
+void OutputFile::commit() {
   throwIfInterrupted();
-  created_ = createFolders(destination_.parent_path());
-  std::error_code ec;
-  for (const fs::path& p : staleSiblings(destination_, "partial"))
-    if (isOwnPartial(p, rules_.own_first_line)) fs::remove(p, ec);
-  writeTextFile(partial_.string(), text);
+  if (!out_.is_open()) write("");
+  out_.close();  // a full disk shows up here, when the buffer is flushed
+  if (!out_) throw std::runtime_error(cannotWrite(partial_.string()));
   checkFileTarget(target_, rules_);  // the destination may have changed while the command ran
+  std::error_code ec;
   fs::rename(partial_, destination_, ec);
   if (ec) throw std::runtime_error("cannot write '" + destination_.string() + "' (" + ec.message() + ")");
   committed_ = true;

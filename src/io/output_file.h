@@ -1,11 +1,13 @@
-// One output file that appears whole or not at all (inverse --out): written to a hidden sibling
-// (`.NAME.amrtwin-partial-PID`) and renamed over the destination by commit(). The destination is
+// One output file that appears whole or not at all (inverse --out): streamed by write() into a
+// hidden sibling (`.NAME.amrtwin-partial-PID`), so no more of it is held than one piece, and
+// renamed over the destination by commit(). The destination is
 // checked (checkFileTarget) before the work and again before the rename; an uncommitted
 // OutputFile removes its partial file, and the next one into the same destination removes the
 // partial files of processes that no longer run.
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -20,12 +22,15 @@ class OutputFile {
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
-  void commit(const std::string& text);
+  // Appends to the partial file, which the first call creates (with the destination's folders).
+  void write(const std::string& text);
+  void commit();
 
  private:
   OutputTarget target_;
   FileTargetRules rules_;
   std::filesystem::path destination_, partial_;
+  std::ofstream out_;
   std::vector<std::filesystem::path> created_;  // parent folders made at commit
   bool committed_ = false;
 };

@@ -63,18 +63,14 @@ std::string inverseCsvHeader() {
          "voltage_left_V,voltage_right_V,bus_power_W";
 }
 
-std::string inverseCsv(const InverseOutput& out) {
-  std::string s = inverseCsvHeader() + "\n";
-  for (const auto& r : out.rows) {
-    std::string line;
-    for (double x : {r.t_s, r.v_m_s, r.w_rad_s, r.dv_m_s2, r.dw_rad_s2, r.dyn.F_total_N,
-                     r.dyn.tau_total_Nm, r.dyn.F_left_N, r.dyn.F_right_N, r.dyn.tau_left_Nm,
-                     r.dyn.tau_right_Nm, r.wheel_left_rad_s, r.wheel_right_rad_s, r.current_left_A,
-                     r.current_right_A, r.voltage_left_V, r.voltage_right_V, r.bus_power_W})
-      appendNumber(line, x);
-    s += line + "\n";
-  }
-  return s;
+std::string inverseCsvLine(const InverseRow& r) {
+  std::string line;
+  for (double x : {r.t_s, r.v_m_s, r.w_rad_s, r.dv_m_s2, r.dw_rad_s2, r.dyn.F_total_N,
+                   r.dyn.tau_total_Nm, r.dyn.F_left_N, r.dyn.F_right_N, r.dyn.tau_left_Nm,
+                   r.dyn.tau_right_Nm, r.wheel_left_rad_s, r.wheel_right_rad_s, r.current_left_A,
+                   r.current_right_A, r.voltage_left_V, r.voltage_right_V, r.bus_power_W})
+    appendNumber(line, x);
+  return line + "\n";
 }
 
 }  // namespace amr

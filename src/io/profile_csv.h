@@ -11,8 +11,9 @@ namespace amr {
 // Throws InputError naming the line and column of anything else.
 SampledProfile readProfileCsv(const std::string& path);
 
-std::string inverseCsv(const InverseOutput& out);
-// The first line of every CSV inverseCsv writes (how amrtwin recognises its own files).
+// The inverse-dynamics CSV: this header line, then one inverseCsvLine a row (each with its '\n').
+// The header is how amrtwin recognises its own files.
 std::string inverseCsvHeader();
+std::string inverseCsvLine(const InverseRow& row);
 
 }  // namespace amr

@@ -24,10 +24,9 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
     cfg.pose_tracking = true;
     run.results.push_back(runPhysics(cfg));
   }
-  const SampledProfile cmd = sampleProfile(sc.run.profile, sc.run.dt_s);
-  const InverseOutput block = runInverse(cmd, sc.run.analyticAs(Variant::Paper), sc.run.motor,
-                                         sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
-  run.summary = summaryJson(sc, run.results, block.totals);
+  const InverseTotals block = inverseOfProfile(sc.run.profile, sc.run.dt_s, sc.run.analyticAs(Variant::Paper),
+                                               sc.run.motor, sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
+  run.summary = summaryJson(sc, run.results, block);
   return run;
 }
 
@@ -40,7 +39,8 @@ void writeRunData(const std::vector<ScenarioRun>& runs, const OutputDir& out) {
   for (const auto& r : runs) {
     const std::string dir = scenarioFolder(runs, r);
     writeTextFile(out.path(dir + "summary.json"), r.summary.dump(2) + "\n");
-    writeTextFile(out.path(dir + "timeseries.csv"), timeseriesCsv(r.results));
+    writeStreamedFile(out.path(dir + "timeseries.csv"),
+                      [&](std::ostream& os) { writeTimeseriesCsv(os, r.results); });
     all["experiments"][r.scenario->run.name] = r.summary;
   }
   if (runs.size() > 1) writeTextFile(out.path("summary.json"), all.dump(2) + "\n");

@@ -7,7 +7,7 @@
 
 namespace amr {
 
-std::string timeseriesCsv(const std::vector<BackendResult>& results) {
+void writeTimeseriesCsv(std::ostream& out, const std::vector<BackendResult>& results) {
   static const char* kWheel[kWheels] = {"fl", "rl", "fr", "rr"};
   std::string s = "t_s,cmd_v_m_s,cmd_w_rad_s";
   size_t rows = results.empty() ? 0 : results[0].log.size();
@@ -20,10 +20,11 @@ std::string timeseriesCsv(const std::vector<BackendResult>& results) {
       for (const char* w : kWheel) s += "," + p + "." + q + "_" + w;
     s += "," + p + ".battery_current_A," + p + ".charge_drawn_Ah," + p + ".energy_drawn_Wh";
   }
-  s += "\n";
+  out << s << "\n";
+  std::string line;
   for (size_t k = 0; k < rows; ++k) {
     const LogRow& head = results[0].log[k];
-    std::string line;
+    line.clear();
     for (double x : {head.t_s, head.cmd_v_m_s, head.cmd_w_rad_s}) appendNumber(line, x);
     for (const auto& r : results) {
       const LogRow& row = r.log[k];
@@ -34,9 +35,9 @@ std::string timeseriesCsv(const std::vector<BackendResult>& results) {
         for (double x : *arr) appendNumber(line, x);
       for (double x : {row.battery_current_A, row.charge_drawn_Ah, row.energy_drawn_Wh}) appendNumber(line, x);
     }
-    s += line + "\n";
+    line += '\n';
+    out << line;
   }
-  return s;
 }
 
 }  // namespace amr

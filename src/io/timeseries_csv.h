@@ -1,13 +1,14 @@
 // timeseries.csv: the decimated log of every backend, side by side on one time axis.
 #pragma once
 
-#include <string>
+#include <ostream>
 #include <vector>
 
 #include "sim/run_result.h"
 
 namespace amr {
 
-std::string timeseriesCsv(const std::vector<BackendResult>& results);
+// Written line by line: the file is never held whole.
+void writeTimeseriesCsv(std::ostream& out, const std::vector<BackendResult>& results);
 
 }  // namespace amr

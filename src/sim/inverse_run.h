@@ -2,13 +2,17 @@
 // dynamics (16)-(21) into side torques, then through the motor model into currents and voltages.
 // Derivatives of sampled signals follow numpy.gradient: second-order central differences on a
 // non-uniform grid inside, first-order one-sided at the two ends. Integrals use the trapezoid rule.
+// The samples stream through: each row goes to a sink as soon as its neighbours are known, and
+// only a few samples are held, however long the profile.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "analytic/dynamics.h"
-#include "trajectory/profile.h"
 #include "motor/dc_motor.h"
+#include "sim/gradient_window.h"
+#include "trajectory/profile.h"
 
 namespace amr {
 
@@ -16,9 +20,6 @@ struct SampledProfile {
   std::vector<double> t_s, v_m_s, w_rad_s;  // strictly increasing t
   std::vector<double> dv_m_s2, dw_rad_s2;   // exact derivatives if known; else numpy.gradient
 };
-
-// A piecewise profile sampled every dt, with its exact derivatives.
-SampledProfile sampleProfile(const Profile& profile, double dt_s);
 
 struct InverseRow {
   double t_s, v_m_s, w_rad_s, dv_m_s2, dw_rad_s2;
@@ -38,17 +39,45 @@ struct InverseTotals {
   bool within_supply = true;               // |V| <= supply everywhere
 };
 
-struct InverseOutput {
-  std::vector<InverseRow> rows;
-  InverseTotals totals;
+using InverseRowSink = std::function<void(const InverseRow&)>;
+
+// The block fed one sample at a time, t strictly increasing: every sample with its exact
+// derivatives (add) or every one without (addSampled, derivatives by numpy.gradient).
+class InverseStream {
+ public:
+  InverseStream(const AnalyticParams& p, const MotorParams& motor, const DriverLimits& driver,
+                double paper_torque_constant_Nm_per_A, InverseRowSink sink = {});
+  void add(double t, double v, double w, double dv, double dw);
+  void addSampled(double t, double v, double w);
+  // Emits the rows still held and returns the totals.
+  InverseTotals finish();
+
+ private:
+  void withCurrents(InverseRow r);       // derivatives known: currents, then wait for di/dt
+  void emit(InverseRow& r, const GradientWindow<2>::Values& di);
+
+  AnalyticParams p_;
+  AnalyticCoeffs coeffs_;
+  MotorParams m_;
+  DriverLimits d_;
+  double paper_Kt_;
+  InverseRowSink sink_;
+  GradientWindow<2> dvw_, di_;        // of (v, ω), of (iL, iR)
+  InverseRow sampled_{}, pending_{};  // the sample awaiting its derivative, the row awaiting di/dt
+  InverseTotals T_;
+  double t_first_ = 0, t_last_ = 0, prev_abs_tau_Nm_ = 0, prev_drawn_W_ = 0, drawn_J_ = 0;
+  long rows_ = 0;
 };
 
-// numpy.gradient(y, x) with edge_order=1.
-std::vector<double> gradient(const std::vector<double>& y, const std::vector<double>& x);
-double trapezoidIntegral(const std::vector<double>& y, const std::vector<double>& x);
+// A sampled profile through the block.
+InverseTotals runInverse(const SampledProfile& profile, const AnalyticParams& p, const MotorParams& motor,
+                         const DriverLimits& driver, double paper_torque_constant_Nm_per_A,
+                         const InverseRowSink& sink = {});
 
-InverseOutput runInverse(const SampledProfile& profile, const AnalyticParams& p,
-                         const MotorParams& motor, const DriverLimits& driver,
-                         double paper_torque_constant_Nm_per_A);
+// A piecewise profile sampled every dt from 0 to its end, with its exact derivatives, through the
+// block: the paper's figures for a run's commanded motion.
+InverseTotals inverseOfProfile(const Profile& profile, double dt_s, const AnalyticParams& p,
+                               const MotorParams& motor, const DriverLimits& driver,
+                               double paper_torque_constant_Nm_per_A);
 
 }  // namespace amr
