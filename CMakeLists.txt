@@ -68,7 +68,8 @@ add_library(amrtwin_core STATIC
   src/sim/run_accumulator.cpp
   src/sim/run_config.cpp
   src/sim/state_check.cpp
-  src/sim/inverse_run.cpp)
+  src/sim/inverse_run.cpp
+  src/sim/log_spool.cpp)
 target_include_directories(amrtwin_core PUBLIC src)
 target_link_libraries(amrtwin_core PUBLIC Eigen3::Eigen)
 

@@ -10,6 +10,7 @@ add_executable(amrtwin_tests
   trajectory/test_route.cpp
   sim/test_analytic_backend.cpp
   sim/test_inverse_run.cpp
+  sim/test_log_memory.cpp
   io/test_bad_input.cpp
   io/test_robot_model.cpp
   io/test_run_watchdog.cpp

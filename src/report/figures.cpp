@@ -8,6 +8,7 @@
 #include "render/offscreen_renderer.h"
 #include "report/plot.h"
 #include "sim/analytic_backend.h"
+#include "sim/run_accumulator.h"
 
 namespace amr {
 namespace {
@@ -28,7 +29,8 @@ std::vector<Eigen::Vector2d> pathOf(const BackendResult& r) {
 std::vector<Eigen::Vector2d> commandedPath(const ScenarioRun& run) {
   const RunConfig& c = run.scenario->run;
   std::vector<Eigen::Vector2d> p;
-  for (const Pose2& q : amr::commandedPath(c.profile, c.start, c.dt_s, std::max(1L, std::lround(c.log_interval_s / c.dt_s))))
+  const LogSpacing s = logSpacing(c);  // as often as the kept log rows: bounded for any length
+  for (const Pose2& q : amr::commandedPath(c.profile, c.start, c.dt_s, s.log_every_steps * s.keep_every_rows))
     p.emplace_back(q.x_m, q.y_m);
   return p;
 }

@@ -3,16 +3,30 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/log_spool.h"
+
 namespace amr {
 
 namespace {
 constexpr double kSecondsPerHour = 3600.0;
 }
 
+LogSpacing logSpacing(const RunConfig& cfg) {
+  LogSpacing s;
+  s.log_every_steps = std::max(1L, std::lround(cfg.log_interval_s / cfg.dt_s));
+  s.rows = std::lround(cfg.profile.duration() / cfg.dt_s) / s.log_every_steps;
+  const long kept_max = std::max(1L, cfg.max_kept_log_rows);
+  if (s.rows > kept_max) s.keep_every_rows = (s.rows + kept_max - 1) / kept_max;
+  return s;
+}
+
 RunAccumulator::RunAccumulator(const RunConfig& cfg, std::string backend) : cfg_(cfg), dt_(cfg.dt_s) {
   r_.backend = std::move(backend);
-  log_every_ = std::max(1L, std::lround(cfg.log_interval_s / cfg.dt_s));
-  r_.log.reserve(static_cast<size_t>(cfg.profile.duration() / cfg.log_interval_s) + 2);
+  const LogSpacing spacing = logSpacing(cfg);
+  log_every_ = spacing.log_every_steps;
+  keep_every_ = spacing.keep_every_rows;
+  if (keep_every_ > 1) r_.full_log = std::make_shared<LogSpool>();
+  r_.log.reserve(static_cast<size_t>(spacing.rows / keep_every_) + 2);
 }
 
 void RunAccumulator::track(int k, bool on, const char* kind, std::array<int, kWheels>& open, double t) {
@@ -79,7 +93,8 @@ void RunAccumulator::step(double t, const Command& cmd, const Pose2& cmd_pose, c
     row.battery_current_A = bus_W / Vs;
     row.charge_drawn_Ah = L.battery_drawn_J / Vs / kSecondsPerHour;
     row.energy_drawn_Wh = L.battery_drawn_J / kSecondsPerHour;
-    r_.log.push_back(row);
+    if (r_.full_log) r_.full_log->append(row);
+    if (logged_++ % keep_every_ == 0) r_.log.push_back(row);
   }
 }
 
@@ -97,7 +112,7 @@ BackendResult RunAccumulator::finish(const Pose2& final_pose, const Pose2& cmd_e
   r_.final_pose_error_m = std::hypot(r_.final_pose.x_m - cmd_end.x_m, r_.final_pose.y_m - cmd_end.y_m);
   r_.final_heading_error_rad = std::remainder(r_.final_pose.theta_rad - cmd_end.theta_rad, 2 * M_PI);
   r_.path_deviation_rms_m = steps_ ? std::sqrt(sq_dev_sum_ / static_cast<double>(steps_)) : 0.0;
-  return r_;
+  return std::move(r_);
 }
 
 }  // namespace amr

@@ -18,6 +18,13 @@ struct WheelStep {
   VoltageCommand command;  // the voltage applied, with its limit flags
 };
 
+// Steps between logged rows, and logged rows between the rows the run keeps in memory (1 unless
+// the log has more rows than cfg.max_kept_log_rows); with the number of logged rows.
+struct LogSpacing {
+  long log_every_steps = 1, keep_every_rows = 1, rows = 0;
+};
+LogSpacing logSpacing(const RunConfig& cfg);
+
 class RunAccumulator {
  public:
   RunAccumulator(const RunConfig& cfg, std::string backend);
@@ -26,14 +33,15 @@ class RunAccumulator {
   void step(double t, const Command& cmd, const Pose2& cmd_pose, const Pose2& pose, double v,
             double w, const std::array<WheelStep, kWheels>& wheels);
   BackendResult& result() { return r_; }
-  // Closes open saturation intervals and fills the figures derived at the end.
+  // Closes open saturation intervals and fills the figures derived at the end; the result is
+  // moved out.
   BackendResult finish(const Pose2& final_pose, const Pose2& cmd_end_pose);
 
  private:
   const RunConfig& cfg_;
   BackendResult r_;
   double dt_;
-  long steps_ = 0, log_every_ = 1;
+  long steps_ = 0, log_every_ = 1, logged_ = 0, keep_every_ = 1;  // keep_every_: of the logged rows
   double sq_dev_sum_ = 0;
   std::array<int, kWheels> open_voltage_{}, open_current_{};  // index+1 of an open interval, or 0
   void track(int wheel, bool on, const char* kind, std::array<int, kWheels>& open, double t);

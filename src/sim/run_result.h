@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,8 @@ struct LogRow {
   double charge_drawn_Ah, energy_drawn_Wh;
 };
 
+class LogSpool;
+
 struct BackendResult {
   std::string backend;  // "analytic:paper", "analytic:extended", "physics"
   double duration_s = 0;
@@ -103,7 +106,10 @@ struct BackendResult {
   std::vector<SaturationInterval> saturation;
   bool has_contact_stats = false;
   std::array<WheelContactStats, kWheels> wheel_contact{};
+  // The log, every log_interval_s; for a run of more rows than RunConfig::max_kept_log_rows,
+  // only every k-th row, evenly spaced, and every row in full_log.
   std::vector<LogRow> log;
+  std::shared_ptr<LogSpool> full_log;  // null: `log` holds every row
 };
 
 }  // namespace amr
