@@ -26,8 +26,9 @@ constexpr std::size_t kMaxNameLength = 64;
 // Simulation steps of one run (settling + profile): 2e7 is 5.5 h of robot time at 1 ms, about
 // 7 min of physics at the README's 43-58 k steps/s.
 constexpr double kMaxSteps = 2e7;
-// Rows of a time series held in memory (a run's log, a profile CSV and its inverse): at the
-// README's 216 bytes a log row, 1e6 rows is 216 MB.
+// Rows of a time series: a run's log (past RunConfig::max_kept_log_rows spooled to a temporary
+// file, 216 bytes a row: 216 MB of disk at 1e6) and a profile CSV (held in memory, 24 bytes a
+// sample; its inverse streams out).
 constexpr double kMaxLogRows = 1e6;
 // Snapshot side, as the --image-width/--image-height flags accept: 8192² RGBA is 256 MB.
 constexpr Range kImageSide_px{16, 8192, "px", "a snapshot side the renderer can allocate"};

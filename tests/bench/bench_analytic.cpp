@@ -9,6 +9,7 @@
 
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
+#include "sim/log_spool.h"
 
 int main(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
@@ -28,9 +29,10 @@ int main(int argc, char** argv) {
     const amr::BackendResult r = amr::runAnalytic(sc.run);
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
     std::printf("analytic:%-9s log every %4.2f s: %ld steps (%.0f s simulated) in %.3f s: %.2f M steps/s, "
-                "%.0fx real time, log %zu rows, charge %.4f Ah\n",
+                "%.0fx real time, log %ld rows (%zu in memory), charge %.4f Ah\n",
                 amr::variantName(v), log_s, steps, sc.run.profile.duration(), s, static_cast<double>(steps) / s / 1e6,
-                sc.run.profile.duration() / s, r.log.size(), r.charge_Ah);
+                sc.run.profile.duration() / s,
+                r.full_log ? r.full_log->size() : static_cast<long>(r.log.size()), r.log.size(), r.charge_Ah);
   }
   return 0;
 }
