@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,7 +59,11 @@ class StateCheck {
   Pose2 start_;
   double wheel_speed_max_, current_max_, speed_max_, yaw_rate_max_, distance_max_,
       heading_change_max_;
-  void require(long step, double t_s, const char* quantity, double value, double bound) const;
+  // Inline, the check costs two comparisons a quantity; it runs ~10 times a step.
+  void require(long step, double t_s, const char* quantity, double value, double bound) const {
+    if (__builtin_expect(!(std::abs(value) <= bound), 0)) fail(step, t_s, quantity, value, bound);
+  }
+  [[noreturn]] void fail(long step, double t_s, const char* quantity, double value, double bound) const;
 };
 
 bool ledgerResidualWithinBound(const EnergyLedger& ledger);
