@@ -13,7 +13,8 @@ double sgn(double x) { return (x > 0) - (x < 0); }
 AnalyticCoeffs coefficients(const AnalyticParams& p) {
   const double b = 0.5 * p.L_m, J4 = 4.0 * p.wheel_inertia_kgm2 / (p.R_m * p.R_m);
   // The extended variant loads the floor with m·g·cosθ; the paper's floor is level.
-  const double mg = p.m_kg * p.g_m_s2 * (p.variant == Variant::Extended ? std::cos(p.grade_rad) : 1.0);
+  const double mg =
+      p.m_kg * p.g_m_s2 * (p.variant == Variant::Extended ? std::cos(p.grade_rad) : 1.0);
   AnalyticCoeffs c{};
   c.R_m = p.R_m;
   c.L_m = p.L_m;
@@ -27,7 +28,8 @@ AnalyticCoeffs coefficients(const AnalyticParams& p) {
     c.roll_per_side = false;
   } else {
     // k = μ_lat/μ_long; the sides' centres of rotation b_eff = (b² + k²a²)/b from the centre line.
-    const double k = p.contact_law == ContactLaw::Ellipse ? 1.0 / p.longitudinal_friction_ratio : 1.0;
+    const double k =
+        p.contact_law == ContactLaw::Ellipse ? 1.0 / p.longitudinal_friction_ratio : 1.0;
     const double h = std::hypot(b, k * p.a_m);
     const bool pyramid = p.contact_law == ContactLaw::Pyramid;
     const double b_eff = pyramid ? b : h * h / b;
@@ -51,20 +53,25 @@ RollingLoad rollingLoad(const AnalyticCoeffs& c, double v, double w, double eps)
   if (!c.roll_per_side) return {c.F_roll_N, 0.0};
   const double b = 0.5 * c.L_m;
   const double inv_eps = eps > 0 ? 1.0 / eps : 0.0;  // folded when eps is the constant
-  auto sign = [inv_eps](double x) { return inv_eps > 0 ? std::clamp(x * inv_eps, -1.0, 1.0) : sgn(x); };
+  auto sign = [inv_eps](double x) {
+    return inv_eps > 0 ? std::clamp(x * inv_eps, -1.0, 1.0) : sgn(x);
+  };
   const double sr = sign(v + w * b), sl = sign(v - w * b), half = 0.5 * c.F_roll_N;
   return {half * (sr + sl), half * (sr - sl) * b};
 }
 
-InverseResult inverseDynamics(const AnalyticCoeffs& c, double v, double w, double dv, double dw, double heading) {
+InverseResult inverseDynamics(const AnalyticCoeffs& c, double v, double w, double dv, double dw,
+                              double heading) {
   InverseResult r;
   const RollingLoad roll = rollingLoad(c, v, w, 0.0);
-  r.F_total_N = c.m_eff_kg * dv + roll.F_N + c.c_lin_N_s_per_m * v + gradeForce(c, heading);  // (16)
-  r.tau_total_Nm = c.Iz_eff_kgm2 * dw + c.M_slide_Nm * sgn(w) + roll.M_Nm + c.c_rot_Nm_s * w;  // (17)
-  r.F_right_N = 0.5 * r.F_total_N + r.tau_total_Nm / c.L_m;  // (18)
-  r.F_left_N = 0.5 * r.F_total_N - r.tau_total_Nm / c.L_m;   // (19)
-  r.tau_right_Nm = r.F_right_N * c.R_m;                      // (20)
-  r.tau_left_Nm = r.F_left_N * c.R_m;                        // (21)
+  r.F_total_N =
+      c.m_eff_kg * dv + roll.F_N + c.c_lin_N_s_per_m * v + gradeForce(c, heading);  // (16)
+  r.tau_total_Nm =
+      c.Iz_eff_kgm2 * dw + c.M_slide_Nm * sgn(w) + roll.M_Nm + c.c_rot_Nm_s * w;  // (17)
+  r.F_right_N = 0.5 * r.F_total_N + r.tau_total_Nm / c.L_m;                       // (18)
+  r.F_left_N = 0.5 * r.F_total_N - r.tau_total_Nm / c.L_m;                        // (19)
+  r.tau_right_Nm = r.F_right_N * c.R_m;                                           // (20)
+  r.tau_left_Nm = r.F_left_N * c.R_m;                                             // (21)
   return r;
 }
 
@@ -87,7 +94,8 @@ ForwardStepper::ForwardStepper(const AnalyticCoeffs& c, double dt)
       inv_R_(1.0 / c.R_m),
       turn_arm_(0.5 * c.L_m / c.R_m) {}
 
-BodyVelocity ForwardStepper::step(const BodyVelocity& s, double tl, double tr, double heading) const {
+BodyVelocity ForwardStepper::step(const BodyVelocity& s, double tl, double tr,
+                                  double heading) const {
   BodyVelocity n;
   const RollingLoad roll = rollingLoad(c_, s.v_m_s, s.w_rad_s, kRollingSignEps_m_s);
   const double push = (tl + tr) * inv_R_ - gradeForce(c_, heading);  // (14): (τl + τr)/R
@@ -105,8 +113,11 @@ SideSlip lumpedSideSlip(const AnalyticCoeffs& c, double v, double w) {
 // The residual of the three balances at x = (u_left, u_right, v_y): friction minus demand.
 Eigen::Vector3d slipResidual(const AnalyticParams& p, const Eigen::Vector3d& x, double v, double w,
                              double dv, double dw, double F_grade) {
-  const double b = 0.5 * p.L_m, N = 0.25 * p.m_kg * p.g_m_s2 * std::cos(p.grade_rad), eps = kSlipRegularisation_m_s;
-  const double mu_lat = p.mu_s, mu_long = p.contact_law == ContactLaw::Ellipse ? p.longitudinal_friction_ratio * p.mu_s : p.mu_s;
+  const double b = 0.5 * p.L_m, N = 0.25 * p.m_kg * p.g_m_s2 * std::cos(p.grade_rad),
+               eps = kSlipRegularisation_m_s;
+  const double mu_lat = p.mu_s, mu_long = p.contact_law == ContactLaw::Ellipse
+                                              ? p.longitudinal_friction_ratio * p.mu_s
+                                              : p.mu_s;
   Eigen::Vector3d r(-p.m_kg * (dv - w * x[2]) - F_grade, -p.m_kg * v * w, -p.Iz_kgm2 * dw);
   for (const double xi : {p.a_m, -p.a_m})
     for (const double yi : {b, -b}) {
@@ -115,7 +126,8 @@ Eigen::Vector3d slipResidual(const AnalyticParams& p, const Eigen::Vector3d& x, 
       // ellipse against it (the circle when μ_long = μ_lat).
       const double sx = v - w * yi - u, sy = x[2] + w * xi;
       const double gx = mu_long * mu_long * sx, gy = mu_lat * mu_lat * sy;
-      const double n = std::sqrt(mu_long * mu_long * sx * sx + mu_lat * mu_lat * sy * sy + mu_lat * mu_lat * eps * eps);
+      const double n = std::sqrt(mu_long * mu_long * sx * sx + mu_lat * mu_lat * sy * sy +
+                                 mu_lat * mu_lat * eps * eps);
       const double fx = -N * gx / n, fy = -N * gy / n;
       r += Eigen::Vector3d(fx, fy, xi * fy - yi * fx);
     }
@@ -123,8 +135,8 @@ Eigen::Vector3d slipResidual(const AnalyticParams& p, const Eigen::Vector3d& x, 
 }
 }  // namespace
 
-SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv, double dw, const SideSlip& guess,
-                  double heading) {
+SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv, double dw,
+                  const SideSlip& guess, double heading) {
   const AnalyticCoeffs c = coefficients(p);
   const SideSlip lumped = lumpedSideSlip(c, v, w);
   const double F_grade = gradeForce(c, heading);

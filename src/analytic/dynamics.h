@@ -34,41 +34,41 @@ const char* variantName(Variant v);
 
 struct AnalyticParams {
   Variant variant = Variant::Paper;
-  double m_kg = 0;          // m, total mass
-  double Iz_kgm2 = 0;       // Iz, yaw inertia about the CoM
-  double R_m = 0;           // R, wheel radius
-  double L_m = 0;           // L, left-right wheel distance (track) = 2b
-  double a_m = 0;           // a, half-wheelbase (Extended only)
-  double mu_r = 0;          // μr, rolling resistance coefficient [-]
-  double mu_s = 0;          // μs, lateral sliding friction coefficient [-]
-  double mu_v = 0;          // μv, viscous coefficient [N·s/m] (the paper reuses it in N·m·s (11))
-  double g_m_s2 = 9.81;     // g
+  double m_kg = 0;       // m, total mass
+  double Iz_kgm2 = 0;    // Iz, yaw inertia about the CoM
+  double R_m = 0;        // R, wheel radius
+  double L_m = 0;        // L, left-right wheel distance (track) = 2b
+  double a_m = 0;        // a, half-wheelbase (Extended only)
+  double mu_r = 0;       // μr, rolling resistance coefficient [-]
+  double mu_s = 0;       // μs, lateral sliding friction coefficient [-]
+  double mu_v = 0;       // μv, viscous coefficient [N·s/m] (the paper reuses it in N·m·s (11))
+  double g_m_s2 = 9.81;  // g
   double wheel_inertia_kgm2 = 0;  // J per wheel: spin + reflected rotor (Extended only)
   ContactLaw contact_law = ContactLaw::Circle;  // the wheel friction law (Extended only)
   double longitudinal_friction_ratio = 1.0;     // μ_long/μ_lat, Ellipse only
-  double grade_rad = 0, grade_heading_rad = 0;  // the floor's slope and uphill direction (Extended only)
-
+  double grade_rad = 0,
+         grade_heading_rad = 0;  // the floor's slope and uphill direction (Extended only)
 };
 
 struct InverseResult {
-  double F_total_N = 0;    // (16)
-  double tau_total_Nm = 0; // (17)
-  double F_left_N = 0, F_right_N = 0;      // (18)-(19)
+  double F_total_N = 0;                      // (16)
+  double tau_total_Nm = 0;                   // (17)
+  double F_left_N = 0, F_right_N = 0;        // (18)-(19)
   double tau_left_Nm = 0, tau_right_Nm = 0;  // (20)-(21), side totals
 };
 
 // The lumped coefficients a variant uses, computed once per run (not per step).
 struct AnalyticCoeffs {
-  double m_eff_kg;        // m (Paper) or m + 4J/R² (Extended)
-  double Iz_eff_kgm2;     // Iz (Paper) or Iz + 4J·b_eff²/R² (Extended)
-  double F_roll_N;        // μr·m·g, (8)
-  double M_slide_Nm;      // (L/2)·μs·m·g, (7),(9); or μs·m·g·a·√(b² + k²a²)/b (Extended)
-  double c_lin_N_s_per_m; // μv, (10)
-  double c_rot_Nm_s;      // μv (11); or μv·b_eff² (Extended)
+  double m_eff_kg;     // m (Paper) or m + 4J/R² (Extended)
+  double Iz_eff_kgm2;  // Iz (Paper) or Iz + 4J·b_eff²/R² (Extended)
+  double F_roll_N;     // μr·m·g, (8)
+  double M_slide_Nm;   // (L/2)·μs·m·g, (7),(9); or μs·m·g·a·√(b² + k²a²)/b (Extended)
+  double c_lin_N_s_per_m;  // μv, (10)
+  double c_rot_Nm_s;       // μv (11); or μv·b_eff² (Extended)
   double R_m;
-  double L_m;             // the track of (4),(5),(18),(19): L (Paper) or L_eff = 2·b_eff (Extended)
-  bool roll_per_side;     // Extended: each side's rolling resistance opposes that side's motion
-  double F_grade_N;       // Extended: m·g·sinθ down the slope (the loads above carry cosθ)
+  double L_m;          // the track of (4),(5),(18),(19): L (Paper) or L_eff = 2·b_eff (Extended)
+  bool roll_per_side;  // Extended: each side's rolling resistance opposes that side's motion
+  double F_grade_N;    // Extended: m·g·sinθ down the slope (the loads above carry cosθ)
   double grade_heading_rad;
 };
 AnalyticCoeffs coefficients(const AnalyticParams& p);
@@ -77,9 +77,9 @@ AnalyticCoeffs coefficients(const AnalyticParams& p);
 // (its sign is undefined at rest; 1 mm/s is far below any commanded speed).
 constexpr double kRollingSignEps_m_s = 1e-3;
 
-// The slope's pull against forward motion at a heading in the floor's frame: m·g·sinθ·cos(ψ − ψ_up).
-// Its component across the path is not modelled (the friction holds it; a tilted floor is a ramp,
-// driven along or across, not a skidpad).
+// The slope's pull against forward motion at a heading in the floor's frame: m·g·sinθ·cos(ψ −
+// ψ_up). Its component across the path is not modelled (the friction holds it; a tilted floor is a
+// ramp, driven along or across, not a skidpad).
 double gradeForce(const AnalyticCoeffs& c, double heading_rad);
 
 // Rolling resistance (8) as a force against v and a moment about z.
@@ -111,7 +111,8 @@ struct BodyVelocity {
 class ForwardStepper {
  public:
   ForwardStepper(const AnalyticCoeffs& c, double dt);
-  BodyVelocity step(const BodyVelocity& s, double tau_left, double tau_right, double heading_rad = 0) const;
+  BodyVelocity step(const BodyVelocity& s, double tau_left, double tau_right,
+                    double heading_rad = 0) const;
 
  private:
   struct Axis {
@@ -143,8 +144,8 @@ constexpr double kSlipRegularisation_m_s = 1e-5;
 // Newton's method from the better of `guess` (the previous step's answer) and the lumped
 // kinematics v ∓ ω·L_eff/2; returns the best iterate when the demand exceeds what the friction
 // can supply.
-SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv_dt, double dw_dt, const SideSlip& guess,
-                  double heading_rad = 0);
+SideSlip sideSlip(const AnalyticParams& p, double v, double w, double dv_dt, double dw_dt,
+                  const SideSlip& guess, double heading_rad = 0);
 
 inline BodyVelocity forwardStep(const AnalyticCoeffs& c, const BodyVelocity& s, double tau_left,
                                 double tau_right, double dt) {

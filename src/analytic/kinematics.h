@@ -1,5 +1,6 @@
 // Unicycle kinematics of a differential-traction robot, eqs (1)-(5).
-// Pose in the world frame W: x, y [m], θ [rad] from +x. v [m/s] along the base +x, ω [rad/s] about +z.
+// Pose in the world frame W: x, y [m], θ [rad] from +x. v [m/s] along the base +x, ω [rad/s] about
+// +z.
 #pragma once
 
 #include <cmath>
@@ -49,9 +50,9 @@ class PoseIntegrator {
     double ch, sh;
     sinCosSmall(0.5 * w_mid * dt, ch, sh);
     const double cm = c_ * ch - s_ * sh, sm = s_ * ch + c_ * sh;  // heading at the midpoint
-    p_.x_m += v_mid * cm * dt;       // (1)
-    p_.y_m += v_mid * sm * dt;       // (2)
-    p_.theta_rad += w_mid * dt;      // (3)
+    p_.x_m += v_mid * cm * dt;                                    // (1)
+    p_.y_m += v_mid * sm * dt;                                    // (2)
+    p_.theta_rad += w_mid * dt;                                   // (3)
     c_ = cm * ch - sm * sh;
     s_ = sm * ch + cm * sh;
     const double k = 1.5 - 0.5 * (c_ * c_ + s_ * s_);  // keep (c, s) on the unit circle

@@ -3,19 +3,19 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli/characterize_command.h"
+#include "cli/sweep_commands.h"
 #include "common/input_error.h"
 #include "common/input_limits.h"
-#include "io/embedded.h"
 #include "common/interrupt.h"
+#include "io/embedded.h"
 #include "io/output_file.h"
 #include "io/output_target.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
-#include "cli/characterize_command.h"
-#include "cli/sweep_commands.h"
-#include "report/run_folder.h"
 #include "io/summary_json.h"
 #include "motor/datasheet_loader.h"
+#include "report/run_folder.h"
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
 #include "sim/state_check.h"
@@ -41,13 +41,14 @@ void requireUniqueNames(const std::vector<amr::Scenario>& loaded) {
   for (size_t i = 0; i < loaded.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (loaded[i].run.name == loaded[j].run.name)
-        throw amr::InputError({loaded[i].source, 0, "name"}, "a name no other scenario of this run has",
+        throw amr::InputError({loaded[i].source, 0, "name"},
+                              "a name no other scenario of this run has",
                               "'" + loaded[i].run.name + "', also the name in " + loaded[j].source);
 }
 
-int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const std::string& variant,
-           const std::string& tracking, const std::string& out, const amr::PictureOverrides& pictures,
-           bool feasibility, const std::string& command) {
+int cmdRun(std::vector<std::string> scenarios, const std::string& backend,
+           const std::string& variant, const std::string& tracking, const std::string& out,
+           const amr::PictureOverrides& pictures, bool feasibility, const std::string& command) {
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
   for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s));
@@ -57,7 +58,8 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
     for (auto& f : amr::inputFiles(sc)) target.inputs.push_back(std::move(f));
   amr::checkFolderTarget(target);  // before the work: a refusal costs nothing
   amr::RunOptions opt;
-  opt.analytic_variants = backend == "physics" ? std::vector<amr::Variant>{} : variantsFrom(variant);
+  opt.analytic_variants =
+      backend == "physics" ? std::vector<amr::Variant>{} : variantsFrom(variant);
   opt.physics = backend != "analytic" && tracking != "on";
   opt.physics_tracked = backend != "analytic" && tracking != "off";
   std::vector<amr::ScenarioRun> runs;
@@ -71,7 +73,8 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend, const
                      "or contact law does not conserve energy here (residual_within_bound false)\n",
                      sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(),
                      100 * amr::kLedgerResidualBound);
-    if (feasibility) runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
+    if (feasibility)
+      runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
   }
   amr::writeRunFolder(runs, target, pictures, stderr);
   std::cout << amr::comparisonTable(runs) << "wrote " << out << "/\n";
@@ -105,9 +108,11 @@ int cmdInverse(const std::string& profile_path, const std::string& scenario, con
   const amr::SampledProfile prof = amr::readProfileCsv(profile_path);
   file.write(amr::inverseCsvHeader() + "\n");
   const amr::InverseTotals totals = amr::runInverse(
-      prof, sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended), sc.run.motor,
-      sc.run.driver, sc.run.paper_torque_constant_Nm_per_A,
-      [&](const amr::InverseRow& r) { file.write(amr::inverseCsvLine(r)); });  // streamed: no rows held
+      prof, sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended),
+      sc.run.motor, sc.run.driver, sc.run.paper_torque_constant_Nm_per_A,
+      [&](const amr::InverseRow& r) {
+        file.write(amr::inverseCsvLine(r));
+      });  // streamed: no rows held
   file.commit();
   std::cout << amr::inverseTotalsJson(totals).dump(2) << "\n";
   return 0;
@@ -119,11 +124,12 @@ int cmdMotor(const std::string& path) {
   const amr::MotorParams& p = m.params;
   std::printf("%s (%s)\n", d.name.c_str(), path.c_str());
   for (const auto& n : m.notes) std::printf("  %s\n", n.c_str());
-  std::printf("  Ra    = %.4f ohm\n  Ke    = %.4f V*s/rad\n  Kt    = %.4f N*m/A\n"
-              "  eta   = %.3f\n  tau_f = %.4f N*m\n  La    = %.3g H (assumed), La/Ra = %.3g s\n"
-              "  J_out = %.3g kg*m^2 (assumed)\n",
-              p.Ra_ohm, p.Ke_V_s_per_rad, p.Kt_Nm_per_A(), p.efficiency, p.friction_torque_Nm,
-              p.La_H, p.La_H / p.Ra_ohm, p.rotor_inertia_kgm2);
+  std::printf(
+      "  Ra    = %.4f ohm\n  Ke    = %.4f V*s/rad\n  Kt    = %.4f N*m/A\n"
+      "  eta   = %.3f\n  tau_f = %.4f N*m\n  La    = %.3g H (assumed), La/Ra = %.3g s\n"
+      "  J_out = %.3g kg*m^2 (assumed)\n",
+      p.Ra_ohm, p.Ke_V_s_per_rad, p.Kt_Nm_per_A(), p.efficiency, p.friction_torque_Nm, p.La_H,
+      p.La_H / p.Ra_ohm, p.rotor_inertia_kgm2);
   std::printf("checks (tolerance %.0f%%):\n", amr::kDatasheetConsistency * 100);
   for (const auto& c : m.checks)
     std::printf("  %-48s datasheet %8.4f  model %8.4f  (%+.1f%%)%s\n", c.quantity.c_str(),
@@ -150,23 +156,29 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "output folder");
   amr::PictureOverrides pictures;
   bool no_pictures = false, no_feasibility = false;
-  run->add_flag("--no-feasibility", no_feasibility, "skip the search for the fastest limits the motors can follow");
+  run->add_flag("--no-feasibility", no_feasibility,
+                "skip the search for the fastest limits the motors can follow");
   run->add_flag("--no-pictures", no_pictures, "write data only: no snapshots, charts or report");
   // Ranges: checkPictureFlags.
   run->add_option("--image-width", pictures.width_px, "snapshot width [px]");
   run->add_option("--image-height", pictures.height_px, "snapshot height [px]");
   run->add_option("--snapshot-times", pictures.extra_times_s, "extra snapshot times [s]");
-  run->add_option("--camera-distance", pictures.chase_distance_m, "event views: camera distance [m]");
+  run->add_option("--camera-distance", pictures.chase_distance_m,
+                  "event views: camera distance [m]");
   run->add_option("--camera-elevation", pictures.elevation_deg, "camera elevation [deg]");
-  run->add_option("--camera-azimuth", pictures.azimuth_deg, "camera azimuth about +z [deg], 0: from +x");
+  run->add_option("--camera-azimuth", pictures.azimuth_deg,
+                  "camera azimuth about +z [deg], 0: from +x");
   run->add_option("--fov", pictures.fov_y_deg, "vertical field of view [deg]");
 
-  std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario, inv_variant = "paper";
-  CLI::App* inv = app.add_subcommand("inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");
+  std::string profile, inv_out = "inverse.csv", scenario = amr::kDefaultScenario,
+                       inv_variant = "paper";
+  CLI::App* inv = app.add_subcommand(
+      "inverse", "wheel torques, currents and voltages for a profile CSV (t,v,w)");
   inv->add_option("profile", profile, "profile CSV with header t,v,w")->required();
   bool overwrite = false;
   inv->add_option("--out", inv_out, "output CSV");
-  inv->add_flag("--overwrite", overwrite, "replace --out even if it is a file amrtwin did not write");
+  inv->add_flag("--overwrite", overwrite,
+                "replace --out even if it is a file amrtwin did not write");
   inv->add_option("--scenario", scenario, "scenario whose robot, motor and floor to use");
   inv->add_option("--variant", inv_variant, "paper (eqs 16-21 as written) or extended")
       ->check(CLI::IsMember({"paper", "extended"}));
@@ -175,31 +187,44 @@ int main(int argc, char** argv) {
   CLI::App* params = app.add_subcommand("params", "print the resolved parameters as JSON");
   params->add_option("--scenario", params_scenario, "scenario file");
 
-  std::string motor_file = std::string(amr::kEmbeddedPrefix) + "urdf/motors/pololu_37d_12v_50to1.yaml";
-  CLI::App* motor = app.add_subcommand("motor", "derive motor parameters from a datasheet file and check it");
+  std::string motor_file =
+      std::string(amr::kEmbeddedPrefix) + "urdf/motors/pololu_37d_12v_50to1.yaml";
+  CLI::App* motor =
+      app.add_subcommand("motor", "derive motor parameters from a datasheet file and check it");
   motor->add_option("datasheet", motor_file, "motor datasheet YAML");
 
   amr::cli::SweepArgs sw;
-  CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over one or two parameters, in parallel");
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "run a scenario over one or two parameters, in parallel");
   sweep->add_option("scenario", sw.scenario, "scenario file")->required();
-  sweep->add_option("--param", sw.param, "cruise_speed [m/s], corner_radius [m], payload [kg] or floor_friction")->required();
+  sweep
+      ->add_option("--param", sw.param,
+                   "cruise_speed [m/s], corner_radius [m], payload [kg] or floor_friction")
+      ->required();
   sweep->add_option("--values", sw.values, "FROM:TO:COUNT or a,b,c (SI units)")->required();
   sweep->add_option("--param2", sw.param2, "a second parameter (grid)");
   sweep->add_option("--values2", sw.values2, "its values");
-  sweep->add_option("--backend", sw.backend, "analytic, physics or both")->check(CLI::IsMember({"analytic", "physics", "both"}));
+  sweep->add_option("--backend", sw.backend, "analytic, physics or both")
+      ->check(CLI::IsMember({"analytic", "physics", "both"}));
   sweep->add_option("--jobs", sw.jobs, "threads (default: all cores)")->check(CLI::Range(1, 1024));
-  sweep->add_option("--shard", sw.shard, "run only shard K of N (K/N), for a job array; merge with merge-sweeps");
+  sweep->add_option("--shard", sw.shard,
+                    "run only shard K of N (K/N), for a job array; merge with merge-sweeps");
   sweep->add_option("--out", sw.out, "output folder");
   std::vector<std::string> shard_files;
   std::string merged = "sweep";
-  CLI::App* merge = app.add_subcommand("merge-sweeps", "merge the sweep.csv of several shards into one result");
+  CLI::App* merge =
+      app.add_subcommand("merge-sweeps", "merge the sweep.csv of several shards into one result");
   merge->add_option("files", shard_files, "sweep.csv of every shard")->required();
   merge->add_option("--out", merged, "output folder");
 
   amr::cli::CharacterizeArgs ch;
-  CLI::App* characterize = app.add_subcommand("characterize", "skidpad: steady circles in physics, effective track, ROS diff_drive parameters");
+  CLI::App* characterize = app.add_subcommand(
+      "characterize",
+      "skidpad: steady circles in physics, effective track, ROS diff_drive parameters");
   characterize->add_option("scenario", ch.scenario, "scenario file (default: the default robot)");
-  characterize->add_option("--radii", ch.radii_m, "circle radii [m], comma-separated (in place is added)")->delimiter(',');
+  characterize
+      ->add_option("--radii", ch.radii_m, "circle radii [m], comma-separated (in place is added)")
+      ->delimiter(',');
   characterize->add_option("--speed", ch.speed_m_s, "speed on the circles [m/s]");
   characterize->add_option("--yaw-rate", ch.yaw_rate_rad_s, "yaw rate in place [rad/s]");
   characterize->add_option("--out", ch.out, "output folder");
@@ -227,9 +252,11 @@ int main(int argc, char** argv) {
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged, command);
     pictures.enabled = !no_pictures;
     checkPictureFlags(pictures);
-    return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility, command);  // `run`, or none
+    return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility,
+                  command);  // `run`, or none
   } catch (const amr::Interrupted& e) {
-    std::cerr << "amrtwin: " << e.what() << ": nothing was written; an earlier result is unchanged\n";
+    std::cerr << "amrtwin: " << e.what()
+              << ": nothing was written; an earlier result is unchanged\n";
     return e.exitStatus();
   } catch (const amr::RunDiverged& e) {
     std::cerr << "amrtwin: error: " << e.what() << "; nothing was written\n";

@@ -15,7 +15,8 @@ namespace amr::cli {
 namespace {
 
 // `manifest`: a shard's shard.json, or empty for a whole sweep.
-void writeOutputs(const SweepTable& t, const OutputTarget& target, const std::string& manifest = "") {
+void writeOutputs(const SweepTable& t, const OutputTarget& target,
+                  const std::string& manifest = "") {
   OutputDir out(target);
   writeTextFile(out.path("sweep.csv"), sweepTableCsv(t));
   if (!manifest.empty()) writeTextFile(out.path("shard.json"), manifest);
@@ -77,20 +78,26 @@ int runSweepCommand(const SweepArgs& a, const std::string& command) {
   SweepBackends b;
   b.analytic = a.backend != "physics";
   b.physics = a.backend != "analytic";
-  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const bool tty = ::isatty(2);
   std::fprintf(stderr, "sweep: %zu cases on %d threads\n", cases.size(), jobs);
-  const auto rows = runSweep(base, axes, cases, b, jobs, [&](int done, int total, const SweepRow& r) {
-    if (!tty) return;
-    std::fprintf(stderr, "\r[%3d/%3d] case %d done%s", done, total, r.c.index, done == total ? "\n" : "   ");
-    std::fflush(stderr);
-  });
+  const auto rows =
+      runSweep(base, axes, cases, b, jobs, [&](int done, int total, const SweepRow& r) {
+        if (!tty) return;
+        std::fprintf(stderr, "\r[%3d/%3d] case %d done%s", done, total, r.c.index,
+                     done == total ? "\n" : "   ");
+        std::fflush(stderr);
+      });
   const SweepTable t = parseSweepCsv(sweepCsv(axes, rows), "<sweep>");
-  writeOutputs(t, target, a.shard.empty() ? "" : manifestJson(shardManifest(base, axes, k, n, t)).dump(2) + "\n");
+  writeOutputs(
+      t, target,
+      a.shard.empty() ? "" : manifestJson(shardManifest(base, axes, k, n, t)).dump(2) + "\n");
   return 0;
 }
 
-int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out, const std::string& command) {
+int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out,
+                       const std::string& command) {
   OutputTarget target{out, files, command};
   for (const auto& f : files) target.inputs.push_back(manifestPathOf(f));
   checkFolderTarget(target);

@@ -17,6 +17,7 @@ struct SweepArgs {
 
 // `command` is the command line, recorded in the output folder's marker.
 int runSweepCommand(const SweepArgs& a, const std::string& command);
-int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out, const std::string& command);
+int mergeSweepsCommand(const std::vector<std::string>& files, const std::string& out,
+                       const std::string& command);
 
 }  // namespace amr::cli

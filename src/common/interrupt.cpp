@@ -21,7 +21,9 @@ extern "C" void recordSignal(int sig) {
 }  // namespace
 
 Interrupted::Interrupted(int sig)
-    : std::runtime_error(std::string("stopped by ") + (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal")),
+    : std::runtime_error(std::string("stopped by ") + (sig == SIGINT    ? "SIGINT"
+                                                       : sig == SIGTERM ? "SIGTERM"
+                                                                        : "a signal")),
       signal_(sig) {}
 
 void installInterruptHandlers() {

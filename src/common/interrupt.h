@@ -11,7 +11,9 @@ class Interrupted : public std::runtime_error {
  public:
   explicit Interrupted(int signal);
   int signal() const { return signal_; }
-  int exitStatus() const { return 128 + signal_; }  // the shell's convention: 130 SIGINT, 143 SIGTERM
+  int exitStatus() const {
+    return 128 + signal_;
+  }  // the shell's convention: 130 SIGINT, 143 SIGTERM
 
  private:
   int signal_;

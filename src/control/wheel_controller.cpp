@@ -6,7 +6,8 @@ VoltageCommand WheelSpeedController::update(const MotorIntegrator& motor, const 
                                             const ControllerGains& g, double w_target,
                                             double w_meas, double tau_ff, double dt) {
   const MotorParams& m = motor.params();
-  const double V_ff = m.Ra_ohm * motor.law().current(tau_ff, w_target) + m.Ke_V_s_per_rad * w_target;
+  const double V_ff =
+      m.Ra_ohm * motor.law().current(tau_ff, w_target) + m.Ke_V_s_per_rad * w_target;
   const double e = w_target - w_meas;
   const double candidate = integral_rad_ + e * dt;
   const double V_req = V_ff + g.Kp_V_per_rad_s * e + g.Ki_V_per_rad * candidate;

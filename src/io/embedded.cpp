@@ -62,7 +62,8 @@ std::string resolveRelative(const std::string& base, const std::string& rel) {
   if (fs::path(rel).is_absolute()) return rel;
   const std::string prefix = kEmbeddedPrefix;
   if (base.rfind(prefix, 0) == 0) {
-    const fs::path p = (fs::path(base.substr(prefix.size())).parent_path() / rel).lexically_normal();
+    const fs::path p =
+        (fs::path(base.substr(prefix.size())).parent_path() / rel).lexically_normal();
     return prefix + p.generic_string();
   }
   return (fs::path(base).parent_path() / rel).lexically_normal().string();

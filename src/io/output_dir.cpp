@@ -28,11 +28,14 @@ void recoverStale(const fs::path& dest) {
       if (!fs::is_directory(fs::symlink_status(p, ec)) || !readMarker(p)) continue;
       if (std::string(tag) == "old" && !fs::exists(fs::symlink_status(dest, ec))) {
         fs::rename(p, dest, ec);
-        if (!ec) warn("put back the earlier result '" + dest.string() + "' that a killed run had set aside");
+        if (!ec)
+          warn("put back the earlier result '" + dest.string() +
+               "' that a killed run had set aside");
         continue;
       }
       fs::remove_all(p, ec);
-      if (ec) warn("could not remove '" + p.string() + "', left by a killed run (" + ec.message() + ")");
+      if (ec)
+        warn("could not remove '" + p.string() + "', left by a killed run (" + ec.message() + ")");
     }
 }
 
@@ -54,8 +57,8 @@ OutputDir::OutputDir(OutputTarget target) : target_(std::move(target)) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(staging_, ec)) || !fs::create_directory(staging_, ec) || ec) {
     removeEmptyFolders(created_);
-    throw std::runtime_error("cannot create the staging folder '" + staging_.string() + "': " +
-                             (ec ? ec.message() : "it exists"));
+    throw std::runtime_error("cannot create the staging folder '" + staging_.string() +
+                             "': " + (ec ? ec.message() : "it exists"));
   }
   ResultMarker m;
   m.kind = ResultMarker::Kind::Staging;
@@ -95,16 +98,19 @@ void OutputDir::commit() {
   if (earlier) {
     keepPermissions(destination_, staging_);
     fs::rename(destination_, aside, ec);
-    if (ec) throw std::runtime_error("cannot set the earlier result '" + destination_.string() + "' aside (" +
-                                     ec.message() + "); it is unchanged");
+    if (ec)
+      throw std::runtime_error("cannot set the earlier result '" + destination_.string() +
+                               "' aside (" + ec.message() + "); it is unchanged");
   }
   fs::rename(staging_, destination_, ec);
   if (ec) {
     std::error_code back;
     if (earlier) fs::rename(aside, destination_, back);
-    throw std::runtime_error("cannot move the results into '" + destination_.string() + "' (" + ec.message() + ")" +
-                             (!earlier ? "" : back ? "; the earlier result is at '" + aside.string() + "', the next run puts it back"
-                                                   : "; the earlier result is unchanged"));
+    throw std::runtime_error(
+        "cannot move the results into '" + destination_.string() + "' (" + ec.message() + ")" +
+        (!earlier ? ""
+         : back   ? "; the earlier result is at '" + aside.string() + "', the next run puts it back"
+                  : "; the earlier result is unchanged"));
   }
   committed_ = true;
   if (!earlier) return;
@@ -118,11 +124,14 @@ void OutputDir::commit() {
   }
   if (!old || !foreign.empty()) {
     warn("kept the earlier result at '" + aside.string() + "': it now holds '" +
-         (foreign.empty() ? std::string("no marker") : foreign.front()) + "', which amrtwin did not write");
+         (foreign.empty() ? std::string("no marker") : foreign.front()) +
+         "', which amrtwin did not write");
     return;
   }
   fs::remove_all(aside, ec);
-  if (ec) warn("could not remove the earlier result set aside at '" + aside.string() + "' (" + ec.message() + ")");
+  if (ec)
+    warn("could not remove the earlier result set aside at '" + aside.string() + "' (" +
+         ec.message() + ")");
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
@@ -138,7 +147,8 @@ void writeStreamedFile(const std::string& path, const std::function<void(std::os
 }
 
 std::string cannotWrite(const std::string& path) {
-  return "cannot write '" + path + "'" + (errno ? std::string(" (") + std::strerror(errno) + ")" : "");
+  return "cannot write '" + path + "'" +
+         (errno ? std::string(" (") + std::strerror(errno) + ")" : "");
 }
 
 }  // namespace amr

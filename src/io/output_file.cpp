@@ -18,7 +18,8 @@ bool isOwnPartial(const fs::path& p, const std::string& first_line) {
   if (!fs::is_regular_file(fs::symlink_status(p, ec))) return false;
   std::ifstream in(p, std::ios::binary);
   std::string first;
-  return !std::getline(in, first) || first.empty() || first == first_line || first_line.rfind(first, 0) == 0;
+  return !std::getline(in, first) || first.empty() || first == first_line ||
+         first_line.rfind(first, 0) == 0;
 }
 }  // namespace
 
@@ -58,7 +59,8 @@ void OutputFile::commit() {
   checkFileTarget(target_, rules_);  // the destination may have changed while the command ran
   std::error_code ec;
   fs::rename(partial_, destination_, ec);
-  if (ec) throw std::runtime_error("cannot write '" + destination_.string() + "' (" + ec.message() + ")");
+  if (ec)
+    throw std::runtime_error("cannot write '" + destination_.string() + "' (" + ec.message() + ")");
   committed_ = true;
 }
 

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void refuse(const OutputTarget& t, const std::string& expected, const std::string& got) {
+[[noreturn]] void refuse(const OutputTarget& t, const std::string& expected,
+                         const std::string& got) {
   throw InputError({t.path, 0, "--out"}, expected, got + "; nothing was written or removed");
 }
 
@@ -47,7 +48,8 @@ bool holds(const fs::path& folder, const fs::path& inner) {
 std::vector<fs::path> homeFolders() {
   std::vector<fs::path> out;
   if (const char* h = std::getenv("HOME"); h && *h) out.push_back(resolved(h));
-  if (const passwd* pw = ::getpwuid(::getuid()); pw && pw->pw_dir && *pw->pw_dir) out.push_back(resolved(pw->pw_dir));
+  if (const passwd* pw = ::getpwuid(::getuid()); pw && pw->pw_dir && *pw->pw_dir)
+    out.push_back(resolved(pw->pw_dir));
   return out;
 }
 
@@ -63,19 +65,23 @@ fs::path destinationOf(const OutputTarget& t) {
 void checkCommon(const OutputTarget& t, const fs::path& dest, bool folder) {
   std::error_code ec;
   if (fs::is_symlink(fs::symlink_status(dest, ec)))
-    refuse(t, "a path that is not a symbolic link", "a link to '" + fs::read_symlink(dest, ec).string() + "'");
+    refuse(t, "a path that is not a symbolic link",
+           "a link to '" + fs::read_symlink(dest, ec).string() + "'");
   const fs::path real = resolved(dest);
   for (const auto& in : t.inputs) {
     if (in.rfind(kEmbeddedPrefix, 0) == 0) continue;
     if (resolved(in) == real || same(in, dest))
-      refuse(t, folder ? "a folder, not one of the command's inputs" : "a file that is not an input",
+      refuse(t,
+             folder ? "a folder, not one of the command's inputs" : "a file that is not an input",
              "the input '" + in + "' itself");
     if (folder && holds(dest, in))
-      refuse(t, "a folder that holds none of the command's inputs", "a folder holding the input '" + in + "'");
+      refuse(t, "a folder that holds none of the command's inputs",
+             "a folder holding the input '" + in + "'");
   }
   fs::path up = dest.parent_path();
   while (!fs::exists(fs::status(up, ec)) && up != up.root_path()) up = up.parent_path();
-  if (!fs::is_directory(fs::status(up, ec))) refuse(t, "a path below folders", "'" + up.string() + "', which is not a folder");
+  if (!fs::is_directory(fs::status(up, ec)))
+    refuse(t, "a path below folders", "'" + up.string() + "', which is not a folder");
 }
 
 // /proc/self/mountinfo escapes blanks and backslashes in octal (\040).
@@ -94,15 +100,19 @@ std::string unescapeMountPath(const std::string& s) {
 
 // A mount point cannot be renamed: another device below it, or a bind mount of the same device.
 bool isMountPoint(const fs::path& p) {
-  struct stat self {}, parent {};
-  if (::stat(p.c_str(), &self) == 0 && ::stat(p.parent_path().c_str(), &parent) == 0 && self.st_dev != parent.st_dev)
+  struct stat self {
+  }, parent{};
+  if (::stat(p.c_str(), &self) == 0 && ::stat(p.parent_path().c_str(), &parent) == 0 &&
+      self.st_dev != parent.st_dev)
     return true;
   std::ifstream info("/proc/self/mountinfo");
   const std::string real = resolved(p).string();
   for (std::string line; std::getline(info, line);) {
     std::istringstream fields(line);
     std::string id, parent_id, devno, root, mount_point;
-    if (fields >> id >> parent_id >> devno >> root >> mount_point && unescapeMountPath(mount_point) == real) return true;
+    if (fields >> id >> parent_id >> devno >> root >> mount_point &&
+        unescapeMountPath(mount_point) == real)
+      return true;
   }
   return false;
 }
@@ -112,14 +122,17 @@ bool isMountPoint(const fs::path& p) {
 void checkFolderTarget(const OutputTarget& t) {
   const fs::path dest = destinationOf(t);
   const fs::path real = resolved(dest);
-  if (real == real.root_path() || same(real, "/")) refuse(t, "a folder below the root", "the root folder");
+  if (real == real.root_path() || same(real, "/"))
+    refuse(t, "a folder below the root", "the root folder");
   for (const auto& home : homeFolders())
-    if (real == home || same(real, home)) refuse(t, "a folder below your home folder", "the home folder itself");
+    if (real == home || same(real, home))
+      refuse(t, "a folder below your home folder", "the home folder itself");
   std::error_code ec;
   const fs::path cwd = resolved(fs::current_path(ec));
   if (!ec && holds(dest, cwd))
     refuse(t, "a folder that is not the current folder and does not contain it",
-           real == cwd || same(real, cwd) ? "the current folder" : "a folder containing the current folder");
+           real == cwd || same(real, cwd) ? "the current folder"
+                                          : "a folder containing the current folder");
   checkCommon(t, dest, true);
   const fs::file_status st = fs::symlink_status(dest, ec);
   if (!fs::exists(st)) return;
@@ -128,7 +141,9 @@ void checkFolderTarget(const OutputTarget& t) {
   if (fs::is_empty(dest, ec) && !ec) return;
   const auto marker = readMarker(dest);
   if (!marker || marker->kind != ResultMarker::Kind::Result)
-    refuse(t, "an empty folder or an earlier amrtwin result (a folder with a " + std::string(kMarkerFile) + " file)",
+    refuse(t,
+           "an empty folder or an earlier amrtwin result (a folder with a " +
+               std::string(kMarkerFile) + " file)",
            "a folder amrtwin did not write");
   std::vector<std::string> foreign;
   try {
@@ -149,18 +164,21 @@ void checkFolderTarget(const OutputTarget& t) {
 }
 
 void checkFileTarget(const OutputTarget& t, const FileTargetRules& rules) {
-  if (!t.path.empty() && t.path.back() == '/') refuse(t, "a file path", "a folder path (it ends in '/')");
+  if (!t.path.empty() && t.path.back() == '/')
+    refuse(t, "a file path", "a folder path (it ends in '/')");
   const fs::path dest = destinationOf(t);
   checkCommon(t, dest, false);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(dest, ec);
   if (!fs::exists(st)) return;
-  if (!fs::is_regular_file(st)) refuse(t, "a file path", fs::is_directory(st) ? "a folder" : "a special file");
+  if (!fs::is_regular_file(st))
+    refuse(t, "a file path", fs::is_directory(st) ? "a folder" : "a special file");
   std::ifstream in(dest, std::ios::binary);
   std::string first;
   std::getline(in, first);
   if (first == rules.own_first_line || rules.overwrite) return;
-  refuse(t, "a new file or one amrtwin wrote (give --overwrite to replace another)", "a file amrtwin did not write");
+  refuse(t, "a new file or one amrtwin wrote (give --overwrite to replace another)",
+         "a file amrtwin did not write");
 }
 
 std::string commandLine(int argc, const char* const* argv) {

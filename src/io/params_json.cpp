@@ -17,15 +17,19 @@ nlohmann::json paramsJson(const Scenario& sc) {
   j["motor_datasheet"] = sc.motor_path;
   j["robot"] = {
       {"m", q(a.m_kg, "kg", "total mass (all URDF links)")},
-      {"Iz", q(a.Iz_kgm2, "kg*m^2", "yaw inertia about the CoM (parallel-axis sum of the URDF inertials)")},
+      {"Iz", q(a.Iz_kgm2, "kg*m^2",
+               "yaw inertia about the CoM (parallel-axis sum of the URDF inertials)")},
       {"R", q(a.R_m, "m", "wheel radius")},
       {"L", q(a.L_m, "m", "left-right wheel distance (track), eqs (5),(7); = 2b")},
       {"a", q(a.a_m, "m", "half-wheelbase (front-rear axle distance / 2), extended variant")},
-      {"J_wheel", q(r.robot.wheel_spin_inertia_kgm2, "kg*m^2", "wheel spin inertia about its axle")},
-      {"J_rotor_out", q(m.rotor_inertia_kgm2, "kg*m^2", "motor rotor inertia reflected to the wheel (assumed)")},
+      {"J_wheel",
+       q(r.robot.wheel_spin_inertia_kgm2, "kg*m^2", "wheel spin inertia about its axle")},
+      {"J_rotor_out",
+       q(m.rotor_inertia_kgm2, "kg*m^2", "motor rotor inertia reflected to the wheel (assumed)")},
       {"mu_r", q(a.mu_r, "-", "rolling resistance coefficient, eq (8)")},
       {"mu_s", q(a.mu_s, "-", "lateral sliding friction coefficient, eq (9)")},
-      {"mu_v", q(a.mu_v, "N*s/m", "viscous coefficient, eq (10); the paper reuses it in N*m*s/rad in eq (11)")},
+      {"mu_v", q(a.mu_v, "N*s/m",
+                 "viscous coefficient, eq (10); the paper reuses it in N*m*s/rad in eq (11)")},
       {"g", q(a.g_m_s2, "m/s^2", "gravity")},
   };
   j["motor"] = {
@@ -36,10 +40,12 @@ nlohmann::json paramsJson(const Scenario& sc) {
       {"Kt", q(m.Kt_Nm_per_A(), "N*m/A", "torque constant at the output shaft, eq (12) = eta*Ke")},
       {"eta", q(m.efficiency, "-", "gearbox efficiency Kt/Ke")},
       {"tau_f", q(m.friction_torque_Nm, "N*m", "no-load friction torque at the output shaft")},
-      {"Kt_paper", q(r.paper_torque_constant_Nm_per_A, "N*m/A", "torque constant the paper divides integrated torque by")},
+      {"Kt_paper", q(r.paper_torque_constant_Nm_per_A, "N*m/A",
+                     "torque constant the paper divides integrated torque by")},
   };
-  j["driver"] = {{"V_supply", q(r.driver.supply_V, "V", "supply voltage bound")},
-                 {"I_limit", q(r.driver.current_limit_A, "A", "driver current limit (1e300 = none)")}};
+  j["driver"] = {
+      {"V_supply", q(r.driver.supply_V, "V", "supply voltage bound")},
+      {"I_limit", q(r.driver.current_limit_A, "A", "driver current limit (1e300 = none)")}};
   j["floor"] = {{"lateral_friction", r.floor.lateral_friction},
                 {"rolling_friction_m", r.floor.rolling_friction_m}};
   j["limits"] = {{"v_max", q(sc.limits.v_max_m_s, "m/s", "")},

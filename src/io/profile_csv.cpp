@@ -25,25 +25,30 @@ SampledProfile readProfileCsv(const std::string& path) {
   const std::vector<std::string> header = splitCsvLine(line);
   const std::vector<std::string> expected = {"t", "v", "w"};
   if (header != expected)
-    throw InputError({f.name, 1, "header"}, "the columns t,v,w ([s], [m/s], [rad/s])", "'" + line + "'");
+    throw InputError({f.name, 1, "header"}, "the columns t,v,w ([s], [m/s], [rad/s])",
+                     "'" + line + "'");
   SampledProfile p;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::vector<std::string> cells = splitCsvLine(line);
     if (cells.size() != 3)
-      throw InputError({f.name, line_no, ""}, "3 values (t, v, w)", std::to_string(cells.size()) + " values");
+      throw InputError({f.name, line_no, ""}, "3 values (t, v, w)",
+                       std::to_string(cells.size()) + " values");
     double x[3];
     for (int c = 0; c < 3; ++c) {
       const InputLocation where{f.name, line_no, expected[c]};
       char* end = nullptr;
       x[c] = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || *end != '\0') throw InputError(where, "a number", "'" + cells[c] + "'");
+      if (cells[c].empty() || *end != '\0')
+        throw InputError(where, "a number", "'" + cells[c] + "'");
       requireInRange(x[c], where, kColumnRange[c]);
     }
     if (!p.t_s.empty() && !(x[0] > p.t_s.back()))
-      throw InputError({f.name, line_no, "t"}, "time strictly increasing (previous t = " +
-                       std::to_string(p.t_s.back()) + " s)", cells[0]);
+      throw InputError(
+          {f.name, line_no, "t"},
+          "time strictly increasing (previous t = " + std::to_string(p.t_s.back()) + " s)",
+          cells[0]);
     if (!p.t_s.empty())
       requireInRange(x[0] - p.t_s.back(), {f.name, line_no, "t"}, limits::kSampleSpacing_s);
     if (static_cast<double>(p.t_s.size()) >= limits::kMaxLogRows)

@@ -27,15 +27,17 @@ std::string markerText(const ResultMarker& m) {
 std::optional<ResultMarker> readMarker(const fs::path& folder) {
   const fs::path p = folder / kMarkerFile;
   std::error_code ec;
-  if (!fs::is_regular_file(fs::symlink_status(p, ec)) || fs::file_size(p, ec) > kMaxMarkerBytes || ec)
+  if (!fs::is_regular_file(fs::symlink_status(p, ec)) || fs::file_size(p, ec) > kMaxMarkerBytes ||
+      ec)
     return std::nullopt;
   std::ifstream in(p, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
   auto isString = [&](const char* key) { return j.contains(key) && j[key].is_string(); };
-  if (!j.is_object() || !isString("written_by") || j["written_by"] != kWriter || !isString("kind") ||
-      !isString("command") || !j.contains("entries") || !j["entries"].is_array())
+  if (!j.is_object() || !isString("written_by") || j["written_by"] != kWriter ||
+      !isString("kind") || !isString("command") || !j.contains("entries") ||
+      !j["entries"].is_array())
     return std::nullopt;
   ResultMarker m;
   const std::string kind = j["kind"];
@@ -51,7 +53,8 @@ std::optional<ResultMarker> readMarker(const fs::path& folder) {
 
 std::vector<std::string> listEntries(const fs::path& folder) {
   std::vector<std::string> out;
-  for (auto it = fs::recursive_directory_iterator(folder); it != fs::recursive_directory_iterator(); ++it) {
+  for (auto it = fs::recursive_directory_iterator(folder); it != fs::recursive_directory_iterator();
+       ++it) {
     const std::string rel = it->path().lexically_relative(folder).generic_string();
     if (rel == kMarkerFile) continue;
     const fs::file_status st = it->symlink_status();
@@ -69,7 +72,8 @@ std::vector<std::string> listEntries(const fs::path& folder) {
 std::vector<std::string> foreignEntries(const fs::path& folder, const ResultMarker& marker) {
   std::vector<std::string> listed = marker.entries, found = listEntries(folder), foreign;
   std::sort(listed.begin(), listed.end());
-  std::set_difference(found.begin(), found.end(), listed.begin(), listed.end(), std::back_inserter(foreign));
+  std::set_difference(found.begin(), found.end(), listed.begin(), listed.end(),
+                      std::back_inserter(foreign));
   return foreign;
 }
 

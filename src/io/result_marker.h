@@ -27,6 +27,7 @@ std::optional<ResultMarker> readMarker(const std::filesystem::path& folder);
 // with a trailing '@', so they never match a marker: amrtwin writes neither).
 std::vector<std::string> listEntries(const std::filesystem::path& folder);
 // Entries below `folder` that `marker` does not list (what amrtwin did not write).
-std::vector<std::string> foreignEntries(const std::filesystem::path& folder, const ResultMarker& marker);
+std::vector<std::string> foreignEntries(const std::filesystem::path& folder,
+                                        const ResultMarker& marker);
 
 }  // namespace amr

@@ -24,8 +24,9 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
     cfg.pose_tracking = true;
     run.results.push_back(runPhysics(cfg));
   }
-  const InverseTotals block = inverseOfProfile(sc.run.profile, sc.run.dt_s, sc.run.analyticAs(Variant::Paper),
-                                               sc.run.motor, sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
+  const InverseTotals block =
+      inverseOfProfile(sc.run.profile, sc.run.dt_s, sc.run.analyticAs(Variant::Paper), sc.run.motor,
+                       sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
   run.summary = summaryJson(sc, run.results, block);
   return run;
 }
@@ -56,8 +57,8 @@ std::string comparisonTable(const std::vector<ScenarioRun>& runs) {
     for (const auto& b : r.results) {
       std::snprintf(buf, sizeof buf, "%-24s %-18s %8.2f %8.3f %9.5f %9.4f %10.3f %9.2f\n",
                     r.scenario->run.name.c_str(), b.backend.c_str(), b.duration_s,
-                    b.peak_motor_current_A, b.charge_Ah, b.energy_Wh,
-                    b.paper_integrated_torque_Nms, b.paper_current_figure_As);
+                    b.peak_motor_current_A, b.charge_Ah, b.energy_Wh, b.paper_integrated_torque_Nms,
+                    b.paper_current_figure_As);
       s += buf;
     }
   return s;

@@ -12,8 +12,8 @@ namespace amr {
 
 struct RunOptions {
   std::vector<Variant> analytic_variants = {Variant::Paper, Variant::Extended};  // empty: none
-  bool physics = true;           // open loop: the profile as commanded
-  bool physics_tracked = true;   // with the pose tracker closing the loop on the robot's pose
+  bool physics = true;          // open loop: the profile as commanded
+  bool physics_tracked = true;  // with the pose tracker closing the loop on the robot's pose
 };
 
 struct ScenarioRun {

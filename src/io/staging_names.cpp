@@ -16,7 +16,9 @@ std::string prefix(const fs::path& dest, const std::string& tag) {
 }
 // Called before this process makes its own siblings: one with its pid was left by a process of the
 // same pid in another pid namespace (a container), which has ended.
-bool processRuns(long pid) { return pid != ::getpid() && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+bool processRuns(long pid) {
+  return pid != ::getpid() && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
 }  // namespace
 
 fs::path siblingPath(const fs::path& dest, const std::string& tag) {
@@ -31,7 +33,9 @@ std::vector<fs::path> staleSiblings(const fs::path& dest, const std::string& tag
     const std::string name = it->path().filename().string();
     if (name.rfind(pre, 0) != 0) continue;
     const std::string digits = name.substr(pre.size());
-    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
     if (!processRuns(std::stol(digits))) out.push_back(it->path());
   }
   return out;
@@ -40,7 +44,8 @@ std::vector<fs::path> staleSiblings(const fs::path& dest, const std::string& tag
 std::vector<fs::path> createFolders(const fs::path& folder) {
   std::vector<fs::path> missing;
   std::error_code ec;
-  for (fs::path p = folder; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
+  for (fs::path p = folder; !p.empty() && !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path()) {
     missing.insert(missing.begin(), p);
     if (p == p.root_path()) break;
   }
@@ -57,7 +62,8 @@ std::vector<fs::path> createFolders(const fs::path& folder) {
 
 void removeEmptyFolders(const std::vector<fs::path>& created) {
   std::error_code ec;
-  for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);  // only if empty
+  for (auto it = created.rbegin(); it != created.rend(); ++it)
+    fs::remove(*it, ec);  // only if empty
 }
 
 }  // namespace amr

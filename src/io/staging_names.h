@@ -9,10 +9,12 @@
 
 namespace amr {
 
-std::filesystem::path siblingPath(const std::filesystem::path& dest, const std::string& tag);  // this process's
+std::filesystem::path siblingPath(const std::filesystem::path& dest,
+                                  const std::string& tag);  // this process's
 // Siblings of `dest` with this tag whose process has ended (a killed run's leftovers). Call it
 // before making this process's own.
-std::vector<std::filesystem::path> staleSiblings(const std::filesystem::path& dest, const std::string& tag);
+std::vector<std::filesystem::path> staleSiblings(const std::filesystem::path& dest,
+                                                 const std::string& tag);
 
 // Creates `folder` and its missing parents; returns those it created, outermost first.
 std::vector<std::filesystem::path> createFolders(const std::filesystem::path& folder);

@@ -38,16 +38,23 @@ nlohmann::json backendJson(const BackendResult& r) {
       {"regenerated_Wh", r.regenerated_Wh},
       {"paper_integrated_torque_Nms", r.paper_integrated_torque_Nms},
       {"paper_current_figure_As", r.paper_current_figure_As},
-      {"final_pose", {{"x_m", r.final_pose.x_m}, {"y_m", r.final_pose.y_m}, {"theta_rad", r.final_pose.theta_rad}}},
+      {"final_pose",
+       {{"x_m", r.final_pose.x_m},
+        {"y_m", r.final_pose.y_m},
+        {"theta_rad", r.final_pose.theta_rad}}},
       {"final_pose_error_m", r.final_pose_error_m},
       {"final_heading_error_rad", r.final_heading_error_rad},
       {"path_deviation_rms_m", r.path_deviation_rms_m},
       {"energy_ledger", ledgerJson(r.ledger)},
   };
-  static const char* kWheelNames[kWheels] = {"front_left", "rear_left", "front_right", "rear_right"};
+  static const char* kWheelNames[kWheels] = {"front_left", "rear_left", "front_right",
+                                             "rear_right"};
   nlohmann::json sat = nlohmann::json::array();
   for (const auto& s : r.saturation)
-    sat.push_back({{"wheel", kWheelNames[s.wheel]}, {"kind", s.kind}, {"t_start_s", s.t_start_s}, {"t_end_s", s.t_end_s}});
+    sat.push_back({{"wheel", kWheelNames[s.wheel]},
+                   {"kind", s.kind},
+                   {"t_start_s", s.t_start_s},
+                   {"t_end_s", s.t_end_s}});
   j["saturation"] = {{"intervals", sat}, {"any", !r.saturation.empty()}};
   if (r.has_contact_stats)
     for (int k = 0; k < kWheels; ++k) {
@@ -76,7 +83,8 @@ nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>&
   j["scenario"] = sc.run.name;
   j["parameters"] = paramsJson(sc);
   nlohmann::json events = nlohmann::json::array();
-  for (const auto& e : sc.run.profile.events()) events.push_back({{"t_s", e.t_s}, {"label", e.label}});
+  for (const auto& e : sc.run.profile.events())
+    events.push_back({{"t_s", e.t_s}, {"label", e.label}});
   j["profile"] = {{"duration_s", sc.run.profile.duration()}, {"events", events}};
   j["paper_block"] = inverseTotalsJson(paper_block);
   j["paper_block"]["what"] =
@@ -96,9 +104,12 @@ nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>&
           {"energy_Wh", p.energy_Wh - a.energy_Wh},
           {"energy_relative", rel(p.energy_Wh, a.energy_Wh)},
           {"peak_motor_current_A", p.peak_motor_current_A - a.peak_motor_current_A},
-          {"paper_integrated_torque_relative", rel(p.paper_integrated_torque_Nms, a.paper_integrated_torque_Nms)},
-          {"final_pose_distance_m", std::hypot(p.final_pose.x_m - a.final_pose.x_m, p.final_pose.y_m - a.final_pose.y_m)},
-          {"path_deviation_rms_m", {{p.backend, p.path_deviation_rms_m}, {a.backend, a.path_deviation_rms_m}}},
+          {"paper_integrated_torque_relative",
+           rel(p.paper_integrated_torque_Nms, a.paper_integrated_torque_Nms)},
+          {"final_pose_distance_m",
+           std::hypot(p.final_pose.x_m - a.final_pose.x_m, p.final_pose.y_m - a.final_pose.y_m)},
+          {"path_deviation_rms_m",
+           {{p.backend, p.path_deviation_rms_m}, {a.backend, a.path_deviation_rms_m}}},
       };
     }
   }

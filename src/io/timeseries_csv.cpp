@@ -15,7 +15,9 @@ class LogReader {
   explicit LogReader(const BackendResult& r) : r_(r) {
     if (r_.full_log) r_.full_log->rewind();
   }
-  size_t size() const { return r_.full_log ? static_cast<size_t>(r_.full_log->size()) : r_.log.size(); }
+  size_t size() const {
+    return r_.full_log ? static_cast<size_t>(r_.full_log->size()) : r_.log.size();
+  }
   const LogRow& next() {
     if (!r_.full_log) return r_.log[k_++];
     if (!r_.full_log->next(row_)) throw std::logic_error("log spool shorter than its row count");
@@ -58,9 +60,11 @@ void writeTimeseriesCsv(std::ostream& out, const std::vector<BackendResult>& res
       }
       for (double x : {row.pose.x_m, row.pose.y_m, row.pose.theta_rad, row.v_m_s, row.w_rad_s})
         appendNumber(line, x);
-      for (const auto* arr : {&row.wheel_speed_rad_s, &row.torque_Nm, &row.current_A, &row.voltage_V})
+      for (const auto* arr :
+           {&row.wheel_speed_rad_s, &row.torque_Nm, &row.current_A, &row.voltage_V})
         for (double x : *arr) appendNumber(line, x);
-      for (double x : {row.battery_current_A, row.charge_drawn_Ah, row.energy_drawn_Wh}) appendNumber(line, x);
+      for (double x : {row.battery_current_A, row.charge_drawn_Ah, row.energy_drawn_Wh})
+        appendNumber(line, x);
     }
     line += '\n';
     out << line;

@@ -10,8 +10,8 @@
 namespace amr {
 
 struct Pose {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();                 // [m] origin in the parent frame
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();      // rotation parent <- child
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();            // [m] origin in the parent frame
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // rotation parent <- child
 };
 
 enum class ShapeType { Box, Cylinder, Sphere, Mesh };
@@ -23,8 +23,8 @@ struct Shape {
   double length_m = 0;                                   // Cylinder, along its local z
   std::string mesh_file;                                 // Mesh: the file's path (resolved, exists)
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
-  Pose origin;                                           // in the link frame
-  Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};              // visuals only
+  Pose origin;                               // in the link frame
+  Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};  // visuals only
 };
 
 // Bullet's URDF <contact> convention. Coefficients combine with the floor's in the physics backend.
@@ -51,8 +51,8 @@ struct JointDesc {
   std::string name;
   JointType type = JointType::Fixed;
   std::string parent, child;
-  Pose origin;                                       // child frame in the parent frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   // in the child frame
+  Pose origin;                                      // child frame in the parent frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // in the child frame
 };
 
 struct RobotDescription {

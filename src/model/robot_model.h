@@ -26,16 +26,16 @@ struct RobotModel {
   RobotDescription description;  // the URDF, for the physics backend and the renderer
   std::array<WheelInfo, kWheels> wheels;
 
-  double mass_kg = 0;            // m: total, all links
-  double Iz_kgm2 = 0;            // Iz: about the vertical axis through the CoM (parallel axis)
-  double wheel_radius_m = 0;     // R (all four equal; checked)
-  double track_m = 0;            // L in eqs (5),(7): distance between left and right wheels = 2b
-  double wheelbase_m = 0;        // distance between front and rear axles = 2a
-  double wheel_spin_inertia_kgm2 = 0;  // per wheel, about its axle
+  double mass_kg = 0;         // m: total, all links
+  double Iz_kgm2 = 0;         // Iz: about the vertical axis through the CoM (parallel axis)
+  double wheel_radius_m = 0;  // R (all four equal; checked)
+  double track_m = 0;         // L in eqs (5),(7): distance between left and right wheels = 2b
+  double wheelbase_m = 0;     // distance between front and rear axles = 2a
+  double wheel_spin_inertia_kgm2 = 0;                 // per wheel, about its axle
   Eigen::Vector3d com_B_m = Eigen::Vector3d::Zero();  // [m] CoM in the base frame
-  ContactParams wheel_contact;   // the wheels' <contact> (all four equal; checked)
+  ContactParams wheel_contact;  // the wheels' <contact> (all four equal; checked)
 
-  double halfTrack() const { return 0.5 * track_m; }       // b
+  double halfTrack() const { return 0.5 * track_m; }          // b
   double halfWheelbase() const { return 0.5 * wheelbase_m; }  // a
 };
 

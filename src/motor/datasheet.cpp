@@ -24,8 +24,11 @@ MotorDerivation deriveMotor(const MotorDatasheet& d) {
   p.La_H = d.assumed_inductance_H;
   p.rotor_inertia_kgm2 = d.gear_ratio * d.gear_ratio * d.assumed_rotor_inertia_kgm2;
 
-  out.notes = {"Ra = V / I_stall", "Ke = (V - I0*Ra) / w0", "Kt = tau_stall / (I_stall - I0)",
-               "eta = Kt / Ke (gearbox efficiency)", "tau_f = Kt * I0 (no-load friction)",
+  out.notes = {"Ra = V / I_stall",
+               "Ke = (V - I0*Ra) / w0",
+               "Kt = tau_stall / (I_stall - I0)",
+               "eta = Kt / Ke (gearbox efficiency)",
+               "tau_f = Kt * I0 (no-load friction)",
                "J_out = ratio^2 * J_rotor (assumed rotor inertia)",
                "L_a assumed: electrical time constant La/Ra"};
 
@@ -46,7 +49,8 @@ MotorDerivation deriveMotor(const MotorDatasheet& d) {
                                  Kt * (i_star - I0) * (V - p.Ra_ohm * i_star) / p.Ke_V_s_per_rad));
   }
   if (d.quoted_torque_constant_Nm_per_A)
-    out.checks.push_back(compare("quoted torque constant [N*m/A]", *d.quoted_torque_constant_Nm_per_A, Kt));
+    out.checks.push_back(
+        compare("quoted torque constant [N*m/A]", *d.quoted_torque_constant_Nm_per_A, Kt));
   return out;
 }
 

@@ -23,18 +23,18 @@ struct MotorDatasheet {
   double no_load_current_A = 0;
   double stall_torque_Nm = 0;
   double stall_current_A = 0;
-  std::optional<OperatingPoint> max_efficiency;       // a third point to check the other two
+  std::optional<OperatingPoint> max_efficiency;  // a third point to check the other two
   std::optional<double> max_output_power_W;
   std::optional<double> quoted_torque_constant_Nm_per_A;  // e.g. the paper's estimate 0.32
   double gear_ratio = 1;
-  double assumed_inductance_H = 1e-3;                 // not on the datasheet: stated assumption
-  double assumed_rotor_inertia_kgm2 = 0;              // at the motor shaft (before the gearbox)
+  double assumed_inductance_H = 1e-3;     // not on the datasheet: stated assumption
+  double assumed_rotor_inertia_kgm2 = 0;  // at the motor shaft (before the gearbox)
 };
 
 struct DerivationCheck {
-  std::string quantity;   // what was compared
-  double datasheet = 0;   // the datasheet's figure
-  double model = 0;       // what the derived parameters predict
+  std::string quantity;  // what was compared
+  double datasheet = 0;  // the datasheet's figure
+  double model = 0;      // what the derived parameters predict
   double relative_error = 0;
   bool contradicts = false;  // |relative_error| > kDatasheetConsistency
 };

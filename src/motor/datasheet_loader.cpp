@@ -7,8 +7,8 @@
 namespace amr {
 namespace {
 constexpr double kRpmToRadPerS = 2.0 * 3.14159265358979323846 / 60.0;
-constexpr double kKgCmToNm = 0.0980665;   // 1 kgf·cm = 9.80665 N × 0.01 m
-constexpr double kGCm2ToKgM2 = 1e-7;      // 1 g·cm² = 1e-3 kg × 1e-4 m²
+constexpr double kKgCmToNm = 0.0980665;  // 1 kgf·cm = 9.80665 N × 0.01 m
+constexpr double kGCm2ToKgM2 = 1e-7;     // 1 g·cm² = 1e-3 kg × 1e-4 m²
 }  // namespace
 
 MotorDatasheet loadMotorDatasheet(const std::string& path) {

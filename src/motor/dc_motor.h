@@ -10,12 +10,12 @@
 namespace amr {
 
 struct MotorParams {
-  double Ra_ohm = 2.18;                 // armature (terminal) resistance
-  double La_H = 1.0e-3;                 // armature inductance (assumed: not on the datasheet)
-  double Ke_V_s_per_rad = 0.552;        // back-EMF constant at the output shaft
-  double efficiency = 0.705;            // η, gearbox efficiency = Kt/Ke
-  double friction_torque_Nm = 0.078;    // τf, no-load friction at the output shaft = Kt·I0
-  double rotor_inertia_kgm2 = 0.0;      // rotor inertia reflected to the output (ratio² · J_rotor)
+  double Ra_ohm = 2.18;               // armature (terminal) resistance
+  double La_H = 1.0e-3;               // armature inductance (assumed: not on the datasheet)
+  double Ke_V_s_per_rad = 0.552;      // back-EMF constant at the output shaft
+  double efficiency = 0.705;          // η, gearbox efficiency = Kt/Ke
+  double friction_torque_Nm = 0.078;  // τf, no-load friction at the output shaft = Kt·I0
+  double rotor_inertia_kgm2 = 0.0;    // rotor inertia reflected to the output (ratio² · J_rotor)
   double friction_speed_eps_rad_s = 0.01;  // regularisation width of sgn(ω)
 
   double Kt_Nm_per_A() const { return efficiency * Ke_V_s_per_rad; }
@@ -40,7 +40,7 @@ class TorqueLaw {
   double current(double torque_Nm, double omega_rad_s) const;
 
  private:
-  double k_drive_, k_regen_;   // η·Ke, Ke/η  [N·m/A]
+  double k_drive_, k_regen_;  // η·Ke, Ke/η  [N·m/A]
   double tau_f_, inv_eps_;
 };
 
@@ -72,13 +72,13 @@ class MotorIntegrator {
   MotorParams p_;
   TorqueLaw law_;
   double dt_;
-  double decay_;   // exp(−dt·Ra/La)
-  double f1_;      // (τe/dt)·(1 − decay): weight of (i0 − i_ss) in the mean current
-  double f2_;      // (τe/(2dt))·(1 − decay²): weight of (i0 − i_ss)² in the mean square
+  double decay_;  // exp(−dt·Ra/La)
+  double f1_;     // (τe/dt)·(1 − decay): weight of (i0 − i_ss) in the mean current
+  double f2_;     // (τe/(2dt))·(1 − decay²): weight of (i0 − i_ss)² in the mean square
 };
 
 struct VoltageCommand {
-  double V = 0;                  // what the driver applies
+  double V = 0;  // what the driver applies
   bool voltage_saturated = false;
   bool current_limited = false;
 };

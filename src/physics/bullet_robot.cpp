@@ -27,20 +27,23 @@ btVector3 principalInertia(const LinkDesc& l, const std::string& src) {
   const bool aligned = l.inertial_origin.q.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9;
   if (!diagonal || !aligned)
     throw InputError({src, 0, "link '" + l.name + "'.inertial"},
-                     "for the physics backend, an inertia diagonal in the link frame (rpy 0, ixy = ixz = iyz = 0)");
+                     "for the physics backend, an inertia diagonal in the link frame (rpy 0, ixy = "
+                     "ixz = iyz = 0)");
   return {I(0, 0), I(1, 1), I(2, 2)};
 }
 
 }  // namespace
 
-BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, const PhysicsSettings& s,
-                         double g, double dt, const Pose2& start, double rotor_inertia_kgm2)
+BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
+                         const PhysicsSettings& s, double g, double dt, const Pose2& start,
+                         double rotor_inertia_kgm2)
     : g_(g), dt_(dt) {
   // The floor tilted by θ about the horizontal axis normal to the uphill direction ψ_up: that
   // direction rises at θ, gravity stays −z.
   const double up = floor.grade_heading_rad;
-  R_WF_ = btMatrix3x3(floor.grade_rad > 0 ? btQuaternion(btVector3(std::sin(up), -std::cos(up), 0), floor.grade_rad)
-                                          : btQuaternion::getIdentity());
+  R_WF_ = btMatrix3x3(floor.grade_rad > 0
+                          ? btQuaternion(btVector3(std::sin(up), -std::cos(up), 0), floor.grade_rad)
+                          : btQuaternion::getIdentity());
   const RobotDescription& d = robot.description;
   const std::string& src = d.source;
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
@@ -48,7 +51,8 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<WheelAlignedSolver>();
   solver_->setContactLaw(s.contact_law, s.longitudinal_friction_ratio);
-  world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
+  world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                      solver_.get(), config_.get());
   world_->setGravity(btVector3(0, 0, -g));
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = s.solver_iterations;
@@ -66,29 +70,32 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
   for (const auto& j : d.joints) {
     if (j.type == JointType::Continuous && j.parent == d.root_link) continue;
     if (j.type != JointType::Fixed || j.parent != d.root_link)
-      throw InputError({src, 0, "joint '" + j.name + "'"},
-                       "for the physics backend, only the four wheel joints and fixed joints on the root");
+      throw InputError(
+          {src, 0, "joint '" + j.name + "'"},
+          "for the physics backend, only the four wheel joints and fixed joints on the root");
     joints.push_back(&j);
   }
   base_mass_ = base.mass_kg;
   base_inertia_ = principalInertia(base, src);
-  body_ = std::make_unique<btMultiBody>(static_cast<int>(joints.size()), base_mass_, base_inertia_, false, false);
+  body_ = std::make_unique<btMultiBody>(static_cast<int>(joints.size()), base_mass_, base_inertia_,
+                                        false, false);
   for (size_t i = 0; i < joints.size(); ++i) {
     const JointDesc& j = *joints[i];
     const LinkDesc& l = *d.link(j.child);
     link_mass_.push_back(l.mass_kg);
     link_inertia_.push_back(principalInertia(l, src));
-    if (j.type == JointType::Continuous) link_inertia_.back() += rotor_inertia_kgm2 * bt(j.axis).absolute();
+    if (j.type == JointType::Continuous)
+      link_inertia_.back() += rotor_inertia_kgm2 * bt(j.axis).absolute();
     // Bullet wants the rotation that takes parent-frame vectors into this link's frame.
     const btQuaternion rot_parent_to_this = bt(j.origin.q).inverse();
     const btVector3 parent_com_to_pivot = bt(j.origin.p) - base_com_offset_L_;
     const btVector3 pivot_to_com = bt(l.inertial_origin.p);
     if (j.type == JointType::Fixed)
-      body_->setupFixed(static_cast<int>(i), l.mass_kg, link_inertia_.back(), -1, rot_parent_to_this,
-                        parent_com_to_pivot, pivot_to_com, true);
+      body_->setupFixed(static_cast<int>(i), l.mass_kg, link_inertia_.back(), -1,
+                        rot_parent_to_this, parent_com_to_pivot, pivot_to_com, true);
     else
-      body_->setupRevolute(static_cast<int>(i), l.mass_kg, link_inertia_.back(), -1, rot_parent_to_this,
-                           bt(j.axis), parent_com_to_pivot, pivot_to_com, true);
+      body_->setupRevolute(static_cast<int>(i), l.mass_kg, link_inertia_.back(), -1,
+                           rot_parent_to_this, bt(j.axis), parent_com_to_pivot, pivot_to_com, true);
   }
   for (int k = 0; k < kWheels; ++k) link_of_wheel_[k] = k;
   body_->finalizeMultiDof();
@@ -113,14 +120,20 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
     for (const Shape& c : l.collisions) {
       std::unique_ptr<btCollisionShape> child;
       switch (c.type) {
-        case ShapeType::Box: child = std::make_unique<btBoxShape>(bt(0.5 * c.box_size_m)); break;
-        case ShapeType::Sphere: child = std::make_unique<btSphereShape>(c.radius_m); break;
+        case ShapeType::Box:
+          child = std::make_unique<btBoxShape>(bt(0.5 * c.box_size_m));
+          break;
+        case ShapeType::Sphere:
+          child = std::make_unique<btSphereShape>(c.radius_m);
+          break;
         case ShapeType::Cylinder:
-          child = std::make_unique<btCylinderShapeZ>(btVector3(c.radius_m, c.radius_m, 0.5 * c.length_m));
+          child = std::make_unique<btCylinderShapeZ>(
+              btVector3(c.radius_m, c.radius_m, 0.5 * c.length_m));
           break;
         case ShapeType::Mesh:
-          throw InputError({src, 0, "link '" + l.name + "'.collision"},
-                           "box, sphere or cylinder collision geometry (meshes are for visuals only)");
+          throw InputError(
+              {src, 0, "link '" + l.name + "'.collision"},
+              "box, sphere or cylinder collision geometry (meshes are for visuals only)");
       }
       compound->addChildShape(btTransform(bt(c.origin.q), bt(c.origin.p) - com_L), child.get());
       shapes_.push_back(std::move(child));
@@ -138,9 +151,12 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor, cons
       col->setSpinningFriction(contact->spinning_friction_m);
       col->setContactStiffnessAndDamping(s.contact_stiffness_N_per_m, s.contact_damping_N_s_per_m);
     }
-    world_->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
-    if (link < 0) body_->setBaseCollider(col.get());
-    else body_->getLink(link).m_collider = col.get();
+    world_->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                               btBroadphaseProxy::AllFilter);
+    if (link < 0)
+      body_->setBaseCollider(col.get());
+    else
+      body_->getLink(link).m_collider = col.get();
     objects_.push_back(std::move(col));
   };
   addCollider(-1, makeShape(base, base_com_offset_L_), base.has_contact ? &base.contact : nullptr);

@@ -4,15 +4,16 @@
 // Choices, each guarding a trap of Bullet 3.24's multibody path:
 //  - linear and angular damping zero (the default 0.04 added ~23 % to straight-line torque);
 //  - joint-speed clamp raised from 100 rad/s to 1000 rad/s;
-//  - wheel friction rows aligned with the wheel and solved under the contact law (WheelAlignedSolver);
+//  - wheel friction rows aligned with the wheel and solved under the contact law
+//  (WheelAlignedSolver);
 //  - soft wheel contacts (PhysicsSettings), contact processing threshold 0 (no speculative points);
 //  - inertias passed explicitly from the URDF; the base is placed at its CoM.
 // A sloped floor (FloorParams::grade_rad) tilts the ground plane, gravity staying vertical; poses,
 // yaw rate and the start pose are in the floor's frame (x, y on the plane, z along its normal).
 #pragma once
 
-#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -22,9 +23,9 @@
 #include <vector>
 
 #include "analytic/kinematics.h"
+#include "model/floor.h"
 #include "model/robot_model.h"
 #include "physics/wheel_aligned_solver.h"
-#include "model/floor.h"
 #include "sim/physics_settings.h"
 
 namespace amr {
@@ -63,7 +64,7 @@ class BulletRobot {
   btVector3 wheelPointVelocity(int k, const btVector3& lever_arm_W) const;
 
  private:
-  int link_of_wheel_[kWheels];  // Bullet link index of wheel k
+  int link_of_wheel_[kWheels];   // Bullet link index of wheel k
   btVector3 base_com_offset_L_;  // base CoM in the base link frame
   btMatrix3x3 R_WF_;             // the floor's frame in the world (identity on a level floor)
   double g_;

@@ -42,24 +42,28 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   // step to step).
   const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
   SideSlip slip;
-  double ref_heading = cfg.start.theta_rad;  // the plan's heading in the floor's frame (a slope's pull)
+  double ref_heading =
+      cfg.start.theta_rad;  // the plan's heading in the floor's frame (a slope's pull)
   auto control = [&](const Command& cmd, const Command& ref) {
     SideSpeeds target;
     if (cfg.feedforward == Variant::Extended) {
-      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip, ref_heading);
+      slip = sideSlip(ff_params, cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, slip,
+                      ref_heading);
       target = {slip.u_left_m_s / R, slip.u_right_m_s / R};
     } else {
       target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, R, ff.L_m);
     }
     InverseResult inv;
-    if (cfg.use_feedforward) inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, ref_heading);
+    if (cfg.use_feedforward)
+      inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, ref_heading);
     VoltageCommand side_command[2];
     for (int side = 0; side < 2; ++side) {
-      const int front = side == 0 ? kFrontLeft : kFrontRight, rear = side == 0 ? kRearLeft : kRearRight;
+      const int front = side == 0 ? kFrontLeft : kFrontRight,
+                rear = side == 0 ? kRearLeft : kRearRight;
       const double w_side = 0.5 * (robot.wheelSpeed(front) + robot.wheelSpeed(rear));
-      side_command[side] = controllers[side].update(motor, cfg.driver, cfg.gains,
-                                                    side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
-                                                    0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+      side_command[side] = controllers[side].update(
+          motor, cfg.driver, cfg.gains, side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
+          0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
     }
     for (int k = 0; k < kWheels; ++k) {
       const double w = robot.wheelSpeed(k);
@@ -92,15 +96,18 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
     const double t = static_cast<double>(s) * dt;
     const Command cmd = cursor.at(t);
     ref_heading = cmd_pose.pose().theta_rad;
-    control(cfg.pose_tracking ? trackPose(cmd, cmd_pose.pose(), robot.pose(), cfg.tracking) : cmd, cmd);
-    for (int k = 0; k < kWheels; ++k) Lg.viscous_J += c_bearing_Nm_s * wheels[k].w_rad_s * wheels[k].w_rad_s * dt;
+    control(cfg.pose_tracking ? trackPose(cmd, cmd_pose.pose(), robot.pose(), cfg.tracking) : cmd,
+            cmd);
+    for (int k = 0; k < kWheels; ++k)
+      Lg.viscous_J += c_bearing_Nm_s * wheels[k].w_rad_s * wheels[k].w_rad_s * dt;
 
     // Contact work from the solver's impulses and the post-step velocities it solved for.
     for (const WheelContactRecord& c : robot.contacts()) {
       const btVector3 v = robot.wheelPointVelocity(c.wheel, c.lever_arm);
       const double slip_long = v.dot(c.dir_rolling), slip_lat = v.dot(c.dir_axle);
       Lg.sliding_friction_J -= c.rolling_impulse_N_s * slip_long + c.lateral_impulse_N_s * slip_lat;
-      Lg.rolling_resistance_J -= c.rolling_friction_impulse_Nm_s * robot.wheelAngularVelocity(c.wheel).dot(c.dir_axle);
+      Lg.rolling_resistance_J -=
+          c.rolling_friction_impulse_Nm_s * robot.wheelAngularVelocity(c.wheel).dot(c.dir_axle);
       Lg.contact_normal_J -= c.normal_impulse_N_s * v.dot(c.normal_on_wheel);
       sum_N[c.wheel] += c.normal_impulse_N_s / dt;
       sum_slip_long2[c.wheel] += slip_long * slip_long;
@@ -112,7 +119,8 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
     check.step(s, t, pose, robot.forwardSpeed(), robot.yawRate(), wheels);
     acc.step(t, cmd, cmd_pose.pose(), pose, robot.forwardSpeed(), robot.yawRate(), wheels);
     if (observe) {
-      PhysicsSample x{t + dt, robot.forwardSpeed(), robot.lateralSpeed(), robot.yawRate(), {}, {}, {}};
+      PhysicsSample x{t + dt, robot.forwardSpeed(), robot.lateralSpeed(), robot.yawRate(), {}, {},
+                      {}};
       for (int k = 0; k < kWheels; ++k) {
         x.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
         x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm;
@@ -127,7 +135,8 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   r.has_contact_stats = true;
   for (int k = 0; k < kWheels; ++k) {
     const double steps = static_cast<double>(std::max(n, 1L));
-    r.wheel_contact[k] = {sum_N[k] / steps, std::sqrt(sum_slip_long2[k] / steps), std::sqrt(sum_slip_lat2[k] / steps)};
+    r.wheel_contact[k] = {sum_N[k] / steps, std::sqrt(sum_slip_long2[k] / steps),
+                          std::sqrt(sum_slip_lat2[k] / steps)};
   }
   return r;
 }

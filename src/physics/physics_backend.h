@@ -16,9 +16,10 @@ namespace amr {
 // (the skidpad's steady circles, sim/skidpad.h).
 struct PhysicsSample {
   double t_s;
-  double v_m_s, v_lateral_m_s, w_rad_s;  // base-link origin in the body's axes (+x forward, +y left)
+  double v_m_s, v_lateral_m_s,
+      w_rad_s;  // base-link origin in the body's axes (+x forward, +y left)
   std::array<double, kWheels> wheel_speed_rad_s, motor_torque_Nm;  // motor torque at the axle
-  std::array<double, kWheels> electrical_W;  // V·i over the step, each motor
+  std::array<double, kWheels> electrical_W;                        // V·i over the step, each motor
 };
 using PhysicsObserver = std::function<void(const PhysicsSample&)>;
 

@@ -21,7 +21,8 @@ void WheelAlignedSolver::convertContacts(btPersistentManifold** manifolds, int c
     const int wa = wheelOf(m->getBody0()), wb = wheelOf(m->getBody1());
     if (wa >= 0 || wb >= 0) {
       convertWheelContact(m, wa >= 0 ? wa : wb, wa >= 0, info);
-    } else if (btMultiBodyLinkCollider::upcast(m->getBody0()) || btMultiBodyLinkCollider::upcast(m->getBody1())) {
+    } else if (btMultiBodyLinkCollider::upcast(m->getBody0()) ||
+               btMultiBodyLinkCollider::upcast(m->getBody1())) {
       convertMultiBodyContact(m, info);  // chassis contacts: Bullet's own treatment
     } else {
       convertContact(m, info);
@@ -30,7 +31,8 @@ void WheelAlignedSolver::convertContacts(btPersistentManifold** manifolds, int c
   // The multibody constraints (none in amrtwin's worlds, but keep Bullet's behaviour).
   btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);
   is_wheel_row_.assign(m_multiBodyFrictionContactConstraints.size(), 0);
-  for (const Pending& p : pending_) is_wheel_row_[p.friction_row] = is_wheel_row_[p.friction_row + 1] = 1;
+  for (const Pending& p : pending_)
+    is_wheel_row_[p.friction_row] = is_wheel_row_[p.friction_row + 1] = 1;
 }
 
 // One wheel manifold: a normal row, two friction rows along the wheel and across it, and rolling
@@ -67,11 +69,13 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
     c.m_multiBodyB = mbb;
     c.m_linkB = fb ? fb->m_link : -1;
     c.m_originalContactPoint = &cp;
-    setupMultiBodyContactConstraint(c, cp.m_normalWorldOnB, cp.m_appliedImpulse, cp, info, relaxation, false);
+    setupMultiBodyContactConstraint(c, cp.m_normalWorldOnB, cp.m_appliedImpulse, cp, info,
+                                    relaxation, false);
     // Friction rows: across the wheel (the axle projected on the contact plane) and along it.
     const btVector3& n = cp.m_normalWorldOnB;
     btVector3 across = axle - n * axle.dot(n);
-    if (across.length2() < 1e-12) btPlaneSpace1(n, cp.m_lateralFrictionDir1, across);  // wheel on its side
+    if (across.length2() < 1e-12)
+      btPlaneSpace1(n, cp.m_lateralFrictionDir1, across);  // wheel on its side
     across.normalize();
     cp.m_lateralFrictionDir1 = across.cross(n).normalized();  // rolling direction
     cp.m_lateralFrictionDir2 = across;
@@ -80,18 +84,18 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
     int torsional_row = -1;
     if (cp.m_combinedRollingFriction > 0) {
       torsional_row = m_multiBodyFrictionContactConstraints.size();
-      addMultiBodyTorsionalFrictionConstraint(across, m, normal_row, cp, cp.m_combinedRollingFriction,
-                                              col0, col1, relaxation, info);
+      addMultiBodyTorsionalFrictionConstraint(
+          across, m, normal_row, cp, cp.m_combinedRollingFriction, col0, col1, relaxation, info);
     }
     if (cp.m_combinedSpinningFriction > 0)
-      addMultiBodySpinningFrictionConstraint(n, m, normal_row, cp, cp.m_combinedSpinningFriction, col0,
-                                             col1, relaxation, info);
+      addMultiBodySpinningFrictionConstraint(n, m, normal_row, cp, cp.m_combinedSpinningFriction,
+                                             col0, col1, relaxation, info);
     const int friction_row = m_multiBodyFrictionContactConstraints.size();
     m_multiBodyNormalContactConstraints[normal_row].m_frictionIndex = friction_row;
-    addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir1, cp.m_appliedImpulseLateral1, m, normal_row,
-                                   cp, col0, col1, relaxation, info);
-    addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir2, cp.m_appliedImpulseLateral2, m, normal_row,
-                                   cp, col0, col1, relaxation, info);
+    addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir1, cp.m_appliedImpulseLateral1, m,
+                                   normal_row, cp, col0, col1, relaxation, info);
+    addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir2, cp.m_appliedImpulseLateral2, m,
+                                   normal_row, cp, col0, col1, relaxation, info);
 
     WheelContactRecord r;
     r.wheel = wheel;
@@ -103,8 +107,9 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
     records_.push_back(r);
 
     Pending p{records_.size() - 1, normal_row, friction_row, torsional_row, wheel_is_a, {}, {}};
-    const btMultiBodySolverConstraint* rows[2] = {&m_multiBodyFrictionContactConstraints[friction_row],
-                                                  &m_multiBodyFrictionContactConstraints[friction_row + 1]};
+    const btMultiBodySolverConstraint* rows[2] = {
+        &m_multiBodyFrictionContactConstraints[friction_row],
+        &m_multiBodyFrictionContactConstraints[friction_row + 1]};
     for (int a = 0; a < 2; ++a) {
       for (int b = 0; b < 2; ++b) p.W(a, b) = coupling(*rows[a], *rows[b]);
       // Bullet's friction row wants the impulse rhs = −v_free·jacDiagABInv (friction CFM is 0).
@@ -117,13 +122,16 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
 
 // Σ J·x over both sides of row i, x read from index xa for side A and xb for side B; a static side
 // (the floor) moves not.
-double WheelAlignedSolver::jacobianDot(const btMultiBodySolverConstraint& i, const btAlignedObjectArray<btScalar>& x,
-                                       int xa, int xb) const {
+double WheelAlignedSolver::jacobianDot(const btMultiBodySolverConstraint& i,
+                                       const btAlignedObjectArray<btScalar>& x, int xa,
+                                       int xb) const {
   double s = 0;
   if (i.m_multiBodyA)
-    for (int k = 0; k < i.m_multiBodyA->getNumDofs() + 6; ++k) s += m_data.m_jacobians[i.m_jacAindex + k] * x[xa + k];
+    for (int k = 0; k < i.m_multiBodyA->getNumDofs() + 6; ++k)
+      s += m_data.m_jacobians[i.m_jacAindex + k] * x[xa + k];
   if (i.m_multiBodyB)
-    for (int k = 0; k < i.m_multiBodyB->getNumDofs() + 6; ++k) s += m_data.m_jacobians[i.m_jacBindex + k] * x[xb + k];
+    for (int k = 0; k < i.m_multiBodyB->getNumDofs() + 6; ++k)
+      s += m_data.m_jacobians[i.m_jacBindex + k] * x[xb + k];
   return s;
 }
 
@@ -131,7 +139,8 @@ double WheelAlignedSolver::velocityChange(const btMultiBodySolverConstraint& i) 
   return jacobianDot(i, m_data.m_deltaVelocities, i.m_deltaVelAindex, i.m_deltaVelBindex);
 }
 
-double WheelAlignedSolver::coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const {
+double WheelAlignedSolver::coupling(const btMultiBodySolverConstraint& i,
+                                    const btMultiBodySolverConstraint& j) const {
   return jacobianDot(i, m_data.m_deltaVelocitiesUnitImpulse, j.m_jacAindex, j.m_jacBindex);
 }
 
@@ -154,12 +163,13 @@ btScalar WheelAlignedSolver::solveWheelFriction(Pending& p) {
   btMultiBodySolverConstraint& along = m_multiBodyFrictionContactConstraints[p.friction_row];
   btMultiBodySolverConstraint& across = m_multiBodyFrictionContactConstraints[p.friction_row + 1];
   const Eigen::Vector2d lambda(along.m_appliedImpulse, across.m_appliedImpulse);
-  const Eigen::Vector2d slip = p.free_slip + Eigen::Vector2d(velocityChange(along), velocityChange(across));
+  const Eigen::Vector2d slip =
+      p.free_slip + Eigen::Vector2d(velocityChange(along), velocityChange(across));
   const double mu = along.m_friction;  // the combined wheel × floor friction
   const double mu_long = law_ == ContactLaw::Ellipse ? longitudinal_ratio_ * mu : mu;
-  const Eigen::Vector2d next = frictionImpulse(law_, lambda, slip, p.W,
-                                               m_multiBodyNormalContactConstraints[p.normal_row].m_appliedImpulse,
-                                               mu_long, mu);
+  const Eigen::Vector2d next = frictionImpulse(
+      law_, lambda, slip, p.W, m_multiBodyNormalContactConstraints[p.normal_row].m_appliedImpulse,
+      mu_long, mu);
   const Eigen::Vector2d delta = next - lambda;
   applyImpulse(along, delta[0]);
   applyImpulse(across, delta[1]);
@@ -169,22 +179,28 @@ btScalar WheelAlignedSolver::solveWheelFriction(Pending& p) {
   return std::max(std::abs(delta[0] * p.W(0, 0)), std::abs(delta[1] * p.W(1, 1)));
 }
 
-btScalar WheelAlignedSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
-                                                  btPersistentManifold** manifolds, int numManifolds,
-                                                  btTypedConstraint** constraints, int numConstraints,
-                                                  const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
+btScalar WheelAlignedSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
+                                                  int numBodies, btPersistentManifold** manifolds,
+                                                  int numManifolds, btTypedConstraint** constraints,
+                                                  int numConstraints,
+                                                  const btContactSolverInfo& info,
+                                                  btIDebugDraw* debugDrawer) {
   // Rigid bodies and typed constraints (none in amrtwin's worlds), as Bullet does.
   btScalar r2 = btSequentialImpulseConstraintSolver::solveSingleIteration(
-      iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+      iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info,
+      debugDrawer);
   auto row = [this, &r2](btMultiBodySolverConstraint& c) {
     const btScalar r = resolveSingleConstraintRowGeneric(c);
     r2 = btMax(r2, r * r);
   };
   for (int inner = 0; inner < info.m_numNonContactInnerIterations; ++inner)
-    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) row(m_multiBodyNonContactConstraints[i]);
+    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i)
+      row(m_multiBodyNonContactConstraints[i]);
   if (iteration >= info.m_numIterations) return r2;
-  for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) row(m_multiBodyNormalContactConstraints[i]);
-  // Bullet's friction rows other than the wheels' sliding pairs: rolling friction, chassis contacts.
+  for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i)
+    row(m_multiBodyNormalContactConstraints[i]);
+  // Bullet's friction rows other than the wheels' sliding pairs: rolling friction, chassis
+  // contacts.
   for (int i = 0; i < m_multiBodyFrictionContactConstraints.size(); ++i) {
     if (is_wheel_row_[i]) continue;
     btMultiBodySolverConstraint& c = m_multiBodyFrictionContactConstraints[i];
@@ -208,10 +224,13 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyFinish(btCollisionObject** b
     WheelContactRecord& r = records_[p.record];
     const double s = p.wheel_is_a ? 1.0 : -1.0;
     r.normal_impulse_N_s = m_multiBodyNormalContactConstraints[p.normal_row].m_appliedImpulse;
-    r.rolling_impulse_N_s = s * m_multiBodyFrictionContactConstraints[p.friction_row].m_appliedImpulse;
-    r.lateral_impulse_N_s = s * m_multiBodyFrictionContactConstraints[p.friction_row + 1].m_appliedImpulse;
+    r.rolling_impulse_N_s =
+        s * m_multiBodyFrictionContactConstraints[p.friction_row].m_appliedImpulse;
+    r.lateral_impulse_N_s =
+        s * m_multiBodyFrictionContactConstraints[p.friction_row + 1].m_appliedImpulse;
     if (p.torsional_row >= 0)
-      r.rolling_friction_impulse_Nm_s = s * m_multiBodyFrictionContactConstraints[p.torsional_row].m_appliedImpulse;
+      r.rolling_friction_impulse_Nm_s =
+          s * m_multiBodyFrictionContactConstraints[p.torsional_row].m_appliedImpulse;
   }
   pending_.clear();
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, count, info);

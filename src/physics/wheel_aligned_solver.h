@@ -30,20 +30,22 @@ class btMultiBodyLinkCollider;
 namespace amr {
 
 struct WheelContactRecord {
-  int wheel = -1;                 // amrtwin wheel index
-  btVector3 lever_arm;            // [m] wheel centre to the contact point when found, world axes
-  btVector3 normal_on_wheel;      // unit, from the floor into the wheel
+  int wheel = -1;                   // amrtwin wheel index
+  btVector3 lever_arm;              // [m] wheel centre to the contact point when found, world axes
+  btVector3 normal_on_wheel;        // unit, from the floor into the wheel
   btVector3 dir_rolling, dir_axle;  // unit friction directions, world
-  double normal_impulse_N_s = 0;  // along normal_on_wheel
-  double rolling_impulse_N_s = 0;      // friction impulse on the wheel along dir_rolling
-  double lateral_impulse_N_s = 0;      // ... along dir_axle
+  double normal_impulse_N_s = 0;    // along normal_on_wheel
+  double rolling_impulse_N_s = 0;   // friction impulse on the wheel along dir_rolling
+  double lateral_impulse_N_s = 0;   // ... along dir_axle
   double rolling_friction_impulse_Nm_s = 0;  // angular impulse on the wheel about dir_axle
 };
 
 class WheelAlignedSolver : public btMultiBodyConstraintSolver {
  public:
   // colliders[k] is wheel k's collider. Wheels touch only static bodies (the floor).
-  void setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders) { wheels_ = colliders; }
+  void setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders) {
+    wheels_ = colliders;
+  }
   void setContactLaw(ContactLaw law, double longitudinal_friction_ratio) {
     law_ = law;
     longitudinal_ratio_ = longitudinal_friction_ratio;
@@ -52,11 +54,13 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   void clearRecords() { records_.clear(); }
 
  protected:
-  void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
+  void convertContacts(btPersistentManifold** manifolds, int count,
+                       const btContactSolverInfo& info) override;
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                 btPersistentManifold** manifolds, int numManifolds,
                                 btTypedConstraint** constraints, int numConstraints,
-                                const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
+                                const btContactSolverInfo& info,
+                                btIDebugDraw* debugDrawer) override;
   btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int count,
                                          const btContactSolverInfo& info) override;
 
@@ -66,14 +70,15 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
     int normal_row, friction_row;  // friction_row and friction_row + 1: along, across the wheel
     int torsional_row;             // rolling friction about the axle, −1 when absent
     bool wheel_is_a;
-    Eigen::Matrix2d W;             // slip velocity change per unit impulse of the two rows [1/kg]
-    Eigen::Vector2d free_slip;     // slip velocity before any contact impulse [m/s]
+    Eigen::Matrix2d W;          // slip velocity change per unit impulse of the two rows [1/kg]
+    Eigen::Vector2d free_slip;  // slip velocity before any contact impulse [m/s]
   };
-  void convertWheelContact(btPersistentManifold* m, int wheel, bool wheel_is_a, const btContactSolverInfo& info);
+  void convertWheelContact(btPersistentManifold* m, int wheel, bool wheel_is_a,
+                           const btContactSolverInfo& info);
   int wheelOf(const btCollisionObject* o) const;
   // Row i's velocity change from the impulses so far, and per unit impulse of row j (W_ij).
-  double jacobianDot(const btMultiBodySolverConstraint& i, const btAlignedObjectArray<btScalar>& x, int xa,
-                     int xb) const;
+  double jacobianDot(const btMultiBodySolverConstraint& i, const btAlignedObjectArray<btScalar>& x,
+                     int xa, int xb) const;
   double velocityChange(const btMultiBodySolverConstraint& i) const;
   double coupling(const btMultiBodySolverConstraint& i, const btMultiBodySolverConstraint& j) const;
   void applyImpulse(const btMultiBodySolverConstraint& row, double impulse_N_s);

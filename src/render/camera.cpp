@@ -6,7 +6,8 @@
 namespace amr {
 
 Eigen::Matrix4d Camera::view() const {
-  const Eigen::Vector3d up = kind == Kind::TopDown ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up =
+      kind == Kind::TopDown ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d f = (target_m - eye_m).normalized();
   const Eigen::Vector3d s = f.cross(up).normalized();
   const Eigen::Vector3d u = s.cross(f);
@@ -50,12 +51,14 @@ bool Camera::project(const Eigen::Vector3d& p, double& x, double& y) const {
   return true;
 }
 
-Camera topDownFraming(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int w, int h, double margin) {
+Camera topDownFraming(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int w, int h,
+                      double margin) {
   Camera c;
   c.kind = Camera::Kind::TopDown;
   c.width_px = w;
   c.height_px = h;
-  const Eigen::Vector2d mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo) + Eigen::Vector2d::Constant(margin);
+  const Eigen::Vector2d mid = 0.5 * (lo + hi),
+                        half = 0.5 * (hi - lo) + Eigen::Vector2d::Constant(margin);
   const double aspect = static_cast<double>(w) / h;
   c.top_down_half_height_m = std::max(half.y(), half.x() / aspect);
   c.target_m = {mid.x(), mid.y(), 0.0};
@@ -63,15 +66,16 @@ Camera topDownFraming(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int 
   return c;
 }
 
-Camera obliqueView(const Eigen::Vector3d& target, double distance, int w, int h, double elevation_deg,
-                   double azimuth_deg, double fov_y_deg) {
+Camera obliqueView(const Eigen::Vector3d& target, double distance, int w, int h,
+                   double elevation_deg, double azimuth_deg, double fov_y_deg) {
   Camera c;
   c.width_px = w;
   c.height_px = h;
   c.fov_y_deg = fov_y_deg;
   c.target_m = target;
   const double el = elevation_deg * M_PI / 180.0, az = azimuth_deg * M_PI / 180.0;
-  c.eye_m = target + distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  c.eye_m = target + distance * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                                std::cos(el) * std::sin(az), std::sin(el));
   return c;
 }
 

@@ -14,7 +14,7 @@ struct Camera {
   int width_px = 640, height_px = 480;
   Eigen::Vector3d eye_m{-1.0, -1.5, 1.2};
   Eigen::Vector3d target_m{0.5, 0.5, 0.0};
-  double fov_y_deg = 45.0;           // Perspective
+  double fov_y_deg = 45.0;              // Perspective
   double top_down_half_height_m = 1.0;  // TopDown: half the height of the visible floor
   double near_m = 0.02, far_m = 50.0;
 
@@ -30,6 +30,7 @@ Camera topDownFraming(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int 
 // A perspective camera looking at `target` from `distance_m` away, from the direction given by an
 // elevation above the floor and an azimuth about +z (0: from +x) [degrees, at the edge only].
 Camera obliqueView(const Eigen::Vector3d& target_m, double distance_m, int width_px, int height_px,
-                   double elevation_deg = 31.0, double azimuth_deg = -130.0, double fov_y_deg = 45.0);
+                   double elevation_deg = 31.0, double azimuth_deg = -130.0,
+                   double fov_y_deg = 45.0);
 
 }  // namespace amr

@@ -10,7 +10,9 @@ namespace amr {
 struct Image {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;  // width·height·3
-  const std::uint8_t* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+  const std::uint8_t* at(int x, int y) const {
+    return &rgb[(static_cast<size_t>(y) * width + x) * 3];
+  }
 };
 
 // Writes `img` as PNG; throws std::runtime_error naming the file on failure. zlib level 1 and no

@@ -11,7 +11,8 @@ namespace amr {
 
 TriangleMesh loadMesh(const std::string& path) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
   if (!scene) throw RenderError("cannot read mesh '" + path + "': " + importer.GetErrorString());
   TriangleMesh out;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

@@ -20,7 +20,8 @@ void box(const Eigen::Vector3d& size) {
   const double x = 0.5 * size.x(), y = 0.5 * size.y(), z = 0.5 * size.z();
   const double v[8][3] = {{-x, -y, -z}, {x, -y, -z}, {x, y, -z}, {-x, y, -z},
                           {-x, -y, z},  {x, -y, z},  {x, y, z},  {-x, y, z}};
-  const int face[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}};
+  const int face[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                          {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}};
   const double n[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {1, 0, 0}, {-1, 0, 0}};
   glBegin(GL_QUADS);
   for (int f = 0; f < 6; ++f) {
@@ -37,7 +38,8 @@ void cylinder(double r, double len, const Eigen::Vector4d& rgba) {
     const double a = 2 * M_PI * i / kSegments;
     // A light stripe on the tread makes the wheel's spin visible.
     const double shade = (i % 8 == 0) ? 2.2 : 1.0;
-    glColor4d(std::min(1.0, rgba[0] * shade + 0.05 * (shade - 1)), std::min(1.0, rgba[1] * shade + 0.05 * (shade - 1)),
+    glColor4d(std::min(1.0, rgba[0] * shade + 0.05 * (shade - 1)),
+              std::min(1.0, rgba[1] * shade + 0.05 * (shade - 1)),
               std::min(1.0, rgba[2] * shade + 0.05 * (shade - 1)), rgba[3]);
     glNormal3d(std::cos(a), std::sin(a), 0);
     glVertex3d(r * std::cos(a), r * std::sin(a), -h);
@@ -60,12 +62,14 @@ void cylinder(double r, double len, const Eigen::Vector4d& rgba) {
 void sphere(double r) {
   const int stacks = 16;
   for (int s = 0; s < stacks; ++s) {
-    const double p0 = M_PI * (-0.5 + double(s) / stacks), p1 = M_PI * (-0.5 + double(s + 1) / stacks);
+    const double p0 = M_PI * (-0.5 + double(s) / stacks),
+                 p1 = M_PI * (-0.5 + double(s + 1) / stacks);
     glBegin(GL_QUAD_STRIP);
     for (int i = 0; i <= kSegments; ++i) {
       const double a = 2 * M_PI * i / kSegments;
       for (double p : {p0, p1}) {
-        const double nx = std::cos(p) * std::cos(a), ny = std::cos(p) * std::sin(a), nz = std::sin(p);
+        const double nx = std::cos(p) * std::cos(a), ny = std::cos(p) * std::sin(a),
+                     nz = std::sin(p);
         glNormal3d(nx, ny, nz);
         glVertex3d(r * nx, r * ny, r * nz);
       }
@@ -90,8 +94,10 @@ class MeshCache {
 void mesh(const TriangleMesh& m, const Eigen::Vector3d& scale) {
   glBegin(GL_TRIANGLES);
   for (size_t i = 0; i < m.positions.size(); ++i) {
-    glNormal3d(m.normals[i].x() / scale.x(), m.normals[i].y() / scale.y(), m.normals[i].z() / scale.z());
-    glVertex3d(m.positions[i].x() * scale.x(), m.positions[i].y() * scale.y(), m.positions[i].z() * scale.z());
+    glNormal3d(m.normals[i].x() / scale.x(), m.normals[i].y() / scale.y(),
+               m.normals[i].z() / scale.z());
+    glVertex3d(m.positions[i].x() * scale.x(), m.positions[i].y() * scale.y(),
+               m.positions[i].z() * scale.z());
   }
   glEnd();
 }
@@ -111,7 +117,8 @@ Eigen::Isometry3d isometry(const Pose& p) {
 void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes) {
   const RobotDescription& d = robot.description;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.translation() = Eigen::Vector3d(pose.x_m, pose.y_m, robot.wheel_radius_m - robot.wheels[0].p_B_m.z());
+  X_WB.translation() =
+      Eigen::Vector3d(pose.x_m, pose.y_m, robot.wheel_radius_m - robot.wheels[0].p_B_m.z());
   X_WB.linear() = Eigen::AngleAxisd(pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (const LinkDesc& l : d.links) {
     Eigen::Isometry3d X_WL = X_WB * isometry(d.linkPoseInRoot(l.name));
@@ -123,10 +130,18 @@ void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes
       multiply(X_WL * isometry(s.origin));
       glColor4d(s.rgba[0], s.rgba[1], s.rgba[2], s.rgba[3]);
       switch (s.type) {
-        case ShapeType::Box: box(s.box_size_m); break;
-        case ShapeType::Cylinder: cylinder(s.radius_m, s.length_m, s.rgba); break;
-        case ShapeType::Sphere: sphere(s.radius_m); break;
-        case ShapeType::Mesh: mesh(meshes.get(s.mesh_file), s.mesh_scale); break;
+        case ShapeType::Box:
+          box(s.box_size_m);
+          break;
+        case ShapeType::Cylinder:
+          cylinder(s.radius_m, s.length_m, s.rgba);
+          break;
+        case ShapeType::Sphere:
+          sphere(s.radius_m);
+          break;
+        case ShapeType::Mesh:
+          mesh(meshes.get(s.mesh_file), s.mesh_scale);
+          break;
       }
       glPopMatrix();
     }
@@ -144,7 +159,8 @@ void drawFloor(const Scene& scene, double ss) {
     for (int j = -n; j < n; ++j) {
       const double g = ((i + j) & 1) ? 0.80 : 0.86;
       glColor3d(g, g, g * 1.02);
-      const double x = std::floor(c.x() / tile) * tile + i * tile, y = std::floor(c.y() / tile) * tile + j * tile;
+      const double x = std::floor(c.x() / tile) * tile + i * tile,
+                   y = std::floor(c.y() / tile) * tile + j * tile;
       glVertex3d(x, y, 0);
       glVertex3d(x + tile, y, 0);
       glVertex3d(x + tile, y + tile, 0);
@@ -213,8 +229,8 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   if (W != impl_->width || H != impl_->height) {  // binding a buffer reallocates the depth buffer
     impl_->buffer.assign(static_cast<size_t>(W) * H * 4, 0);
     if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, W, H))
-      throw RenderError("OSMesa could not make its context current for a " + std::to_string(W) + "x" +
-                        std::to_string(H) + " buffer");
+      throw RenderError("OSMesa could not make its context current for a " + std::to_string(W) +
+                        "x" + std::to_string(H) + " buffer");
     impl_->width = W;
     impl_->height = H;
   }
@@ -237,7 +253,8 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glEnable(GL_NORMALIZE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);  // meshes wound either way are lit on their visible side
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE,
+                GL_TRUE);  // meshes wound either way are lit on their visible side
   glShadeModel(GL_SMOOTH);
 
   drawFloor(scene, ss);
@@ -269,7 +286,8 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   for (int y = 0; y < img.height; ++y) {
     std::fill(acc.begin(), acc.end(), 0);
     for (int dy = 0; dy < ss; ++dy) {
-      const unsigned char* src = &impl_->buffer[static_cast<size_t>(H - 1 - (y * ss + dy)) * src_stride];
+      const unsigned char* src =
+          &impl_->buffer[static_cast<size_t>(H - 1 - (y * ss + dy)) * src_stride];
       for (int x = 0; x < img.width; ++x)
         for (int dx = 0; dx < ss; ++dx, src += 4) {
           acc[3 * x] += src[0];
@@ -278,7 +296,8 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
         }
     }
     unsigned char* dst = &img.rgb[static_cast<size_t>(y) * img.width * 3];
-    for (size_t i = 0; i < acc.size(); ++i) dst[i] = static_cast<unsigned char>((acc[i] + n / 2) / n);
+    for (size_t i = 0; i < acc.size(); ++i)
+      dst[i] = static_cast<unsigned char>((acc[i] + n / 2) / n);
   }
 }
 

@@ -26,11 +26,11 @@ void writePng(const Image& img, const std::string& path) {
   png_init_io(png, f.get());
   png_set_compression_level(png, 1);
   png_set_filter(png, 0, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
+               8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < img.height; ++y)
-    png_write_row(png, const_cast<png_bytep>(img.at(0, y)));
+  for (int y = 0; y < img.height; ++y) png_write_row(png, const_cast<png_bytep>(img.at(0, y)));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   // fwrite only fills the buffer: a full disk shows at the flush and the close.

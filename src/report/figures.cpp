@@ -30,12 +30,15 @@ std::vector<Eigen::Vector2d> commandedPath(const ScenarioRun& run) {
   const RunConfig& c = run.scenario->run;
   std::vector<Eigen::Vector2d> p;
   const LogSpacing s = logSpacing(c);  // as often as the kept log rows: bounded for any length
-  for (const Pose2& q : amr::commandedPath(c.profile, c.start, c.dt_s, s.log_every_steps * s.keep_every_rows))
+  for (const Pose2& q :
+       amr::commandedPath(c.profile, c.start, c.dt_s, s.log_every_steps * s.keep_every_rows))
     p.emplace_back(q.x_m, q.y_m);
   return p;
 }
 
-Eigen::Vector3d rgbUnit(const std::string& backend) { return backendColour(backend).cast<double>() / 255.0; }
+Eigen::Vector3d rgbUnit(const std::string& backend) {
+  return backendColour(backend).cast<double>() / 255.0;
+}
 
 // The robot's pose at time t from a log, wheel angles integrated from the logged wheel speeds.
 RobotPose poseAt(const BackendResult& r, double t) {
@@ -44,7 +47,8 @@ RobotPose poseAt(const BackendResult& r, double t) {
   double prev_t = 0;
   for (const LogRow& row : r.log) {
     if (row.t_s > t + 1e-9) break;
-    for (int k = 0; k < kWheels; ++k) p.wheel_angle_rad[k] += row.wheel_speed_rad_s[k] * (row.t_s - prev_t);
+    for (int k = 0; k < kWheels; ++k)
+      p.wheel_angle_rad[k] += row.wheel_speed_rad_s[k] * (row.t_s - prev_t);
     prev_t = row.t_s;
     p.x_m = row.pose.x_m;
     p.y_m = row.pose.y_m;
@@ -67,8 +71,8 @@ std::string slug(std::string s) {
 
 }  // namespace
 
-std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions& opt, const std::string& dir,
-                                   const std::string& rel) {
+std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions& opt,
+                                   const std::string& dir, const std::string& rel) {
   const Scenario& sc = *run.scenario;
   const BackendResult& shown = shownBackend(run);
   Scene scene;
@@ -96,10 +100,11 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
   // Overviews: every path, the robot where it ended.
   scene.robots = {poseAt(shown, sc.run.profile.duration())};
   shoot(topDownFraming(lo, hi, opt.width_px, opt.height_px, 0.35), "overview_top.png",
-        "From above: commanded path (grey) and the driven paths; the " + shown.backend + " robot at the end");
+        "From above: commanded path (grey) and the driven paths; the " + shown.backend +
+            " robot at the end");
   const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  shoot(obliqueView({mid.x(), mid.y(), 0.0}, 0.85 * (hi - lo).norm() + 0.8, opt.width_px, opt.height_px,
-                    opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
+  shoot(obliqueView({mid.x(), mid.y(), 0.0}, 0.85 * (hi - lo).norm() + 0.8, opt.width_px,
+                    opt.height_px, opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
         "overview_perspective.png", "Perspective overview");
 
   std::vector<ProfileEvent> moments = sc.run.profile.events();
@@ -112,15 +117,17 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
     char name[64];
     std::snprintf(name, sizeof name, "event_%02d_%s.png", k++, slug(e.label).c_str());
     char caption[160];
-    std::snprintf(caption, sizeof caption, "%s at t = %.2f s (%s)", e.label.c_str(), e.t_s, shown.backend.c_str());
-    shoot(obliqueView({p.x_m, p.y_m, 0.05}, opt.chase_distance_m, opt.width_px, opt.height_px, opt.elevation_deg,
-                      opt.azimuth_deg, opt.fov_y_deg),
+    std::snprintf(caption, sizeof caption, "%s at t = %.2f s (%s)", e.label.c_str(), e.t_s,
+                  shown.backend.c_str());
+    shoot(obliqueView({p.x_m, p.y_m, 0.05}, opt.chase_distance_m, opt.width_px, opt.height_px,
+                      opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
           name, caption);
   }
   return out;
 }
 
-std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::string& dir, const std::string& rel) {
+std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::string& dir,
+                                        const std::string& rel) {
   std::filesystem::create_directories(dir);
   std::vector<Figure> out;
   const std::string name = run.scenario->run.name;
@@ -153,7 +160,12 @@ std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::strin
     current.push_back(s);
     if (r.backend == "analytic:paper" || r.backend == "physics:tracked") continue;
     for (int side = 0; side < 2; ++side) {
-      Series t{r.backend + (side ? " right" : " left"), {}, {}, backendColour(r.backend), 1.6, side == 1};
+      Series t{r.backend + (side ? " right" : " left"),
+               {},
+               {},
+               backendColour(r.backend),
+               1.6,
+               side == 1};
       for (const auto& row : r.log) {
         t.x.push_back(row.t_s);
         t.y.push_back(side ? row.torque_Nm[kFrontRight] + row.torque_Nm[kRearRight]
@@ -162,27 +174,36 @@ std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::strin
       torque.push_back(t);
     }
   }
-  linePlot(dir + "/battery_current.png", {name + ": battery current", "time [s]", "battery current [A]"}, current);
-  out.push_back({rel + "battery_current.png", "Battery current (all four motors through the driver)"});
-  linePlot(dir + "/wheel_torques.png", {name + ": side torques", "time [s]", "side torque tau_l, tau_r [N m]"}, torque);
-  out.push_back({rel + "wheel_torques.png", "Side torques: extended model against contact physics"});
+  linePlot(dir + "/battery_current.png",
+           {name + ": battery current", "time [s]", "battery current [A]"}, current);
+  out.push_back(
+      {rel + "battery_current.png", "Battery current (all four motors through the driver)"});
+  linePlot(dir + "/wheel_torques.png",
+           {name + ": side torques", "time [s]", "side torque tau_l, tau_r [N m]"}, torque);
+  out.push_back(
+      {rel + "wheel_torques.png", "Side torques: extended model against contact physics"});
 
-  const std::vector<std::string> cats = {"copper", "gear+brush", "sliding", "rolling", "viscous", "kinetic", "regen"};
+  const std::vector<std::string> cats = {"copper",  "gear+brush", "sliding", "rolling",
+                                         "viscous", "kinetic",    "regen"};
   std::vector<BarGroup> bars;
   for (const auto& r : run.results) {
     const EnergyLedger& L = r.ledger;
-    bars.push_back({r.backend,
-                    {L.copper_loss_J, L.gear_friction_loss_J, L.sliding_friction_J, L.rolling_resistance_J,
-                     L.viscous_J, std::max(0.0, L.kinetic_energy_change_J), L.regenerated_J},
-                    backendColour(r.backend)});
+    bars.push_back(
+        {r.backend,
+         {L.copper_loss_J, L.gear_friction_loss_J, L.sliding_friction_J, L.rolling_resistance_J,
+          L.viscous_J, std::max(0.0, L.kinetic_energy_change_J), L.regenerated_J},
+         backendColour(r.backend)});
   }
-  barPlot(dir + "/energy_ledger.png", {name + ": where the energy went", "", "energy [J]"}, cats, bars);
+  barPlot(dir + "/energy_ledger.png", {name + ": where the energy went", "", "energy [J]"}, cats,
+          bars);
   out.push_back({rel + "energy_ledger.png", "Energy ledger per backend"});
   return out;
 }
 
-std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs, const std::string& dir) {
-  static const Eigen::Vector3i kPalette[] = {{214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {148, 103, 189}, {255, 127, 14}, {140, 86, 75}};
+std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs,
+                                          const std::string& dir) {
+  static const Eigen::Vector3i kPalette[] = {{214, 39, 40},   {31, 119, 180}, {44, 160, 44},
+                                             {148, 103, 189}, {255, 127, 14}, {140, 86, 75}};
   std::vector<Series> current, charge;
   for (size_t i = 0; i < runs.size(); ++i) {
     const BackendResult& r = shownBackend(runs[i]);
@@ -199,9 +220,12 @@ std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs, 
     charge.push_back(q);
   }
   std::filesystem::create_directories(dir);
-  linePlot(dir + "/current_strategies.png", {"Battery current, every experiment", "time [s]", "battery current [A]"}, current);
-  linePlot(dir + "/charge_strategies.png", {"Charge drawn from the battery", "time [s]", "charge [mAh]"}, charge);
-  return {{"current_strategies.png", "Battery current of every experiment (the paper's Figs. 4 and 7, with real currents)"},
+  linePlot(dir + "/current_strategies.png",
+           {"Battery current, every experiment", "time [s]", "battery current [A]"}, current);
+  linePlot(dir + "/charge_strategies.png",
+           {"Charge drawn from the battery", "time [s]", "charge [mAh]"}, charge);
+  return {{"current_strategies.png",
+           "Battery current of every experiment (the paper's Figs. 4 and 7, with real currents)"},
           {"charge_strategies.png", "Cumulative charge drawn from the battery"}};
 }
 

@@ -10,7 +10,7 @@
 namespace amr {
 
 struct Figure {
-  std::string file;     // relative to the run folder
+  std::string file;  // relative to the run folder
   std::string caption;
 };
 
@@ -22,10 +22,12 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
 
 // Charts of one scenario: XY paths, battery current, wheel torques (analytic against physics),
 // the energy ledger.
-std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::string& dir, const std::string& rel);
+std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::string& dir,
+                                        const std::string& rel);
 
 // Charts across scenarios: battery current and cumulative charge of every experiment overlaid
 // (the paper's Figs. 4 and 7 with real currents), for the physics backend or the first present.
-std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs, const std::string& dir);
+std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs,
+                                          const std::string& dir);
 
 }  // namespace amr

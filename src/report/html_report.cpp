@@ -10,11 +10,20 @@ std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -29,12 +38,14 @@ std::string num(double x, const char* fmt) {
 void figureGrid(std::ostringstream& h, const std::vector<Figure>& figs, const char* cls) {
   h << "<div class=\"" << cls << "\">\n";
   for (const auto& f : figs)
-    h << "<figure><a href=\"" << esc(f.file) << "\"><img src=\"" << esc(f.file) << "\" alt=\"" << esc(f.caption)
-      << "\" loading=\"lazy\"></a><figcaption>" << esc(f.caption) << "</figcaption></figure>\n";
+    h << "<figure><a href=\"" << esc(f.file) << "\"><img src=\"" << esc(f.file) << "\" alt=\""
+      << esc(f.caption) << "\" loading=\"lazy\"></a><figcaption>" << esc(f.caption)
+      << "</figcaption></figure>\n";
   h << "</div>\n";
 }
 
-const char* kStyle = R"(body{font-family:system-ui,-apple-system,'DejaVu Sans',sans-serif;margin:2em auto;max-width:1250px;color:#222;padding:0 1em}
+const char* kStyle =
+    R"(body{font-family:system-ui,-apple-system,'DejaVu Sans',sans-serif;margin:2em auto;max-width:1250px;color:#222;padding:0 1em}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
 table{border-collapse:collapse;font-size:.9em;margin:1em 0}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:right}
 th{background:#f2f4f7}td:first-child,td:nth-child(2),th:first-child{text-align:left}
@@ -50,26 +61,39 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << esc(title)
     << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>" << esc(title) << "</h1>\n";
-  h << "<p class=\"note\">Each experiment runs the same commanded profile through the same wheel controllers and "
-       "motor models into three plants: the paper's equations as written (<code>analytic:paper</code>), the "
-       "extended lumped model (<code>analytic:extended</code>) and Bullet contact physics (<code>physics</code>; "
-       "<code>physics:tracked</code> adds pose tracking). Charge and energy are drawn from the battery through an "
-       "ideal PWM driver. The paper's own figure is <code>paper A&middot;s</code>: &int;(|&tau;<sub>l</sub>|+|&tau;"
-       "<sub>r</sub>|)dt divided by its torque constant (each experiment below names the one it used).</p>\n";
-  h << "<h2>Comparison</h2>\n<table><tr><th>experiment</th><th>backend</th><th>time [s]</th><th>distance [m]</th>"
-       "<th>peak motor current [A]</th><th>charge [mAh]</th><th>energy [Wh]</th><th>regenerated [Wh]</th>"
-       "<th>paper &int;|&tau;| [N&middot;m&middot;s]</th><th>paper A&middot;s</th><th>final pose error [mm]</th>"
+  h << "<p class=\"note\">Each experiment runs the same commanded profile through the same wheel "
+       "controllers and "
+       "motor models into three plants: the paper's equations as written "
+       "(<code>analytic:paper</code>), the "
+       "extended lumped model (<code>analytic:extended</code>) and Bullet contact physics "
+       "(<code>physics</code>; "
+       "<code>physics:tracked</code> adds pose tracking). Charge and energy are drawn from the "
+       "battery through an "
+       "ideal PWM driver. The paper's own figure is <code>paper A&middot;s</code>: "
+       "&int;(|&tau;<sub>l</sub>|+|&tau;"
+       "<sub>r</sub>|)dt divided by its torque constant (each experiment below names the one it "
+       "used).</p>\n";
+  h << "<h2>Comparison</h2>\n<table><tr><th>experiment</th><th>backend</th><th>time "
+       "[s]</th><th>distance [m]</th>"
+       "<th>peak motor current [A]</th><th>charge [mAh]</th><th>energy [Wh]</th><th>regenerated "
+       "[Wh]</th>"
+       "<th>paper &int;|&tau;| [N&middot;m&middot;s]</th><th>paper A&middot;s</th><th>final pose "
+       "error [mm]</th>"
        "<th>path RMS [mm]</th><th>ledger residual</th><th>motor limits</th></tr>\n";
   for (const auto& s : sections)
     for (const auto& r : s.run->results) {
-      h << "<tr><td>" << esc(s.run->scenario->run.name) << "</td><td>" << esc(r.backend) << "</td><td>"
-        << num(r.duration_s, "%.2f") << "</td><td>" << num(r.distance_m, "%.3f") << "</td><td>"
-        << num(r.peak_motor_current_A, "%.3f") << "</td><td>" << num(r.charge_Ah * 1e3, "%.3f") << "</td><td>"
-        << num(r.energy_Wh, "%.4f") << "</td><td>" << num(r.regenerated_Wh, "%.4f") << "</td><td>"
-        << num(r.paper_integrated_torque_Nms, "%.3f") << "</td><td>" << num(r.paper_current_figure_As, "%.2f")
-        << "</td><td>" << num(r.final_pose_error_m * 1e3, "%.1f") << "</td><td>"
-        << num(r.path_deviation_rms_m * 1e3, "%.1f") << "</td><td>" << num(r.ledger.residualFraction(), "%.1e")
-        << "</td><td>" << (r.saturation.empty() ? "within" : "<span class=\"sat\">saturated</span>") << "</td></tr>\n";
+      h << "<tr><td>" << esc(s.run->scenario->run.name) << "</td><td>" << esc(r.backend)
+        << "</td><td>" << num(r.duration_s, "%.2f") << "</td><td>" << num(r.distance_m, "%.3f")
+        << "</td><td>" << num(r.peak_motor_current_A, "%.3f") << "</td><td>"
+        << num(r.charge_Ah * 1e3, "%.3f") << "</td><td>" << num(r.energy_Wh, "%.4f") << "</td><td>"
+        << num(r.regenerated_Wh, "%.4f") << "</td><td>"
+        << num(r.paper_integrated_torque_Nms, "%.3f") << "</td><td>"
+        << num(r.paper_current_figure_As, "%.2f") << "</td><td>"
+        << num(r.final_pose_error_m * 1e3, "%.1f") << "</td><td>"
+        << num(r.path_deviation_rms_m * 1e3, "%.1f") << "</td><td>"
+        << num(r.ledger.residualFraction(), "%.1e") << "</td><td>"
+        << (r.saturation.empty() ? "within" : "<span class=\"sat\">saturated</span>")
+        << "</td></tr>\n";
     }
   h << "</table>\n";
   if (!comparison.empty()) figureGrid(h, comparison, "charts");
@@ -77,9 +101,11 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
   for (const auto& s : sections) {
     const Scenario& sc = *s.run->scenario;
     h << "<h2 id=\"" << esc(sc.run.name) << "\">" << esc(sc.run.name) << "</h2>\n<p class=\"note\">"
-      << esc(sc.source) << ": strategy <b>" << strategyName(sc.route.strategy) << "</b>, v<sub>max</sub> "
-      << num(sc.limits.v_max_m_s, "%.2f") << " m/s, &omega;<sub>max</sub> " << num(sc.limits.w_max_rad_s, "%.2f")
-      << " rad/s, " << sc.route.waypoints_m.size() << " waypoints; the paper's A&middot;s figure with its torque constant "
+      << esc(sc.source) << ": strategy <b>" << strategyName(sc.route.strategy)
+      << "</b>, v<sub>max</sub> " << num(sc.limits.v_max_m_s, "%.2f")
+      << " m/s, &omega;<sub>max</sub> " << num(sc.limits.w_max_rad_s, "%.2f") << " rad/s, "
+      << sc.route.waypoints_m.size()
+      << " waypoints; the paper's A&middot;s figure with its torque constant "
       << num(sc.run.paper_torque_constant_Nm_per_A, "%.3f") << " N&middot;m/A.</p>\n";
     h << "<table><tr><th>ledger [J]</th>";
     for (const auto& r : s.run->results) h << "<th>" << esc(r.backend) << "</th>";
@@ -92,44 +118,56 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
     row("electrical input", &EnergyLedger::electrical_input_J);
     for (const auto& sink : kLedgerSinks) row(std::string("&minus; ") + sink.label, sink.field);
     h << "<tr><td>= residual</td>";
-    for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
+    for (const auto& r : s.run->results)
+      h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
     h << "</tr>\n";
     row("(wheel work at the axles)", &EnergyLedger::wheel_work_J);
     row("(regenerated into the bus)", &EnergyLedger::regenerated_J);
     h << "</table>\n";
     if (s.run->summary.contains("differences")) {
-      h << "<table><tr><th>contact physics against</th><th>charge</th><th>energy</th><th>peak motor current [A]</th>"
+      h << "<table><tr><th>contact physics against</th><th>charge</th><th>energy</th><th>peak "
+           "motor current [A]</th>"
            "<th>paper &int;|&tau;|</th><th>final poses apart [mm]</th></tr>\n";
       for (const auto& [pair, d] : s.run->summary["differences"].items())
-        h << "<tr><td>" << esc(pair) << "</td><td>" << num(100 * d["charge_relative"].get<double>(), "%+.1f %%")
-          << "</td><td>" << num(100 * d["energy_relative"].get<double>(), "%+.1f %%") << "</td><td>"
+        h << "<tr><td>" << esc(pair) << "</td><td>"
+          << num(100 * d["charge_relative"].get<double>(), "%+.1f %%") << "</td><td>"
+          << num(100 * d["energy_relative"].get<double>(), "%+.1f %%") << "</td><td>"
           << num(d["peak_motor_current_A"].get<double>(), "%+.3f") << "</td><td>"
-          << num(100 * d["paper_integrated_torque_relative"].get<double>(), "%+.1f %%") << "</td><td>"
-          << num(1e3 * d["final_pose_distance_m"].get<double>(), "%.1f") << "</td></tr>\n";
+          << num(100 * d["paper_integrated_torque_relative"].get<double>(), "%+.1f %%")
+          << "</td><td>" << num(1e3 * d["final_pose_distance_m"].get<double>(), "%.1f")
+          << "</td></tr>\n";
       h << "</table>\n";
     }
     if (s.run->summary.contains("feasibility")) {
       const auto& f = s.run->summary["feasibility"];
-      h << "<p><b>Motor limits.</b> As given, the extended model " << (f["saturates_as_given"].get<bool>() ? "<span class=\"sat\">saturates a motor</span>" : "stays within the motors' limits") << ". ";
+      h << "<p><b>Motor limits.</b> As given, the extended model "
+        << (f["saturates_as_given"].get<bool>() ? "<span class=\"sat\">saturates a motor</span>"
+                                                : "stays within the motors' limits")
+        << ". ";
       if (f.contains("limits_at_max_scale")) {
         const auto& l = f["limits_at_max_scale"];
-        h << (f["bounded_by_motors"].get<bool>() ? "The fastest limits the motors can follow" : "No saturation even at")
-          << ": " << num(f["max_scale"].get<double>(), "%.2f") << "&times; the scenario's, v<sub>max</sub> "
-          << num(l["v_max_m_s"].get<double>(), "%.2f") << " m/s, a<sub>max</sub> " << num(l["a_max_m_s2"].get<double>(), "%.2f")
-          << " m/s&sup2;, &omega;<sub>max</sub> " << num(l["w_max_rad_s"].get<double>(), "%.2f") << " rad/s, &alpha;<sub>max</sub> "
-          << num(l["alpha_max_rad_s2"].get<double>(), "%.2f") << " rad/s&sup2;; contact physics there "
-          << (f["physics_saturates_at_max_scale"].get<bool>() ? "saturates" : "does not saturate") << ".";
+        h << (f["bounded_by_motors"].get<bool>() ? "The fastest limits the motors can follow"
+                                                 : "No saturation even at")
+          << ": " << num(f["max_scale"].get<double>(), "%.2f")
+          << "&times; the scenario's, v<sub>max</sub> " << num(l["v_max_m_s"].get<double>(), "%.2f")
+          << " m/s, a<sub>max</sub> " << num(l["a_max_m_s2"].get<double>(), "%.2f")
+          << " m/s&sup2;, &omega;<sub>max</sub> " << num(l["w_max_rad_s"].get<double>(), "%.2f")
+          << " rad/s, &alpha;<sub>max</sub> " << num(l["alpha_max_rad_s2"].get<double>(), "%.2f")
+          << " rad/s&sup2;; contact physics there "
+          << (f["physics_saturates_at_max_scale"].get<bool>() ? "saturates" : "does not saturate")
+          << ".";
       }
       h << "</p>\n";
     }
     for (const auto& r : s.run->results)
       if (!r.saturation.empty())
         h << "<p class=\"sat\">" << esc(r.backend) << ": " << r.saturation.size()
-          << " interval(s) where a motor hit its voltage or current limit (see summary.json).</p>\n";
+          << " interval(s) where a motor hit its voltage or current limit (see "
+             "summary.json).</p>\n";
     figureGrid(h, s.charts, "charts");
     figureGrid(h, s.snapshots, "snaps");
-    h << "<details><summary>Resolved parameters</summary><pre>" << esc(s.run->summary["parameters"].dump(2))
-      << "</pre></details>\n";
+    h << "<details><summary>Resolved parameters</summary><pre>"
+      << esc(s.run->summary["parameters"].dump(2)) << "</pre></details>\n";
   }
   h << "</body></html>\n";
   return h.str();

@@ -38,7 +38,8 @@ void axes(plstream& pls, const PlotFrame& f, double x0, double x1, double y0, do
 }
 
 void legend(plstream& pls, const std::vector<std::string>& labels, const std::vector<int>& opts,
-            const std::vector<int>& colours, const std::vector<double>& widths, const std::vector<int>& styles) {
+            const std::vector<int>& colours, const std::vector<double>& widths,
+            const std::vector<int>& styles) {
   const int n = static_cast<int>(labels.size());
   std::vector<const char*> text;
   for (const auto& l : labels) text.push_back(l.c_str());
@@ -47,9 +48,10 @@ void legend(plstream& pls, const std::vector<std::string>& labels, const std::ve
   std::vector<PLFLT> w(widths.begin(), widths.end()), scale(n, 1.0);
   PLFLT lx, ly;
   pls.legend(&lx, &ly, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, kInk, 1, 0, 0, n,
-             opt.data(), 1.0, 0.9, 2.0, 0.0, tcol.data(), text.data(), col.data(), pat.data(), scale.data(),
-             w.data(), col.data(), sty.data(), w.data(), nullptr, nullptr, nullptr, nullptr);
+             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, kInk, 1,
+             0, 0, n, opt.data(), 1.0, 0.9, 2.0, 0.0, tcol.data(), text.data(), col.data(),
+             pat.data(), scale.data(), w.data(), col.data(), sty.data(), w.data(), nullptr, nullptr,
+             nullptr, nullptr);
 }
 
 // PLplot's cairo driver reports no write errors: a chart is written when its file ends with the
@@ -59,9 +61,10 @@ void requireWritten(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   char tail[sizeof kIend] = {};
   const bool whole = in && in.tellg() >= static_cast<std::streamoff>(sizeof kIend) &&
-                     in.seekg(-static_cast<std::streamoff>(sizeof kIend), std::ios::end) && in.read(tail, sizeof tail) &&
-                     std::equal(tail, tail + sizeof tail, kIend);
-  if (!whole) throw std::runtime_error("PLplot could not write '" + path + "' whole (a full disk?)");
+                     in.seekg(-static_cast<std::streamoff>(sizeof kIend), std::ios::end) &&
+                     in.read(tail, sizeof tail) && std::equal(tail, tail + sizeof tail, kIend);
+  if (!whole)
+    throw std::runtime_error("PLplot could not write '" + path + "' whole (a full disk?)");
 }
 
 }  // namespace
@@ -106,8 +109,8 @@ void linePlot(const std::string& path, const PlotFrame& f, const std::vector<Ser
   requireWritten(path);
 }
 
-void barPlot(const std::string& path, const PlotFrame& f, const std::vector<std::string>& categories,
-             const std::vector<BarGroup>& groups) {
+void barPlot(const std::string& path, const PlotFrame& f,
+             const std::vector<std::string>& categories, const std::vector<BarGroup>& groups) {
   double top = 0;
   for (const auto& g : groups)
     for (double v : g.values) top = std::max(top, v);
@@ -133,7 +136,8 @@ void barPlot(const std::string& path, const PlotFrame& f, const std::vector<std:
       pls.scol0(c, groups[g].rgb[0], groups[g].rgb[1], groups[g].rgb[2]);
       pls.col0(c);
       for (int i = 0; i < n; ++i) {
-        const double x0 = i + 0.1 + static_cast<double>(g) * slot, v = std::max(0.0, groups[g].values[i]);
+        const double x0 = i + 0.1 + static_cast<double>(g) * slot,
+                     v = std::max(0.0, groups[g].values[i]);
         PLFLT xs[4] = {x0, x0, x0 + slot * 0.9, x0 + slot * 0.9}, ys[4] = {0, v, v, 0};
         pls.fill(4, xs, ys);
       }

@@ -26,12 +26,12 @@ struct PlotFrame {
 void linePlot(const std::string& path, const PlotFrame& frame, const std::vector<Series>& series);
 
 struct BarGroup {
-  std::string label;            // legend entry, e.g. a backend
-  std::vector<double> values;   // one per category
+  std::string label;           // legend entry, e.g. a backend
+  std::vector<double> values;  // one per category
   Eigen::Vector3i rgb;
 };
-void barPlot(const std::string& path, const PlotFrame& frame, const std::vector<std::string>& categories,
-             const std::vector<BarGroup>& groups);
+void barPlot(const std::string& path, const PlotFrame& frame,
+             const std::vector<std::string>& categories, const std::vector<BarGroup>& groups);
 
 // A colour per backend, the same in every chart and snapshot.
 Eigen::Vector3i backendColour(const std::string& backend);

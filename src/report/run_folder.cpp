@@ -9,8 +9,8 @@
 
 namespace amr {
 
-void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& out_dir, const PictureOverrides& pic,
-                    std::FILE* progress) {
+void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& out_dir,
+                    const PictureOverrides& pic, std::FILE* progress) {
   OutputDir out(out_dir);
   writeRunData(runs, out);
   if (pic.enabled) {
@@ -26,7 +26,8 @@ void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& ou
         ReportSection own = s;
         for (auto* figs : {&own.charts, &own.snapshots})
           for (auto& f : *figs) f.file = f.file.substr(dir.size());
-        writeTextFile(out.path(dir + "report.html"), htmlReport("amrtwin: " + r.scenario->run.name, {own}, {}));
+        writeTextFile(out.path(dir + "report.html"),
+                      htmlReport("amrtwin: " + r.scenario->run.name, {own}, {}));
       }
       sections.push_back(std::move(s));
     }
@@ -35,7 +36,8 @@ void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& ou
       comparison = writeComparisonCharts(runs, out.path("charts"));
       for (auto& f : comparison) f.file = "charts/" + f.file;
     }
-    const std::string title = runs.size() == 1 ? "amrtwin: " + runs[0].scenario->run.name : "amrtwin: experiments compared";
+    const std::string title = runs.size() == 1 ? "amrtwin: " + runs[0].scenario->run.name
+                                               : "amrtwin: experiments compared";
     writeTextFile(out.path("report.html"), htmlReport(title, sections, comparison));
   }
   out.commit();

@@ -5,8 +5,8 @@
 namespace amr {
 namespace {
 
-Series curve(const SkidpadResult& r, const std::string& label, double CircleFigures::*field, bool model,
-             const Eigen::Vector3i& rgb) {
+Series curve(const SkidpadResult& r, const std::string& label, double CircleFigures::*field,
+             bool model, const Eigen::Vector3i& rgb) {
   Series s{label, {}, {}, rgb, 2.0, model};
   for (const SkidpadCircle& c : r.circles) {
     s.x.push_back(c.radius_m);
@@ -18,10 +18,12 @@ Series curve(const SkidpadResult& r, const std::string& label, double CircleFigu
 }  // namespace
 
 void writeSkidpadCharts(const SkidpadResult& r, const OutputDir& out) {
-  const Eigen::Vector3i physics = backendColour("physics"), model = backendColour("analytic:extended");
+  const Eigen::Vector3i physics = backendColour("physics"),
+                        model = backendColour("analytic:extended");
   const Eigen::Vector3i bus{214, 39, 40};
   const std::string x = "circle radius [m] (0: in place)";
-  linePlot(out.path("resistance_moment.png"), {"Resistance moment b(F_R - F_L) on steady circles", x, "moment [N m]"},
+  linePlot(out.path("resistance_moment.png"),
+           {"Resistance moment b(F_R - F_L) on steady circles", x, "moment [N m]"},
            {curve(r, "physics", &CircleFigures::resistance_moment_Nm, false, physics),
             curve(r, "extended model", &CircleFigures::resistance_moment_Nm, true, model)});
   linePlot(out.path("power.png"), {"Power on steady circles", x, "power [W]"},

@@ -14,8 +14,8 @@ void writeSweepChart(const std::string& path, const SweepTable& t) {
   const int x = t.column(axes.at(0));
   std::vector<Series> series;
   double y_lo = 1e300, y_hi = -1e300;
-  auto add = [&](const std::string& label, const std::string& backend, const std::vector<size_t>& rows,
-                 Eigen::Vector3i rgb) {
+  auto add = [&](const std::string& label, const std::string& backend,
+                 const std::vector<size_t>& rows, Eigen::Vector3i rgb) {
     const int y = t.column(backend + ".Wh_per_m");
     Series s{label, {}, {}, rgb};
     for (size_t r : rows) {
@@ -40,7 +40,8 @@ void writeSweepChart(const std::string& path, const SweepTable& t) {
     const int second = t.column(axes[1]);
     std::map<double, std::vector<size_t>> groups;
     for (size_t i = 0; i < t.rows.size(); ++i) groups[t.rows[i][second]].push_back(i);
-    static const Eigen::Vector3i kPalette[] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}, {255, 127, 14}, {140, 86, 75}};
+    static const Eigen::Vector3i kPalette[] = {{31, 119, 180},  {214, 39, 40},  {44, 160, 44},
+                                               {148, 103, 189}, {255, 127, 14}, {140, 86, 75}};
     int k = 0;
     for (const auto& [value, rows] : groups) {
       char label[96];
@@ -53,7 +54,9 @@ void writeSweepChart(const std::string& path, const SweepTable& t) {
     std::snprintf(label, sizeof label, "lowest, %s: %g", b.c_str(), xo);
     series.push_back({label, {xo, xo}, {y_lo, y_hi}, backendColour(b), 1.2, true});
   }
-  linePlot(path, {"Energy per metre of route (from the battery)", axes[0], "energy per metre [mWh/m]"}, series);
+  linePlot(path,
+           {"Energy per metre of route (from the battery)", axes[0], "energy per metre [mWh/m]"},
+           series);
 }
 
 }  // namespace amr

@@ -14,7 +14,9 @@ namespace amr {
 
 namespace {
 
-Variant variantFrom(const std::string& s) { return s == "paper" ? Variant::Paper : Variant::Extended; }
+Variant variantFrom(const std::string& s) {
+  return s == "paper" ? Variant::Paper : Variant::Extended;
+}
 
 // The name becomes a folder under --out: no separators, no "..", nothing hidden, nothing empty.
 std::string safeName(const std::string& name, const InputLocation& where) {
@@ -116,12 +118,16 @@ Scenario loadScenario(const std::string& path) {
   const YamlMap floor = y.map("floor");
   run.floor.lateral_friction = floor.number("lateral_friction", 1.0, limits::kFloorFriction);
   run.floor.rolling_friction_m = floor.number("rolling_friction_m", 0.0, limits::kFrictionLength_m);
-  run.floor.grade_rad = std::atan(0.01 * floor.number("grade_percent", 0.0, limits::kGrade_percent));
-  run.floor.grade_heading_rad = floor.number("grade_heading_deg", 0.0, limits::kHeading_deg) * M_PI / 180;
+  run.floor.grade_rad =
+      std::atan(0.01 * floor.number("grade_percent", 0.0, limits::kGrade_percent));
+  run.floor.grade_heading_rad =
+      floor.number("grade_heading_deg", 0.0, limits::kHeading_deg) * M_PI / 180;
   floor.finish();
 
   const YamlMap route = y.map("route");
-  sc.route.strategy = route.choice("strategy", {"sharp", "smooth"}, "sharp") == "sharp" ? Strategy::Sharp : Strategy::Smooth;
+  sc.route.strategy = route.choice("strategy", {"sharp", "smooth"}, "sharp") == "sharp"
+                          ? Strategy::Sharp
+                          : Strategy::Smooth;
   sc.route.waypoints_m = route.points("waypoints_m", limits::kCoordinate_m);
   sc.route.corner_radius_m = route.number("corner_radius_m", 0.1, limits::kCornerRadius_m);
   route.finish();
@@ -166,11 +172,16 @@ Scenario loadScenario(const std::string& path) {
 
   const YamlMap phy = y.map("physics");
   const std::string law = phy.choice("contact_law", {"circle", "ellipse", "pyramid"}, "circle");
-  run.physics.contact_law = law == "circle" ? ContactLaw::Circle : law == "ellipse" ? ContactLaw::Ellipse : ContactLaw::Pyramid;
-  run.physics.longitudinal_friction_ratio = phy.number("longitudinal_friction_ratio", run.physics.longitudinal_friction_ratio,
-                                                       limits::kLongitudinalFrictionRatio);
-  if (run.physics.contact_law != ContactLaw::Ellipse && run.physics.longitudinal_friction_ratio != 1.0)
-    throw InputError(phy.at("longitudinal_friction_ratio"), "contact_law: ellipse (the circle and the pyramid grip alike both ways)");
+  run.physics.contact_law = law == "circle"    ? ContactLaw::Circle
+                            : law == "ellipse" ? ContactLaw::Ellipse
+                                               : ContactLaw::Pyramid;
+  run.physics.longitudinal_friction_ratio =
+      phy.number("longitudinal_friction_ratio", run.physics.longitudinal_friction_ratio,
+                 limits::kLongitudinalFrictionRatio);
+  if (run.physics.contact_law != ContactLaw::Ellipse &&
+      run.physics.longitudinal_friction_ratio != 1.0)
+    throw InputError(phy.at("longitudinal_friction_ratio"),
+                     "contact_law: ellipse (the circle and the pyramid grip alike both ways)");
   run.physics.contact_stiffness_N_per_m =
       phy.number("contact_stiffness_N_per_m", run.physics.contact_stiffness_N_per_m,
                  limits::kContactStiffness_N_per_m);
@@ -199,7 +210,8 @@ Scenario loadScenario(const std::string& path) {
   run.dt_s = sim.number("dt_s", 1e-3, limits::kTimeStep_s);
   run.log_interval_s = sim.number("log_interval_s", 0.01, limits::kLogInterval_s);
   run.analytic.g_m_s2 = sim.number("gravity_m_s2", 9.81, limits::kGravity_m_s2);
-  if (run.log_interval_s < run.dt_s) throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
+  if (run.log_interval_s < run.dt_s)
+    throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
   sim.finish();
   y.finish();
 

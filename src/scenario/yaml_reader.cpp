@@ -169,8 +169,8 @@ void YamlMap::finish() const {
     if (!used_.count(k)) {
       std::string known;
       for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
-      throw InputError({file_, lineOf(kv.first), dotted(k)},
-                       "a known key here (" + known + ")", "unknown key '" + k + "'");
+      throw InputError({file_, lineOf(kv.first), dotted(k)}, "a known key here (" + known + ")",
+                       "unknown key '" + k + "'");
     }
   }
 }

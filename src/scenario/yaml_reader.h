@@ -23,7 +23,7 @@ class YamlMap {
   YamlMap(const YAML::Node& node, std::string file, std::string path);
 
   bool has(const std::string& key) const;
-  double number(const std::string& key) const;                 // required, finite
+  double number(const std::string& key) const;  // required, finite
   double number(const std::string& key, double fallback) const;
   double number(const std::string& key, const Range& range) const;  // required
   double number(const std::string& key, double fallback, const Range& range) const;
@@ -36,7 +36,7 @@ class YamlMap {
   std::vector<Eigen::Vector2d> points(const std::string& key,
                                       const Range& range) const;                  // [[x, y], ...]
   std::vector<double> numbers(const std::string& key, const Range& range) const;  // absent: empty
-  YamlMap map(const std::string& key) const;  // an absent key gives an empty map
+  YamlMap map(const std::string& key) const;       // an absent key gives an empty map
   InputLocation at(const std::string& key) const;  // where the key's value is
   InputLocation here() const;
   // Refuses every key that was never asked for: a misspelt key must not be silently ignored.
@@ -47,7 +47,9 @@ class YamlMap {
   std::string file_, path_;
   mutable std::set<std::string> used_;
   YAML::Node get(const std::string& key) const;
-  std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string dotted(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
 };
 
 }  // namespace amr

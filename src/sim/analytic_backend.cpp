@@ -9,7 +9,8 @@
 
 namespace amr {
 
-std::vector<Pose2> commandedPath(const Profile& profile, const Pose2& start, double dt, long every) {
+std::vector<Pose2> commandedPath(const Profile& profile, const Pose2& start, double dt,
+                                 long every) {
   ProfileCursor cursor(profile);
   PoseIntegrator p(start);
   std::vector<Pose2> out{start};
@@ -54,8 +55,8 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     const SideSpeeds actual = wheelSpeedsFor(body.v_m_s, body.w_rad_s, plant.R_m, plant.L_m);
     double tau_ff[2] = {0, 0};
     if (cfg.use_feedforward) {
-      const InverseResult inv =
-          inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2, cmd.dw_rad_s2, cmd_pose.pose().theta_rad);
+      const InverseResult inv = inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2,
+                                                cmd.dw_rad_s2, cmd_pose.pose().theta_rad);
       tau_ff[0] = 0.5 * inv.tau_left_Nm;  // two motors a side share the side torque
       tau_ff[1] = 0.5 * inv.tau_right_Nm;
     }
@@ -76,7 +77,8 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     wheels[kRearRight] = wheels[kFrontRight];
     const double heading = pose.pose().theta_rad;
     const BodyVelocity next = plant_step.step(body, side_torque[0], side_torque[1], heading);
-    const double v_mid = 0.5 * (body.v_m_s + next.v_m_s), w_mid = 0.5 * (body.w_rad_s + next.w_rad_s);
+    const double v_mid = 0.5 * (body.v_m_s + next.v_m_s),
+                 w_mid = 0.5 * (body.w_rad_s + next.w_rad_s);
     pose.step(v_mid, w_mid, dt);
     const Command cmd_mid = cursor.at(t + 0.5 * dt);
     cmd_pose.step(cmd_mid.v_m_s, cmd_mid.w_rad_s, dt);

@@ -15,7 +15,8 @@ BackendResult runAnalytic(const RunConfig& cfg);
 
 // The commanded pose trajectory: (1)-(3) integrated along the profile at step dt, the pose kept
 // every `every` steps (and at the start and the end).
-std::vector<Pose2> commandedPath(const Profile& profile, const Pose2& start, double dt_s, long every);
+std::vector<Pose2> commandedPath(const Profile& profile, const Pose2& start, double dt_s,
+                                 long every);
 // Its end pose.
 Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt_s);
 

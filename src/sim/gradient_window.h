@@ -20,7 +20,8 @@ class GradientWindow {
     if (count_ >= 2) {
       const double hl = x_[1] - x_[0], hr = x - x_[1];
       for (std::size_t c = 0; c < N; ++c)
-        g[c] = (hl * hl * y[c] - hr * hr * y_[0][c] + (hr * hr - hl * hl) * y_[1][c]) / (hl * hr * (hl + hr));
+        g[c] = (hl * hl * y[c] - hr * hr * y_[0][c] + (hr * hr - hl * hl) * y_[1][c]) /
+               (hl * hr * (hl + hr));
     } else if (ready) {
       for (std::size_t c = 0; c < N; ++c) g[c] = (y[c] - y_[1][c]) / (x - x_[1]);
     }

@@ -23,7 +23,7 @@ struct SampledProfile {
 
 struct InverseRow {
   double t_s, v_m_s, w_rad_s, dv_m_s2, dw_rad_s2;
-  InverseResult dyn;                       // (16)-(21); tau_left/right are side totals
+  InverseResult dyn;  // (16)-(21); tau_left/right are side totals
   double wheel_left_rad_s, wheel_right_rad_s;
   double current_left_A, current_right_A;  // per motor (two motors a side)
   double voltage_left_V, voltage_right_V;  // per motor, eq (13) with La·di/dt
@@ -36,7 +36,7 @@ struct InverseTotals {
   double paper_current_figure_As = 0;      // ÷ the paper's torque constant
   double charge_Ah = 0, energy_Wh = 0;     // drawn from the battery (positive bus power)
   double peak_motor_current_A = 0, peak_motor_voltage_V = 0;
-  bool within_supply = true;               // |V| <= supply everywhere
+  bool within_supply = true;  // |V| <= supply everywhere
 };
 
 using InverseRowSink = std::function<void(const InverseRow&)>;
@@ -53,7 +53,7 @@ class InverseStream {
   InverseTotals finish();
 
  private:
-  void withCurrents(InverseRow r);       // derivatives known: currents, then wait for di/dt
+  void withCurrents(InverseRow r);  // derivatives known: currents, then wait for di/dt
   void emit(InverseRow& r, const GradientWindow<2>::Values& di);
 
   AnalyticParams p_;
@@ -70,9 +70,9 @@ class InverseStream {
 };
 
 // A sampled profile through the block.
-InverseTotals runInverse(const SampledProfile& profile, const AnalyticParams& p, const MotorParams& motor,
-                         const DriverLimits& driver, double paper_torque_constant_Nm_per_A,
-                         const InverseRowSink& sink = {});
+InverseTotals runInverse(const SampledProfile& profile, const AnalyticParams& p,
+                         const MotorParams& motor, const DriverLimits& driver,
+                         double paper_torque_constant_Nm_per_A, const InverseRowSink& sink = {});
 
 // A piecewise profile sampled every dt from 0 to its end, with its exact derivatives, through the
 // block: the paper's figures for a run's commanded motion.

@@ -16,8 +16,9 @@ struct PhysicsSettings {
   // stiffness spreads the load evenly; static deflection m·g/(4k) = 0.2 mm here.
   double contact_stiffness_N_per_m = 1e5;
   double contact_damping_N_s_per_m = 1e3;  // ζ ≈ c/(2√(k·m/4)) ≈ 1.1: no bouncing
-  int solver_iterations = 20;  // measured: 10, 20 and 40 give the in-place torque to 1e-5 N·m; 5 is 3e-4 N·m off
-  double settle_s = 0.3;       // at rest before the profile starts: contacts reach equilibrium
+  int solver_iterations =
+      20;  // measured: 10, 20 and 40 give the in-place torque to 1e-5 N·m; 5 is 3e-4 N·m off
+  double settle_s = 0.3;  // at rest before the profile starts: contacts reach equilibrium
 };
 
 }  // namespace amr

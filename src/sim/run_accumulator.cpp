@@ -20,7 +20,8 @@ LogSpacing logSpacing(const RunConfig& cfg) {
   return s;
 }
 
-RunAccumulator::RunAccumulator(const RunConfig& cfg, std::string backend) : cfg_(cfg), dt_(cfg.dt_s) {
+RunAccumulator::RunAccumulator(const RunConfig& cfg, std::string backend)
+    : cfg_(cfg), dt_(cfg.dt_s) {
   r_.backend = std::move(backend);
   const LogSpacing spacing = logSpacing(cfg);
   log_every_ = spacing.log_every_steps;
@@ -29,7 +30,8 @@ RunAccumulator::RunAccumulator(const RunConfig& cfg, std::string backend) : cfg_
   r_.log.reserve(static_cast<size_t>(spacing.rows / keep_every_) + 2);
 }
 
-void RunAccumulator::track(int k, bool on, const char* kind, std::array<int, kWheels>& open, double t) {
+void RunAccumulator::track(int k, bool on, const char* kind, std::array<int, kWheels>& open,
+                           double t) {
   if (on && !open[k]) {
     r_.saturation.push_back({k, kind, t, t + dt_});
     open[k] = static_cast<int>(r_.saturation.size());
@@ -56,19 +58,24 @@ void RunAccumulator::step(double t, const Command& cmd, const Pose2& cmd_pose, c
     bus_W += P_el;
     L.electrical_input_J += P_el * dt_;
     L.copper_loss_J += m.Ra_ohm * s.motor.i2_mean_A2 * dt_;
-    L.magnetic_energy_change_J += 0.5 * m.La_H * (s.motor.i_end_A * s.motor.i_end_A - s.i0_A * s.i0_A);
+    L.magnetic_energy_change_J +=
+        0.5 * m.La_H * (s.motor.i_end_A * s.motor.i_end_A - s.i0_A * s.i0_A);
     L.gear_friction_loss_J += (P_emf - P_mech) * dt_;
     L.wheel_work_J += P_mech * dt_;
     peak_A = std::max(peak_A, std::abs(s.motor.i_end_A));
     (isLeft(k) ? tau_left : tau_right) += s.motor.torque_Nm;
-    if (s.command.voltage_saturated || open_voltage_[k]) track(k, s.command.voltage_saturated, "voltage", open_voltage_, t);
-    if (s.command.current_limited || open_current_[k]) track(k, s.command.current_limited, "current", open_current_, t);
+    if (s.command.voltage_saturated || open_voltage_[k])
+      track(k, s.command.voltage_saturated, "voltage", open_voltage_, t);
+    if (s.command.current_limited || open_current_[k])
+      track(k, s.command.current_limited, "current", open_current_, t);
   }
   r_.peak_motor_current_A = peak_A;
   // The driver is an ideal PWM stage: battery current = bus power / supply voltage.
   const double Vs = cfg_.driver.supply_V;
-  if (bus_W >= 0) L.battery_drawn_J += bus_W * dt_;
-  else L.regenerated_J += -bus_W * dt_;
+  if (bus_W >= 0)
+    L.battery_drawn_J += bus_W * dt_;
+  else
+    L.regenerated_J += -bus_W * dt_;
   r_.peak_battery_current_A = std::max(r_.peak_battery_current_A, bus_W / Vs);
   r_.paper_integrated_torque_Nms += (std::abs(tau_left) + std::abs(tau_right)) * dt_;
   r_.distance_m += std::abs(v) * dt_;
@@ -109,8 +116,10 @@ BackendResult RunAccumulator::finish(const Pose2& final_pose, const Pose2& cmd_e
   r_.energy_Wh = L.battery_drawn_J / kSecondsPerHour;
   r_.regenerated_Wh = L.regenerated_J / kSecondsPerHour;
   r_.paper_current_figure_As = r_.paper_integrated_torque_Nms / cfg_.paper_torque_constant_Nm_per_A;
-  r_.final_pose_error_m = std::hypot(r_.final_pose.x_m - cmd_end.x_m, r_.final_pose.y_m - cmd_end.y_m);
-  r_.final_heading_error_rad = std::remainder(r_.final_pose.theta_rad - cmd_end.theta_rad, 2 * M_PI);
+  r_.final_pose_error_m =
+      std::hypot(r_.final_pose.x_m - cmd_end.x_m, r_.final_pose.y_m - cmd_end.y_m);
+  r_.final_heading_error_rad =
+      std::remainder(r_.final_pose.theta_rad - cmd_end.theta_rad, 2 * M_PI);
   r_.path_deviation_rms_m = steps_ ? std::sqrt(sq_dev_sum_ / static_cast<double>(steps_)) : 0.0;
   return std::move(r_);
 }

@@ -12,8 +12,8 @@
 namespace amr {
 
 struct WheelStep {
-  double w_rad_s = 0;      // wheel speed over the step
-  double i0_A = 0;         // current at the step start
+  double w_rad_s = 0;  // wheel speed over the step
+  double i0_A = 0;     // current at the step start
   MotorIntegrator::Step motor{};
   VoltageCommand command;  // the voltage applied, with its limit flags
 };

@@ -21,12 +21,14 @@ void setRobot(RunConfig& cfg, RobotModel robot) {
   const ContactParams& w = r.wheel_contact;
   a.mu_s = w.lateral_friction * cfg.floor.lateral_friction;
   a.mu_r = (w.rolling_friction_m * cfg.floor.lateral_friction +
-            cfg.floor.rolling_friction_m * w.lateral_friction) / r.wheel_radius_m;
+            cfg.floor.rolling_friction_m * w.lateral_friction) /
+           r.wheel_radius_m;
 }
 
 void setContactLaw(RunConfig& cfg, ContactLaw law, double longitudinal_friction_ratio) {
   cfg.physics.contact_law = cfg.analytic.contact_law = law;
-  cfg.physics.longitudinal_friction_ratio = cfg.analytic.longitudinal_friction_ratio = longitudinal_friction_ratio;
+  cfg.physics.longitudinal_friction_ratio = cfg.analytic.longitudinal_friction_ratio =
+      longitudinal_friction_ratio;
 }
 
 void addPayload(RunConfig& cfg, double kg) {

@@ -16,7 +16,8 @@
 namespace amr {
 
 struct BatteryOptions {
-  bool accepts_regeneration = true;  // else regenerated power is burnt in the driver's brake resistor
+  bool accepts_regeneration =
+      true;  // else regenerated power is burnt in the driver's brake resistor
 };
 
 struct RunConfig {
@@ -24,7 +25,7 @@ struct RunConfig {
   RobotModel robot;
   FloorParams floor;
   PhysicsSettings physics;
-  AnalyticParams analytic;      // the plant of the analytic backend (its variant chosen here)
+  AnalyticParams analytic;  // the plant of the analytic backend (its variant chosen here)
   Variant feedforward = Variant::Extended;  // the controller's inverse model
   bool use_feedforward = true;
   MotorParams motor;

@@ -15,19 +15,19 @@ namespace amr {
 // Energy flows over the run [J]. Motor side: electrical = copper + magnetic + gear/friction +
 // wheel work. Robot side: wheel work = kinetic + rolling + sliding + viscous (+ residual).
 struct EnergyLedger {
-  double electrical_input_J = 0;      // Σ∫V·i dt over the four motors (net of regeneration)
-  double copper_loss_J = 0;           // Σ∫Ra·i² dt
+  double electrical_input_J = 0;        // Σ∫V·i dt over the four motors (net of regeneration)
+  double copper_loss_J = 0;             // Σ∫Ra·i² dt
   double magnetic_energy_change_J = 0;  // Σ ½La(i_end² − i_start²)
-  double gear_friction_loss_J = 0;    // Σ∫(Ke·ω·i − τ·ω) dt: gearbox efficiency and friction
-  double wheel_work_J = 0;            // Σ∫τ·ω dt at the axles
-  double kinetic_energy_change_J = 0; // chassis and wheels
+  double gear_friction_loss_J = 0;  // Σ∫(Ke·ω·i − τ·ω) dt: gearbox efficiency and friction
+  double wheel_work_J = 0;          // Σ∫τ·ω dt at the axles
+  double kinetic_energy_change_J = 0;  // chassis and wheels
   double rolling_resistance_J = 0;
-  double sliding_friction_J = 0;      // lateral (skid) sliding at the contacts
+  double sliding_friction_J = 0;  // lateral (skid) sliding at the contacts
   double viscous_J = 0;
   double potential_energy_change_J = 0;  // physics: the CoMs' height changes (contact deflection)
-  double contact_normal_J = 0;        // physics: work into the soft normal contacts (spring, damper)
-  double battery_drawn_J = 0;         // ∫max(P_bus, 0) dt
-  double regenerated_J = 0;           // ∫max(−P_bus, 0) dt: returned, or burnt in a brake resistor
+  double contact_normal_J = 0;  // physics: work into the soft normal contacts (spring, damper)
+  double battery_drawn_J = 0;   // ∫max(P_bus, 0) dt
+  double regenerated_J = 0;     // ∫max(−P_bus, 0) dt: returned, or burnt in a brake resistor
 
   double residual_J() const;  // electrical input minus every sink below
   double residualFraction() const {
@@ -91,17 +91,17 @@ struct BackendResult {
   double distance_m = 0;
   double peak_motor_current_A = 0;
   double peak_battery_current_A = 0;
-  double charge_Ah = 0;            // drawn from the battery
+  double charge_Ah = 0;  // drawn from the battery
   double regenerated_Ah = 0;
-  double net_charge_Ah = 0;        // drawn − regenerated, if the battery accepts regeneration
-  double energy_Wh = 0;            // drawn from the battery
+  double net_charge_Ah = 0;  // drawn − regenerated, if the battery accepts regeneration
+  double energy_Wh = 0;      // drawn from the battery
   double regenerated_Wh = 0;
   double paper_integrated_torque_Nms = 0;  // ∫(|τl| + |τr|) dt, side totals: the paper's quantity
   double paper_current_figure_As = 0;      // that divided by the paper's torque constant
   Pose2 final_pose;
-  double final_pose_error_m = 0;       // against the commanded profile's end pose
+  double final_pose_error_m = 0;  // against the commanded profile's end pose
   double final_heading_error_rad = 0;
-  double path_deviation_rms_m = 0;     // RMS distance to the commanded pose at the same time
+  double path_deviation_rms_m = 0;  // RMS distance to the commanded pose at the same time
   EnergyLedger ledger;
   std::vector<SaturationInterval> saturation;
   bool has_contact_stats = false;

@@ -37,8 +37,8 @@ CircleFigures windowMean(const std::vector<PhysicsSample>& s, size_t first, size
     }
   }
   const double n = static_cast<double>(last - first);
-  for (double* q : {&f.v_m_s, &f.v_lateral_m_s, &f.w_rad_s, &f.u_left_m_s, &f.u_right_m_s, &f.tau_left_Nm,
-                    &f.tau_right_Nm, &f.wheel_power_W, &f.bus_power_W})
+  for (double* q : {&f.v_m_s, &f.v_lateral_m_s, &f.w_rad_s, &f.u_left_m_s, &f.u_right_m_s,
+                    &f.tau_left_Nm, &f.tau_right_Nm, &f.wheel_power_W, &f.bus_power_W})
     *q /= n;
   return f;
 }
@@ -47,7 +47,9 @@ CircleFigures windowMean(const std::vector<PhysicsSample>& s, size_t first, size
 bool agree(const CircleFigures& p, const CircleFigures& q, double w_scale) {
   const double u = std::max(std::abs(q.u_left_m_s), std::abs(q.u_right_m_s));
   const double tau = std::max(std::abs(q.tau_left_Nm), std::abs(q.tau_right_Nm));
-  auto close = [](double x, double y, double scale) { return std::abs(x - y) <= kSteadyChange * scale; };
+  auto close = [](double x, double y, double scale) {
+    return std::abs(x - y) <= kSteadyChange * scale;
+  };
   return close(p.w_rad_s, q.w_rad_s, w_scale) && close(p.u_left_m_s, q.u_left_m_s, u) &&
          close(p.u_right_m_s, q.u_right_m_s, u) && close(p.tau_left_Nm, q.tau_left_Nm, tau) &&
          close(p.tau_right_Nm, q.tau_right_Nm, tau);
@@ -72,7 +74,8 @@ SkidpadCircle driveCircle(const RunConfig& base, const SkidpadOptions& o, double
   // The first window that agrees with the one before it; else the last one.
   size_t k = windows > 0 ? windows - 1 : 0;
   for (size_t i = 1; i < windows; ++i)
-    if (agree(windowMean(held, (i - 1) * n, i * n, R), windowMean(held, i * n, (i + 1) * n, R), c.w_cmd_rad_s)) {
+    if (agree(windowMean(held, (i - 1) * n, i * n, R), windowMean(held, i * n, (i + 1) * n, R),
+              c.w_cmd_rad_s)) {
       k = i;
       c.steady = true;
       break;
@@ -100,7 +103,8 @@ CircleFigures modelCircle(const RunConfig& cfg, double v, double w) {
   f.tau_left_Nm = inv.tau_left_Nm;
   f.tau_right_Nm = inv.tau_right_Nm;
   const MotorParams& m = cfg.motor;
-  for (const auto& [tau, u] : {std::pair{f.tau_left_Nm, f.u_left_m_s}, std::pair{f.tau_right_Nm, f.u_right_m_s}}) {
+  for (const auto& [tau, u] :
+       {std::pair{f.tau_left_Nm, f.u_left_m_s}, std::pair{f.tau_right_Nm, f.u_right_m_s}}) {
     const double omega = u / R, i = currentForTorque(m, 0.5 * tau, omega);  // two motors a side
     f.wheel_power_W += tau * omega;
     f.bus_power_W += 2 * (m.Ra_ohm * i + m.Ke_V_s_per_rad * omega) * i;

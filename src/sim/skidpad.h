@@ -17,7 +17,7 @@ namespace amr {
 
 struct SkidpadOptions {
   std::vector<double> radii_m = {0.1, 0.2, 0.5, 1, 2, 5};  // arcs, left turns; in place is added
-  double speed_m_s = 0.2;            // on every arc
+  double speed_m_s = 0.2;                                  // on every arc
   double in_place_yaw_rate_rad_s = 1.0;
   double accel_m_s2 = 0.5, yaw_accel_rad_s2 = 4.0;  // the ramps onto the circle
   double hold_s = 3.0;    // time on the circle: the steady window is found in it

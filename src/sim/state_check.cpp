@@ -76,16 +76,19 @@ StateCheck::StateCheck(const RunConfig& cfg, std::string backend, bool contact)
                      tightest.reason + " (dt <= " + showNumber(tightest.dt_max_s) + " s)";
 }
 
-void StateCheck::fail(long step, double t_s, const char* quantity, double value, double bound) const {
+void StateCheck::fail(long step, double t_s, const char* quantity, double value,
+                      double bound) const {
   throw RunDiverged(backend_, step, t_s, quantity, value, bound, cause_);
 }
 
 void StateCheck::step(long step, double t_s, const Pose2& pose, double v_m_s, double w_rad_s,
                       const std::array<WheelStep, kWheels>& wheels) const {
   const double dx = pose.x_m - start_.x_m, dy = pose.y_m - start_.y_m;
-  if (!(dx * dx + dy * dy <= distance_max_ * distance_max_))  // hypot only for the message: it is slow
+  if (!(dx * dx + dy * dy <=
+        distance_max_ * distance_max_))  // hypot only for the message: it is slow
     require(step, t_s, "distance from the start [m]", std::hypot(dx, dy), distance_max_);
-  require(step, t_s, "heading change [rad]", pose.theta_rad - start_.theta_rad, heading_change_max_);
+  require(step, t_s, "heading change [rad]", pose.theta_rad - start_.theta_rad,
+          heading_change_max_);
   require(step, t_s, "forward speed [m/s]", v_m_s, speed_max_);
   require(step, t_s, "yaw rate [rad/s]", w_rad_s, yaw_rate_max_);
   for (const WheelStep& w : wheels) {

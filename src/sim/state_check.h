@@ -63,7 +63,8 @@ class StateCheck {
   void require(long step, double t_s, const char* quantity, double value, double bound) const {
     if (__builtin_expect(!(std::abs(value) <= bound), 0)) fail(step, t_s, quantity, value, bound);
   }
-  [[noreturn]] void fail(long step, double t_s, const char* quantity, double value, double bound) const;
+  [[noreturn]] void fail(long step, double t_s, const char* quantity, double value,
+                         double bound) const;
 };
 
 bool ledgerResidualWithinBound(const EnergyLedger& ledger);

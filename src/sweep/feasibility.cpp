@@ -57,8 +57,10 @@ Feasibility findFeasibility(const Scenario& sc) {
 
 nlohmann::json feasibilityJson(const Feasibility& f) {
   nlohmann::json j = {
-      {"what", "largest common scale s of the motion limits (v, a, w, alpha) that keeps every motor within its "
-               "voltage and current limits, extended analytic model; checked once with contact physics"},
+      {"what",
+       "largest common scale s of the motion limits (v, a, w, alpha) that keeps every motor within "
+       "its "
+       "voltage and current limits, extended analytic model; checked once with contact physics"},
       {"saturates_as_given", f.saturates_as_given},
       {"max_scale", f.max_scale},
       {"bounded_by_motors", f.bounded},

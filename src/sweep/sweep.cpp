@@ -18,19 +18,24 @@ namespace amr {
 
 const char* sweepParamName(SweepParam p) {
   switch (p) {
-    case SweepParam::CruiseSpeed: return "cruise_speed_m_s";
-    case SweepParam::CornerRadius: return "corner_radius_m";
-    case SweepParam::Payload: return "payload_kg";
-    case SweepParam::FloorFriction: return "floor_friction";
+    case SweepParam::CruiseSpeed:
+      return "cruise_speed_m_s";
+    case SweepParam::CornerRadius:
+      return "corner_radius_m";
+    case SweepParam::Payload:
+      return "payload_kg";
+    case SweepParam::FloorFriction:
+      return "floor_friction";
   }
   return "";
 }
 
 SweepParam sweepParamFrom(const std::string& s) {
-  const std::pair<const char*, SweepParam> names[] = {{"cruise_speed", SweepParam::CruiseSpeed},
-                                                      {"corner_radius", SweepParam::CornerRadius},
-                                                      {"payload", SweepParam::Payload},
-                                                      {"floor_friction", SweepParam::FloorFriction}};
+  const std::pair<const char*, SweepParam> names[] = {
+      {"cruise_speed", SweepParam::CruiseSpeed},
+      {"corner_radius", SweepParam::CornerRadius},
+      {"payload", SweepParam::Payload},
+      {"floor_friction", SweepParam::FloorFriction}};
   for (const auto& [name, p] : names)
     if (s == name || s == sweepParamName(p)) return p;
   throw std::invalid_argument("unknown sweep parameter '" + s +
@@ -59,12 +64,15 @@ std::vector<double> parseValues(const std::string& spec) {
   while (std::getline(in, part, sep)) parts.push_back(part);
   if (!spec.empty() && spec.back() == sep) parts.push_back("");  // "1,2," has an empty last item
   if (sep == ':') {
-    if (parts.size() != 3) throw std::invalid_argument("sweep values '" + spec + "': expected FROM:TO:COUNT");
+    if (parts.size() != 3)
+      throw std::invalid_argument("sweep values '" + spec + "': expected FROM:TO:COUNT");
     const double a = number(parts[0]), b = number(parts[1]), n = number(parts[2]);
     if (n < 2 || n != std::floor(n) || n > 10000)
-      throw std::invalid_argument("sweep values '" + spec + "': COUNT must be an integer from 2 to 10000");
+      throw std::invalid_argument("sweep values '" + spec +
+                                  "': COUNT must be an integer from 2 to 10000");
     std::vector<double> v;
-    for (int i = 0; i < static_cast<int>(n); ++i) v.push_back(i + 1 == n ? b : a + (b - a) * i / (n - 1));
+    for (int i = 0; i < static_cast<int>(n); ++i)
+      v.push_back(i + 1 == n ? b : a + (b - a) * i / (n - 1));
     return v;
   }
   std::vector<double> v;
@@ -112,7 +120,8 @@ Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, con
         break;
       case SweepParam::CornerRadius:
         if (sc.route.strategy != Strategy::Smooth)
-          throw InputError({base.source, 0, "route.strategy"}, "a smooth route to sweep the corner radius");
+          throw InputError({base.source, 0, "route.strategy"},
+                           "a smooth route to sweep the corner radius");
         sc.route.corner_radius_m = requirePositive(x, where, "corner radius [m]");
         break;
       case SweepParam::Payload:
@@ -139,7 +148,8 @@ SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const
   const Scenario sc = applyCase(base, axes, c);
   SweepRow row{c, {}, 0};
   for (const auto& p : sc.run.profile.pieces())
-    row.path_length_m += std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
+    row.path_length_m +=
+        std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
   RunConfig cfg = sc.run;
   cfg.log_interval_s = cfg.profile.duration() + 1;  // no time series: only the totals are kept
   if (b.analytic)
@@ -154,7 +164,8 @@ SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const
 }  // namespace
 
 std::vector<SweepRow> runSweep(const Scenario& base, const std::vector<SweepAxis>& axes,
-                               const std::vector<SweepCase>& cases, const SweepBackends& backends, int jobs,
+                               const std::vector<SweepCase>& cases, const SweepBackends& backends,
+                               int jobs,
                                const std::function<void(int, int, const SweepRow&)>& progress) {
   // Refuse bad values before any work, and start the longest routes first (a case costs about its
   // duration) so that no thread is left with a long case at the end; rows stay in case order.
@@ -204,7 +215,8 @@ std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<Sweep
   s += ",path_length_m";
   if (!rows.empty())
     for (const auto& r : rows.front().results)
-      for (const char* col : {"duration_s", "distance_m", "charge_Ah", "energy_Wh", "Wh_per_m", "peak_motor_current_A", "saturated"})
+      for (const char* col : {"duration_s", "distance_m", "charge_Ah", "energy_Wh", "Wh_per_m",
+                              "peak_motor_current_A", "saturated"})
         s += "," + r.backend + "." + col;
   s += "\n";
   for (const auto& row : rows) {
@@ -213,8 +225,9 @@ std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<Sweep
     for (double v : row.c.values) appendNumber(line, v);
     appendNumber(line, row.path_length_m);
     for (const auto& r : row.results)
-      for (double x : {r.duration_s, r.distance_m, r.charge_Ah, r.energy_Wh, r.energy_Wh / row.path_length_m,
-                       r.peak_motor_current_A, r.saturation.empty() ? 0.0 : 1.0})
+      for (double x :
+           {r.duration_s, r.distance_m, r.charge_Ah, r.energy_Wh, r.energy_Wh / row.path_length_m,
+            r.peak_motor_current_A, r.saturation.empty() ? 0.0 : 1.0})
         appendNumber(line, x);
     s += line + "\n";
   }

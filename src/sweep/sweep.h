@@ -19,7 +19,7 @@ struct SweepAxis {
   SweepParam param;
   std::vector<double> values;  // SI: m/s, m, kg, [-]
 };
-const char* sweepParamName(SweepParam p);        // "cruise_speed_m_s", ...
+const char* sweepParamName(SweepParam p);         // "cruise_speed_m_s", ...
 SweepParam sweepParamFrom(const std::string& s);  // throws std::invalid_argument naming the choices
 std::vector<double> parseValues(const std::string& spec);  // "a:b:n" (n values) or "a,b,c"
 
@@ -48,9 +48,10 @@ struct SweepBackends {
 
 // Runs the cases on `jobs` threads, the longest routes first; the rows are in the order of `cases`.
 // `progress` (nullable) is called after each case finishes.
-std::vector<SweepRow> runSweep(const Scenario& base, const std::vector<SweepAxis>& axes,
-                               const std::vector<SweepCase>& cases, const SweepBackends& backends, int jobs,
-                               const std::function<void(int done, int total, const SweepRow&)>& progress);
+std::vector<SweepRow> runSweep(
+    const Scenario& base, const std::vector<SweepAxis>& axes, const std::vector<SweepCase>& cases,
+    const SweepBackends& backends, int jobs,
+    const std::function<void(int done, int total, const SweepRow&)>& progress);
 
 // CSV: case, the axis values, then per backend duration_s, distance_m, charge_Ah, energy_Wh,
 // Wh_per_m, peak_motor_current_A, saturated.

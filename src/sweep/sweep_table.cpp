@@ -41,14 +41,16 @@ int SweepTable::column(const std::string& name) const {
 std::vector<std::string> SweepTable::backends() const {
   std::vector<std::string> out;
   for (const auto& c : columns)
-    if (c.size() > kSuffix.size() && c.compare(c.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0)
+    if (c.size() > kSuffix.size() &&
+        c.compare(c.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0)
       out.push_back(c.substr(0, c.size() - kSuffix.size()));
   return out;
 }
 
 std::vector<std::string> SweepTable::axes() const {
   std::vector<std::string> out;
-  for (size_t i = 1; i < columns.size() && columns[i] != "path_length_m"; ++i) out.push_back(columns[i]);
+  for (size_t i = 1; i < columns.size() && columns[i] != "path_length_m"; ++i)
+    out.push_back(columns[i]);
   return out;
 }
 
@@ -67,12 +69,14 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& source) {
     if (t.columns.empty()) {
       t.columns = splitCsvLine(line);
       if (t.columns.empty() || t.columns[0] != "case" || t.column("path_length_m") < 0)
-        throw InputError({source, n, "header"}, "a sweep CSV written by amrtwin sweep (case,...,path_length_m,...)");
+        throw InputError({source, n, "header"},
+                         "a sweep CSV written by amrtwin sweep (case,...,path_length_m,...)");
       continue;
     }
     const auto cells = splitCsvLine(line);
     if (cells.size() != t.columns.size())
-      throw InputError({source, n, ""}, std::to_string(t.columns.size()) + " values", std::to_string(cells.size()));
+      throw InputError({source, n, ""}, std::to_string(t.columns.size()) + " values",
+                       std::to_string(cells.size()));
     std::vector<double> row;
     for (size_t c = 0; c < cells.size(); ++c) {
       char* end = nullptr;
@@ -83,7 +87,8 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& source) {
     }
     t.rows.push_back(row);
   }
-  if (t.columns.empty()) throw InputError({source, 1, "header"}, "a sweep CSV header", "an empty file");
+  if (t.columns.empty())
+    throw InputError({source, 1, "header"}, "a sweep CSV header", "an empty file");
   std::sort(t.rows.begin(), t.rows.end());
   return t;
 }
@@ -97,7 +102,8 @@ SweepTable mergeSweeps(const std::vector<std::pair<std::string, SweepTable>>& sh
       throw InputError({file, 1, "header"}, "the same columns as '" + shards.front().first + "'");
     for (const auto& r : t.rows) {
       if (!seen.insert(r[0]).second)
-        throw InputError({file, 0, "case"}, "each case in one shard only", "case " + std::to_string(static_cast<int>(r[0])) + " again");
+        throw InputError({file, 0, "case"}, "each case in one shard only",
+                         "case " + std::to_string(static_cast<int>(r[0])) + " again");
       out.rows.push_back(r);
     }
   }
@@ -129,7 +135,10 @@ ShardManifest shardManifest(const Scenario& base, const std::vector<SweepAxis>& 
     total *= ax.values.size();
   }
   // The version is part of the sweep: shards of two amrtwin versions may not be merged.
-  m.sweep = {{"parameters", params}, {"columns", shard.columns}, {"shards", n}, {"cases", total},
+  m.sweep = {{"parameters", params},
+             {"columns", shard.columns},
+             {"shards", n},
+             {"cases", total},
              {"amrtwin_version", AMRTWIN_VERSION}};
   for (const auto& [role, path] : {std::pair<std::string, std::string>{"scenario", base.source},
                                    {"urdf", base.urdf_path},

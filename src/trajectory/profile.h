@@ -8,12 +8,12 @@
 namespace amr {
 
 struct ProfilePiece {
-  double t0_s = 0;         // start time
+  double t0_s = 0;  // start time
   double duration_s = 0;
-  double v0_m_s = 0;       // v at t0
-  double a_m_s2 = 0;       // dv/dt over the piece
-  double w0_rad_s = 0;     // ω at t0
-  double alpha_rad_s2 = 0; // dω/dt over the piece
+  double v0_m_s = 0;        // v at t0
+  double a_m_s2 = 0;        // dv/dt over the piece
+  double w0_rad_s = 0;      // ω at t0
+  double alpha_rad_s2 = 0;  // dω/dt over the piece
 };
 
 struct Command {

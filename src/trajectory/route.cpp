@@ -17,7 +17,8 @@ constexpr double kMaxSmoothTurn_rad = 175.0 * kPi / 180.0;
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-void appendTrapezoid(Profile& p, const std::vector<TrapezoidPhase>& phases, bool rotate, double sign) {
+void appendTrapezoid(Profile& p, const std::vector<TrapezoidPhase>& phases, bool rotate,
+                     double sign) {
   for (const auto& ph : phases) {
     if (rotate)
       p.append(ph.duration_s, 0.0, 0.0, sign * ph.v0, sign * ph.a);
@@ -36,7 +37,8 @@ Corner planCorner(double turn, double v, double r, const MotionLimits& lim) {
   c.v = v;
   const double A = std::abs(turn);
   c.w_peak = std::min(v / r, lim.w_max_rad_s);
-  if (c.w_peak * c.w_peak / lim.alpha_max_rad_s2 > A) c.w_peak = std::sqrt(A * lim.alpha_max_rad_s2);
+  if (c.w_peak * c.w_peak / lim.alpha_max_rad_s2 > A)
+    c.w_peak = std::sqrt(A * lim.alpha_max_rad_s2);
   c.t_ramp = c.w_peak / lim.alpha_max_rad_s2;
   c.t_hold = (A - c.w_peak * c.t_ramp) / c.w_peak;
   // Integrate the corner's path in its own frame (Simpson, fine enough for 1e-12 m), then the
@@ -67,8 +69,9 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
   std::vector<double> len, heading;
   for (size_t i = 0; i + 1 < W.size(); ++i) {
     const Eigen::Vector2d d = W[i + 1] - W[i];
-    if (d.norm() < 1e-9) throw RouteError("waypoints " + std::to_string(i) + " and " +
-                                          std::to_string(i + 1) + " coincide");
+    if (d.norm() < 1e-9)
+      throw RouteError("waypoints " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                       " coincide");
     len.push_back(d.norm());
     heading.push_back(std::atan2(d.y(), d.x()));
   }
@@ -100,12 +103,14 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
     turn[i] = wrap(heading[i] - heading[i - 1]);
     if (std::abs(turn[i]) <= kStraightTurn_rad) continue;
     if (std::abs(turn[i]) > kMaxSmoothTurn_rad)
-      throw RouteError("waypoint " + std::to_string(i) + " turns back by more than 175 degrees: "
+      throw RouteError("waypoint " + std::to_string(i) +
+                       " turns back by more than 175 degrees: "
                        "a smooth corner cannot do that; use the sharp strategy");
     corners[i] = planCorner(turn[i], v_c, route.corner_radius_m, lim);
   }
   for (size_t i = 0; i < legs; ++i) {
-    const bool corner_in = i > 0 && corners[i].v > 0, corner_out = i + 1 < legs && corners[i + 1].v > 0;
+    const bool corner_in = i > 0 && corners[i].v > 0,
+               corner_out = i + 1 < legs && corners[i + 1].v > 0;
     if (corner_in) {
       p.addEvent("corner " + std::to_string(i));
       const Corner& c = corners[i];

@@ -97,7 +97,8 @@ struct XmlChecker {
       out.push_back(x);
     }
     if (out.size() != count)
-      throw InputError(at(e, attr), std::to_string(count) + " number(s)", std::string("'") + text + "'");
+      throw InputError(at(e, attr), std::to_string(count) + " number(s)",
+                       std::string("'") + text + "'");
     return out;
   }
   // Each of `count` numbers in r (absent: nothing to check); returns them.
@@ -265,11 +266,13 @@ RobotDescription loadUrdf(const std::string& xml, const std::string& source) {
     }
     for (const auto& v : l->visual_array) {
       Shape s = toShape(v->geometry, v->origin, check);
-      if (v->material) s.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
-                                 v->material->color.a};
+      if (v->material)
+        s.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
+                  v->material->color.a};
       ld.visuals.push_back(s);
     }
-    for (const auto& c : l->collision_array) ld.collisions.push_back(toShape(c->geometry, c->origin, check));
+    for (const auto& c : l->collision_array)
+      ld.collisions.push_back(toShape(c->geometry, c->origin, check));
     if (const TiXmlElement* ce = le->FirstChildElement("contact")) {
       ld.contact = readContact(ce, check);
       ld.has_contact = true;
@@ -286,10 +289,18 @@ RobotDescription loadUrdf(const std::string& xml, const std::string& source) {
     jd.origin = toPose(j->parent_to_joint_origin_transform);
     jd.axis = {j->axis.x, j->axis.y, j->axis.z};
     switch (j->type) {
-      case urdf::Joint::FIXED: jd.type = JointType::Fixed; break;
-      case urdf::Joint::CONTINUOUS: jd.type = JointType::Continuous; break;
-      case urdf::Joint::REVOLUTE: jd.type = JointType::Revolute; break;
-      default: jd.type = JointType::Other; break;
+      case urdf::Joint::FIXED:
+        jd.type = JointType::Fixed;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        jd.type = JointType::Continuous;
+        break;
+      case urdf::Joint::REVOLUTE:
+        jd.type = JointType::Revolute;
+        break;
+      default:
+        jd.type = JointType::Other;
+        break;
     }
     d.joints.push_back(jd);
   }

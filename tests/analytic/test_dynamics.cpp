@@ -36,9 +36,9 @@ TEST_CASE("the paper's rolling resistance has no sign, and sgn(0) = 0 for slidin
 }
 
 TEST_CASE("extended variant on pyramid friction, by hand") {
-  // m_eff = 10 + 4·0.001/0.01 = 10.4 kg; b_eff = b = 0.25, Iz_eff = 0.2 + 4·0.001·0.0625/0.01 = 0.225
-  // F = 10.4·0.5 + 1·sgn(1) + 0.5·1 = 6.7 N
-  // τ = 0.225·1 + 0.1·10·10·0.2·1 + 0.5·0.0625·2 = 0.225 + 2 + 0.0625 = 2.2875 N·m
+  // m_eff = 10 + 4·0.001/0.01 = 10.4 kg; b_eff = b = 0.25, Iz_eff = 0.2 + 4·0.001·0.0625/0.01 =
+  // 0.225 F = 10.4·0.5 + 1·sgn(1) + 0.5·1 = 6.7 N τ = 0.225·1 + 0.1·10·10·0.2·1 + 0.5·0.0625·2 =
+  // 0.225 + 2 + 0.0625 = 2.2875 N·m
   AnalyticParams p = easy(Variant::Extended);
   p.contact_law = ContactLaw::Pyramid;
   const InverseResult r = inverseDynamics(p, 1.0, 2.0, 0.5, 1.0);
@@ -66,7 +66,9 @@ TEST_CASE("extended variant on Coulomb's circle, by hand") {
   CHECK(s.left_rad_s == Approx(1.8).epsilon(kExact));
 }
 
-TEST_CASE("extended variant on an ellipse: equal coefficients are the circle, more grip along the wheel brings the unicycle closer") {
+TEST_CASE(
+    "extended variant on an ellipse: equal coefficients are the circle, more grip along the wheel "
+    "brings the unicycle closer") {
   AnalyticParams circle = easy(Variant::Extended), ellipse = circle;
   ellipse.contact_law = ContactLaw::Ellipse;
   CHECK(coefficients(ellipse).L_m == coefficients(circle).L_m);
@@ -81,7 +83,8 @@ TEST_CASE("forward (14)-(15) under the inverse torques reproduces the imposed ac
     const AnalyticParams p = easy(v);
     const double dt = 1e-6;  // small: the viscous term is implicit, an O(dt) difference
     const InverseResult r = inverseDynamics(p, 1.0, 2.0, 0.5, 1.0);
-    const BodyVelocity n = forwardStep(coefficients(p), {1.0, 2.0}, r.tau_left_Nm, r.tau_right_Nm, dt);
+    const BodyVelocity n =
+        forwardStep(coefficients(p), {1.0, 2.0}, r.tau_left_Nm, r.tau_right_Nm, dt);
     CHECK((n.v_m_s - 1.0) / dt == Approx(0.5).epsilon(1e-5));
     CHECK((n.w_rad_s - 2.0) / dt == Approx(1.0).epsilon(1e-4));
   }
@@ -108,7 +111,9 @@ TEST_CASE("kinematics (4)-(5) and their inverse") {
   CHECK(w == Approx(2.0));
 }
 
-TEST_CASE("side slip on Coulomb's circle: L_eff in a steady turn in place, ahead of it in a yaw ramp, outwards on an arc") {
+TEST_CASE(
+    "side slip on Coulomb's circle: L_eff in a steady turn in place, ahead of it in a yaw ramp, "
+    "outwards on an arc") {
   const AnalyticParams p = easy(Variant::Extended);  // b_eff = 0.41 m
   // The regularisation over 1e-5 m/s against slips of ω·a = 0.4 m/s: a 1e-10 effect.
   constexpr double kRegularised = 1e-8;

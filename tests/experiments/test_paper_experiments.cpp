@@ -29,7 +29,8 @@ ScenarioRun runOf(const std::string& name, bool tracked = false) {
 }
 }  // namespace
 
-TEST_CASE("smooth turning is cheaper than sharp, on the square and on the route, for every backend") {
+TEST_CASE(
+    "smooth turning is cheaper than sharp, on the square and on the route, for every backend") {
   for (const auto& [sharp, smooth] : {std::pair{"square_sharp_corners", "square_rounded_corners"},
                                       std::pair{"route_sharp_turns", "route_smooth_turns"}}) {
     const ScenarioRun a = runOf(sharp), b = runOf(smooth);

@@ -32,8 +32,8 @@ inline const std::filesystem::path& scratch() {
 // Writes the input as `relative` in the scratch tree and returns its path.
 inline std::string inputFile(const uint8_t* data, size_t size, const std::string& relative) {
   const std::filesystem::path p = scratch() / relative;
-  std::ofstream(p, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                              static_cast<std::streamsize>(size));
+  std::ofstream(p, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return p.string();
 }
 

@@ -60,31 +60,36 @@ TEST_CASE("a malformed URDF names its XML line") {
 
 TEST_CASE("a negative mass names the line of the <mass> element") {
   TempDir dir("negmass");
-  const std::string urdf = replaced(slurp("urdf/amr_skid4.urdf"), "<mass value=\"6.4\"/>", "<mass value=\"-6.4\"/>");
+  const std::string urdf =
+      replaced(slurp("urdf/amr_skid4.urdf"), "<mass value=\"6.4\"/>", "<mass value=\"-6.4\"/>");
   const std::string msg = refusal(scenarioWith(dir, urdf), "robot.urdf", 18, "mass");
   CHECK(msg.find("-6.4") != std::string::npos);
 }
 
 TEST_CASE("NaN in a URDF or a scenario is refused") {
   TempDir dir("nan");
-  const std::string urdf = replaced(slurp("urdf/amr_skid4.urdf"), "izz=\"0.0904533\"", "izz=\"nan\"");
+  const std::string urdf =
+      replaced(slurp("urdf/amr_skid4.urdf"), "izz=\"0.0904533\"", "izz=\"nan\"");
   refusal(scenarioWith(dir, urdf), "robot.urdf", 20, "izz");
   TempDir dir2("nan2");
-  const std::string sc = scenarioWith(dir2, slurp("urdf/amr_skid4.urdf"), "v_max_m_s: 0.3", "v_max_m_s: .nan");
+  const std::string sc =
+      scenarioWith(dir2, slurp("urdf/amr_skid4.urdf"), "v_max_m_s: 0.3", "v_max_m_s: .nan");
   const std::string msg = refusal(sc, "scenario.yaml", 16, "limits.v_max_m_s");
   CHECK(msg.find("finite") != std::string::npos);
 }
 
 TEST_CASE("an unknown key names its line and the keys that are known") {
   TempDir dir("unknown");
-  const std::string sc = scenarioWith(dir, slurp("urdf/amr_skid4.urdf"), "  v_max_m_s: 0.3", "  v_maxx_m_s: 0.3");
+  const std::string sc =
+      scenarioWith(dir, slurp("urdf/amr_skid4.urdf"), "  v_max_m_s: 0.3", "  v_maxx_m_s: 0.3");
   const std::string msg = refusal(sc, "scenario.yaml", 16, "limits.v_maxx_m_s");
   CHECK(msg.find("v_max_m_s") != std::string::npos);
 }
 
 TEST_CASE("a negative physical quantity in a scenario") {
   TempDir dir("negative");
-  const std::string sc = scenarioWith(dir, slurp("urdf/amr_skid4.urdf"), "supply_V: 12", "supply_V: -12");
+  const std::string sc =
+      scenarioWith(dir, slurp("urdf/amr_skid4.urdf"), "supply_V: 12", "supply_V: -12");
   refusal(sc, "scenario.yaml", 21, "driver.supply_V");
 }
 
@@ -108,7 +113,8 @@ TEST_CASE("picture settings a camera cannot take are refused") {
   TempDir dir("camera");
   const std::string sc = scenarioWith(dir, slurp("urdf/amr_skid4.urdf"), "sim:\n",
                                       "pictures:\n  camera_elevation_deg: 95\nsim:\n");
-  refusal(sc, "scenario.yaml", 29, "pictures.camera_elevation_deg");  // the line after "pictures:" (28)
+  refusal(sc, "scenario.yaml", 29,
+          "pictures.camera_elevation_deg");  // the line after "pictures:" (28)
 }
 
 // --- Issue 9: nothing silently wrong ------------------------------------------------------------

@@ -6,7 +6,8 @@
 using namespace amr;
 
 TEST_CASE("the Pololu 37D derivation gives the design figures and flags the contradictions") {
-  const MotorDatasheet d = loadMotorDatasheet(AMRTWIN_SOURCE_DIR "/urdf/motors/pololu_37d_12v_50to1.yaml");
+  const MotorDatasheet d =
+      loadMotorDatasheet(AMRTWIN_SOURCE_DIR "/urdf/motors/pololu_37d_12v_50to1.yaml");
   CHECK(d.stall_torque_Nm == Approx(21 * 0.0980665));
   const MotorDerivation m = deriveMotor(d);
   // By hand: Ra = 12/5.5; Ke = (12 − 0.2·2.1818)/20.944; Kt = 21·0.0980665/5.3.
@@ -21,9 +22,9 @@ TEST_CASE("the Pololu 37D derivation gives the design figures and flags the cont
     if (c.quantity.rfind("speed at the max-efficiency", 0) == 0) speed_flagged = c.contradicts;
     if (c.quantity.rfind("quoted torque constant", 0) == 0) kt_flagged = c.contradicts;
   }
-  CHECK(torque_flagged);  // 0.216 N·m stated, 0.179 predicted by the stall/no-load line
+  CHECK(torque_flagged);       // 0.216 N·m stated, 0.179 predicted by the stall/no-load line
   CHECK_FALSE(speed_flagged);  // 180 rpm stated, 182.6 predicted
-  CHECK(kt_flagged);  // the paper's 0.32 against 0.389
+  CHECK(kt_flagged);           // the paper's 0.32 against 0.389
 }
 
 TEST_CASE("an efficiency above one is flagged as a contradiction") {

@@ -71,7 +71,8 @@ TEST_CASE("mean and mean-square current over a step match quadrature of the expo
   CHECK(s.i2_mean_A2 == Approx(sq).epsilon(1e-9));
   // (13) times i, integrated: V·∫i = Ra·∫i² + ½La(i1² − i0²) + Ke·ω·∫i, exactly.
   const double lhs = V * s.i_mean_A * dt;
-  const double rhs = p.Ra_ohm * s.i2_mean_A2 * dt + 0.5 * p.La_H * (s.i_end_A * s.i_end_A - i0 * i0) +
+  const double rhs = p.Ra_ohm * s.i2_mean_A2 * dt +
+                     0.5 * p.La_H * (s.i_end_A * s.i_end_A - i0 * i0) +
                      p.Ke_V_s_per_rad * w * s.i_mean_A * dt;
   CHECK(lhs == Approx(rhs).epsilon(1e-11));
 }
@@ -81,7 +82,8 @@ TEST_CASE("the gearbox loses power in both directions") {
   // Motoring: mechanical output below the electromagnetic power Ke·ω·i.
   CHECK(motorTorque(p, 2.0, 10.0) * 10.0 < p.Ke_V_s_per_rad * 2.0 * 10.0);
   // Regenerating (i·ω < 0): the wheel puts in more than the electrical side gets back.
-  const double mech_in = -motorTorque(p, -2.0, 10.0) * 10.0, elec_out = p.Ke_V_s_per_rad * 2.0 * 10.0;
+  const double mech_in = -motorTorque(p, -2.0, 10.0) * 10.0,
+               elec_out = p.Ke_V_s_per_rad * 2.0 * 10.0;
   CHECK(mech_in > elec_out);
   CHECK(currentForTorque(p, motorTorque(p, 1.3, 4.0), 4.0) == Approx(1.3).epsilon(kExact));
   CHECK(currentForTorque(p, motorTorque(p, -1.3, 4.0), 4.0) == Approx(-1.3).epsilon(kExact));

@@ -27,7 +27,8 @@ using amr::arc;
 using amr::turnInPlace;
 
 // Mean of f(row) over log rows with t in [t0, t1].
-inline double mean(const BackendResult& r, double t0, double t1, const std::function<double(const LogRow&)>& f) {
+inline double mean(const BackendResult& r, double t0, double t1,
+                   const std::function<double(const LogRow&)>& f) {
   double s = 0;
   int n = 0;
   for (const LogRow& row : r.log)

@@ -24,13 +24,15 @@ constexpr double kStepConvergedYaw = 1e-3;
 constexpr double kStepConvergedTorque = 0.01;
 }  // namespace
 
-TEST_CASE("soft contacts: the four wheels share the load evenly (rigid contact split it diagonally)") {
+TEST_CASE(
+    "soft contacts: the four wheels share the load evenly (rigid contact split it diagonally)") {
   RunConfig c = test::defaultRun();
   c.profile = test::straight(0.3, 0.5, 1.0);
   const BackendResult r = runPhysics(c);
   const double quarter = c.analytic.m_kg * c.analytic.g_m_s2 / 4;
   // The base CoM sits on the axle midline: any split beyond a few percent is the solver's.
-  for (const auto& w : r.wheel_contact) CHECK(w.mean_normal_force_N == Approx(quarter).epsilon(kEvenLoad));
+  for (const auto& w : r.wheel_contact)
+    CHECK(w.mean_normal_force_N == Approx(quarter).epsilon(kEvenLoad));
 }
 
 TEST_CASE("no hidden damping, sphere wheels: cruising costs exactly rolling resistance and drag") {
@@ -42,7 +44,8 @@ TEST_CASE("no hidden damping, sphere wheels: cruising costs exactly rolling resi
   // viscous, neither trap is present.
   const AnalyticParams& a = c.analytic;
   const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;
-  CHECK(mean(r, 0.8, 1.5, [](const LogRow& x) { return x.torque_Nm[0]; }) == Approx(expected).epsilon(kCruiseTorque));
+  CHECK(mean(r, 0.8, 1.5, [](const LogRow& x) { return x.torque_Nm[0]; }) ==
+        Approx(expected).epsilon(kCruiseTorque));
 }
 
 TEST_CASE("joint speeds above Bullet's default 100 rad/s clamp are reachable") {
@@ -59,8 +62,12 @@ TEST_CASE("the in-place turn has converged in the time step: 1 ms and 0.5 ms agr
   fine.dt_s = 0.5e-3;
   coarse.profile = fine.profile = test::turnInPlace(2.0, 6.0, 2.0);
   const BackendResult a = runPhysics(coarse), b = runPhysics(fine);
-  auto yaw = [](const BackendResult& r) { return mean(r, 0.8, 2.2, [](const LogRow& x) { return x.w_rad_s; }); };
-  auto torque = [](const BackendResult& r) { return mean(r, 0.8, 2.2, [](const LogRow& x) { return x.torque_Nm[kFrontRight]; }); };
+  auto yaw = [](const BackendResult& r) {
+    return mean(r, 0.8, 2.2, [](const LogRow& x) { return x.w_rad_s; });
+  };
+  auto torque = [](const BackendResult& r) {
+    return mean(r, 0.8, 2.2, [](const LogRow& x) { return x.torque_Nm[kFrontRight]; });
+  };
   CHECK(yaw(b) == Approx(yaw(a)).epsilon(kStepConvergedYaw));
   CHECK(torque(b) == Approx(torque(a)).epsilon(kStepConvergedTorque));
 }

@@ -30,7 +30,7 @@ constexpr double kCoulombBoundRounding = 1e-9;
 constexpr double kSlipAlignmentCos = 0.99;
 
 struct InPlace {
-  double yaw_rad_s;                     // measured
+  double yaw_rad_s;                                    // measured
   std::array<double, kWheels> speed_rad_s, torque_Nm;  // magnitudes, means over the window
 };
 
@@ -41,7 +41,8 @@ InPlace turnInPlace(RunConfig c, double heading) {
   InPlace out{};
   out.yaw_rad_s = mean(r, 1.0, 3.0, [](const LogRow& x) { return x.w_rad_s; });
   for (int k = 0; k < kWheels; ++k) {
-    out.speed_rad_s[k] = std::abs(mean(r, 1.0, 3.0, [k](const LogRow& x) { return x.wheel_speed_rad_s[k]; }));
+    out.speed_rad_s[k] =
+        std::abs(mean(r, 1.0, 3.0, [k](const LogRow& x) { return x.wheel_speed_rad_s[k]; }));
     out.torque_Nm[k] = std::abs(mean(r, 1.0, 3.0, [k](const LogRow& x) { return x.torque_Nm[k]; }));
   }
   return out;
@@ -55,7 +56,9 @@ RunConfig longRobot() {
 }
 }  // namespace
 
-TEST_CASE("circle and ellipse, in place: rim speed, drive torque and power follow the closed forms at any heading") {
+TEST_CASE(
+    "circle and ellipse, in place: rim speed, drive torque and power follow the closed forms at "
+    "any heading") {
   // The ellipse with k = μ_lat/μ_long: the same balance with b² + k²a² for a² + b², so
   // u = ω(b² + k²a²)/b, torque μ_lat·N·R·a/√(b² + k²a²), power μ_lat·N·ω·a·√(b² + k²a²)/b.
   for (const double ratio : {1.0, 1.25}) {
@@ -70,17 +73,22 @@ TEST_CASE("circle and ellipse, in place: rim speed, drive torque and power follo
       INFO("μ_long/μ_lat " << ratio << ", heading " << heading << ", yaw rate " << t.yaw_rad_s);
       for (int k = 0; k < kWheels; ++k) {
         const double w = t.speed_rad_s[k];
-        const double parasitic_Nm = p.mu_r * N * R + c_bearing * w;  // rolling resistance, bearing drag
+        const double parasitic_Nm =
+            p.mu_r * N * R + c_bearing * w;  // rolling resistance, bearing drag
         CHECK(R * w == Approx(t.yaw_rad_s * hyp * hyp / b).epsilon(kInPlaceClosedForm));
-        CHECK(t.torque_Nm[k] == Approx(p.mu_s * N * R * a / hyp + parasitic_Nm).epsilon(kInPlaceClosedForm));
+        CHECK(t.torque_Nm[k] ==
+              Approx(p.mu_s * N * R * a / hyp + parasitic_Nm).epsilon(kInPlaceClosedForm));
         CHECK(t.torque_Nm[k] * w ==
-              Approx(p.mu_s * N * t.yaw_rad_s * a * hyp / b + parasitic_Nm * w).epsilon(kInPlaceClosedForm));
+              Approx(p.mu_s * N * t.yaw_rad_s * a * hyp / b + parasitic_Nm * w)
+                  .epsilon(kInPlaceClosedForm));
       }
     }
   }
 }
 
-TEST_CASE("circle, in place: the effective track is (a²+b²)/b² times the geometric one, for two geometries") {
+TEST_CASE(
+    "circle, in place: the effective track is (a²+b²)/b² times the geometric one, for two "
+    "geometries") {
   for (const RunConfig& c : {test::defaultRun(), longRobot()}) {
     const double a = c.analytic.a_m, b = c.analytic.L_m / 2;
     const InPlace t = turnInPlace(c, 0.0);
@@ -100,13 +108,16 @@ TEST_CASE("the ellipse with equal coefficients along and across the wheel is the
   CHECK(backendJson(runPhysics(ellipse)).dump() == backendJson(runPhysics(circle)).dump());
 }
 
-TEST_CASE("Coulomb: each wheel's resultant friction stays within μN and opposes its slip, while the pyramid exceeds μN") {
+TEST_CASE(
+    "Coulomb: each wheel's resultant friction stays within μN and opposes its slip, while the "
+    "pyramid exceeds μN") {
   const RunConfig base = test::defaultRun();
   const double mu = base.analytic.mu_s;  // the combined wheel × floor friction
   auto worst = [&](ContactLaw law, double& min_cos) {
     RunConfig c = base;
     c.physics.contact_law = law;
-    BulletRobot robot(c.robot, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0}, c.motor.rotor_inertia_kgm2);
+    BulletRobot robot(c.robot, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0},
+                      c.motor.rotor_inertia_kgm2);
     for (int s = 0; s < 300; ++s) robot.step({0, 0, 0, 0});
     // Far beyond the friction bound (μ·N·R ≈ 0.59 N·m): every wheel slides, spinning the robot.
     double ratio = 0;
@@ -118,7 +129,9 @@ TEST_CASE("Coulomb: each wheel's resultant friction stays within μN and opposes
         ratio = std::max(ratio, f / (mu * r.normal_impulse_N_s));
         const btVector3 v = robot.wheelPointVelocity(r.wheel, r.lever_arm);
         const double sl = v.dot(r.dir_rolling), sa = v.dot(r.dir_axle), slip = std::hypot(sl, sa);
-        if (slip > 1e-2 && f > 0) min_cos = std::min(min_cos, -(r.rolling_impulse_N_s * sl + r.lateral_impulse_N_s * sa) / (f * slip));
+        if (slip > 1e-2 && f > 0)
+          min_cos = std::min(
+              min_cos, -(r.rolling_impulse_N_s * sl + r.lateral_impulse_N_s * sa) / (f * slip));
       }
     }
     return ratio;

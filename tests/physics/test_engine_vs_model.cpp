@@ -43,7 +43,8 @@ TEST_CASE("straight line at constant speed: wheel torque = (μr·m·g + μv·v)�
   const BackendResult r = runPhysics(c);
   const AnalyticParams& a = c.analytic;
   const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;  // 0.01856 N·m
-  for (int k = 0; k < kWheels; ++k) CHECK(wheelTorque(r, 1.5, 4.0, k) == Approx(expected).epsilon(kStraightTorque));
+  for (int k = 0; k < kWheels; ++k)
+    CHECK(wheelTorque(r, 1.5, 4.0, k) == Approx(expected).epsilon(kStraightTorque));
   CHECK(mean(r, 1.5, 4.0, [](const LogRow& x) { return x.v_m_s; }) == Approx(0.3).epsilon(1e-3));
 }
 
@@ -53,10 +54,12 @@ TEST_CASE("acceleration ramp: wheel torque = (m_eff·a + μr·m·g + μv·v)·R/
   c.analytic.variant = Variant::Extended;
   const BackendResult phys = runPhysics(c), model = runAnalytic(c);
   for (int k = 0; k < kWheels; ++k)  // inside the 0.6 s ramp, away from its ends
-    CHECK(wheelTorque(phys, 0.1, 0.5, k) == Approx(wheelTorque(model, 0.1, 0.5, k)).epsilon(kRampTorque));
+    CHECK(wheelTorque(phys, 0.1, 0.5, k) ==
+          Approx(wheelTorque(model, 0.1, 0.5, k)).epsilon(kRampTorque));
 }
 
-TEST_CASE("pyramid, turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R + viscous, at any heading") {
+TEST_CASE(
+    "pyramid, turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R + viscous, at any heading") {
   RunConfig c = test::defaultRun();
   setContactLaw(c, ContactLaw::Pyramid);  // a pyramid fact: the circle's is in test_contact_law
   c.profile = test::turnInPlace(2.0, 6.0, 3.0);
@@ -68,13 +71,16 @@ TEST_CASE("pyramid, turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R 
     c.start = {0, 0, heading};
     const BackendResult r = runPhysics(c);
     INFO("heading " << heading);
-    CHECK(mean(r, 1.0, 3.0, [](const LogRow& x) { return x.w_rad_s; }) == Approx(2.0).epsilon(1e-3));
+    CHECK(mean(r, 1.0, 3.0, [](const LogRow& x) { return x.w_rad_s; }) ==
+          Approx(2.0).epsilon(1e-3));
     for (int k = 0; k < kWheels; ++k)
       CHECK(std::abs(wheelTorque(r, 1.0, 3.0, k)) == Approx(expected).epsilon(kInPlaceTorque));
   }
 }
 
-TEST_CASE("constant-radius arcs from 0.1 to 5 m: turning torque, yaw rate and wheel power follow the extended model") {
+TEST_CASE(
+    "constant-radius arcs from 0.1 to 5 m: turning torque, yaw rate and wheel power follow the "
+    "extended model") {
   for (double radius : {0.1, 0.3, 1.0, 5.0}) {
     RunConfig c = test::defaultRun();
     c.profile = test::arc(0.1, radius, 0.5, 4.0, 4.0);
@@ -94,7 +100,8 @@ TEST_CASE("constant-radius arcs from 0.1 to 5 m: turning torque, yaw rate and wh
     INFO("radius " << radius);
     CHECK(turning(phys) == Approx(turning(model)).epsilon(kArcTurningTorque));
     CHECK(power(phys) == Approx(power(model)).epsilon(kArcTurningTorque));
-    CHECK(mean(phys, 1.5, 4.0, [](const LogRow& x) { return x.w_rad_s; }) == Approx(0.1 / radius).epsilon(kArcYawRate));
+    CHECK(mean(phys, 1.5, 4.0, [](const LogRow& x) { return x.w_rad_s; }) ==
+          Approx(0.1 / radius).epsilon(kArcYawRate));
   }
 }
 

@@ -22,7 +22,8 @@ constexpr double kTrackScaling = 0.01;
 
 double turningTorque(const BackendResult& r) {
   double s = 0;
-  for (int k = 0; k < kWheels; ++k) s += std::abs(mean(r, 1.0, 3.0, [k](const LogRow& x) { return x.torque_Nm[k]; }));
+  for (int k = 0; k < kWheels; ++k)
+    s += std::abs(mean(r, 1.0, 3.0, [k](const LogRow& x) { return x.torque_Nm[k]; }));
   return s / kWheels;
 }
 double slip(const BackendResult& r) {
@@ -73,9 +74,11 @@ TEST_CASE("a wider track lowers the in-place turning torque as a/√(a²+b²) sa
   const double N = a.m_kg * a.g_m_s2 / 4;
   auto predicted = [&](double b) {
     const double h2 = a.a_m * a.a_m + b * b;
-    return a.mu_s * N * a.R_m * a.a_m / std::sqrt(h2) + a.mu_r * N * a.R_m + 0.25 * a.mu_v * a.R_m * 2.0 * h2 / b;
+    return a.mu_s * N * a.R_m * a.a_m / std::sqrt(h2) + a.mu_r * N * a.R_m +
+           0.25 * a.mu_v * a.R_m * 2.0 * h2 / b;
   };
-  CHECK(turningTorque(rw) / turningTorque(rn) == Approx(predicted(0.18) / predicted(0.14)).epsilon(kTrackScaling));
+  CHECK(turningTorque(rw) / turningTorque(rn) ==
+        Approx(predicted(0.18) / predicted(0.14)).epsilon(kTrackScaling));
 }
 
 TEST_CASE("two identical physics runs give identical results") {

@@ -33,11 +33,14 @@ TEST_CASE("skidpad, in place: the effective-track ratio is (a²+b²)/b² for the
   const double a = c.analytic.a_m, b = c.analytic.L_m / 2;
   REQUIRE(r.circles.size() == 1);
   CHECK(r.circles[0].steady);
-  CHECK(r.circles[0].measured.track_ratio == Approx((a * a + b * b) / (b * b)).epsilon(kInPlaceTrack));
+  CHECK(r.circles[0].measured.track_ratio ==
+        Approx((a * a + b * b) / (b * b)).epsilon(kInPlaceTrack));
   CHECK(r.circles[0].measured.w_rad_s == Approx(o.in_place_yaw_rate_rad_s).epsilon(kInPlaceTrack));
 }
 
-TEST_CASE("skidpad, circles: the ratio rises from the tightest circle to the in-place (a²+b²)/b², never toward 1") {
+TEST_CASE(
+    "skidpad, circles: the ratio rises from the tightest circle to the in-place (a²+b²)/b², never "
+    "toward 1") {
   const RunConfig c = test::defaultRun();
   SkidpadOptions o;
   o.radii_m = {0.1, 0.5, 5};
@@ -45,11 +48,13 @@ TEST_CASE("skidpad, circles: the ratio rises from the tightest circle to the in-
   const double a = c.analytic.a_m, b = c.analytic.L_m / 2, coulomb = (a * a + b * b) / (b * b);
   REQUIRE(r.circles.size() == 4);
   for (const SkidpadCircle& k : r.circles) {
-    INFO("radius " << k.radius_m << " m: ratio " << k.measured.track_ratio << ", model " << k.model.track_ratio);
+    INFO("radius " << k.radius_m << " m: ratio " << k.measured.track_ratio << ", model "
+                   << k.model.track_ratio);
     CHECK(k.steady);
     CHECK(k.measured.track_ratio == Approx(k.model.track_ratio).epsilon(kModelTrack));
     CHECK(k.measured.wheel_power_W == Approx(k.model.wheel_power_W).epsilon(kModelWheelPower));
-    if (k.radius_m >= 0.5) CHECK(k.measured.track_ratio == Approx(coulomb).epsilon(kWideCircleTrack));
+    if (k.radius_m >= 0.5)
+      CHECK(k.measured.track_ratio == Approx(coulomb).epsilon(kWideCircleTrack));
   }
   // The tightest circle: the centripetal load (8 % of μs·g at 0.1 m) lowers the ratio below both.
   CHECK(r.circles[1].measured.track_ratio < r.circles[2].measured.track_ratio);

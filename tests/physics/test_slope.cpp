@@ -31,7 +31,8 @@ RunConfig climb(double grade_percent) {
 }
 }  // namespace
 
-TEST_CASE("slope: straight uphill at constant speed, each wheel's torque is μr·N·R + m·g·sinθ·R/4") {
+TEST_CASE(
+    "slope: straight uphill at constant speed, each wheel's torque is μr·N·R + m·g·sinθ·R/4") {
   const RunConfig c = climb(10.0);
   const AnalyticParams& p = c.analytic;
   const double th = c.floor.grade_rad, R = p.R_m, v = 0.2;
@@ -44,12 +45,15 @@ TEST_CASE("slope: straight uphill at constant speed, each wheel's torque is μr�
     CHECK(mean(r, 1.5, 3.2, [k](const LogRow& x) { return x.torque_Nm[k]; }) ==
           Approx(expected).epsilon(kClimbTorque));
   }
-  CHECK(mean(r, 1.5, 3.2, [](const LogRow& x) { return x.v_m_s; }) == Approx(v).epsilon(kClimbTorque));
+  CHECK(mean(r, 1.5, 3.2, [](const LogRow& x) { return x.v_m_s; }) ==
+        Approx(v).epsilon(kClimbTorque));
   // The ledger stores the climb as potential energy: m·g·Δh over the distance driven.
-  CHECK(r.ledger.potential_energy_change_J == Approx(p.m_kg * p.g_m_s2 * std::sin(th) * r.distance_m).epsilon(kClimbTorque));
+  CHECK(r.ledger.potential_energy_change_J ==
+        Approx(p.m_kg * p.g_m_s2 * std::sin(th) * r.distance_m).epsilon(kClimbTorque));
 }
 
-TEST_CASE("slope: extended model against physics on the climb, and downhill regeneration in the ledger") {
+TEST_CASE(
+    "slope: extended model against physics on the climb, and downhill regeneration in the ledger") {
   for (const double heading_deg : {0.0, 180.0}) {  // up, then down the same 10 % slope
     RunConfig c = climb(10.0);
     c.floor.grade_heading_rad = heading_deg * M_PI / 180;

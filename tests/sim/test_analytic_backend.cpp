@@ -63,7 +63,8 @@ TEST_CASE("the extended variant costs less than the paper's on this robot, for k
   const Scenario sc = loadScenario(kSharp);
   const ScenarioRun run = runScenario(sc, analyticOnly());
   CHECK(run.results[1].ledger.sliding_friction_J <
-        run.results[0].ledger.sliding_friction_J * (0.10 * std::hypot(0.10, 0.14) / (0.14 * 0.14)) * 1.01);
+        run.results[0].ledger.sliding_friction_J * (0.10 * std::hypot(0.10, 0.14) / (0.14 * 0.14)) *
+            1.01);
   CHECK(run.results[1].charge_Ah < run.results[0].charge_Ah);
 }
 
@@ -76,7 +77,7 @@ TEST_CASE("two identical runs give identical bytes") {
 
 TEST_CASE("a profile faster than the motors can follow is flagged, not silently distorted") {
   Scenario sc = loadScenario(kSharp);
-  sc.limits.v_max_m_s = 1.6;  // wheel speed 26.7 rad/s > the 20.9 rad/s no-load speed
+  sc.limits.v_max_m_s = 1.6;   // wheel speed 26.7 rad/s > the 20.9 rad/s no-load speed
   sc.limits.a_max_m_s2 = 3.0;  // so that 1 m legs reach it
   sc.run.profile = buildProfile(sc.route, sc.limits);
   const BackendResult r = runAnalytic(sc.run);

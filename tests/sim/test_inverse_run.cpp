@@ -20,22 +20,26 @@ TEST_CASE("gradient follows numpy.gradient on a non-uniform grid, one sample at 
   CHECK(win.last()[0] == Approx(4.0));  // (9 − 1)/2
 }
 
-TEST_CASE("inverse of a sampled profile: derivatives by numpy.gradient, integrals by the trapezoid rule") {
+TEST_CASE(
+    "inverse of a sampled profile: derivatives by numpy.gradient, integrals by the trapezoid "
+    "rule") {
   const AnalyticParams p = test::easy(Variant::Paper);
   MotorParams m;
   m.La_H = 0;  // V = Ra·i + Ke·ω: no di/dt
   // v = t² on t = 0, 1, 3: dv/dt by gradient is 1, 2, 4 (the case above).
   SampledProfile prof{{0, 1, 3}, {0, 1, 9}, {0, 0, 0}, {}, {}};
   std::vector<InverseRow> rows;
-  const InverseTotals T = runInverse(prof, p, m, DriverLimits{}, 0.32, [&](const InverseRow& r) { rows.push_back(r); });
+  const InverseTotals T =
+      runInverse(prof, p, m, DriverLimits{}, 0.32, [&](const InverseRow& r) { rows.push_back(r); });
   REQUIRE(rows.size() == 3);
   CHECK(rows[0].dv_m_s2 == Approx(1.0));
   CHECK(rows[1].dv_m_s2 == Approx(2.0));
   CHECK(rows[2].dv_m_s2 == Approx(4.0));
   double integral = 0;
   for (size_t k = 1; k < rows.size(); ++k)
-    integral += 0.5 * (std::abs(rows[k].dyn.tau_left_Nm) + std::abs(rows[k].dyn.tau_right_Nm) +
-                       std::abs(rows[k - 1].dyn.tau_left_Nm) + std::abs(rows[k - 1].dyn.tau_right_Nm)) *
+    integral += 0.5 *
+                (std::abs(rows[k].dyn.tau_left_Nm) + std::abs(rows[k].dyn.tau_right_Nm) +
+                 std::abs(rows[k - 1].dyn.tau_left_Nm) + std::abs(rows[k - 1].dyn.tau_right_Nm)) *
                 (rows[k].t_s - rows[k - 1].t_s);
   CHECK(T.paper_integrated_torque_Nms == Approx(integral));
   CHECK(T.duration_s == 3.0);
@@ -46,7 +50,8 @@ TEST_CASE("inverse at constant speed: rolling and viscous resistance only, curre
   MotorParams m;
   SampledProfile prof{{0, 0.5, 1.0}, {1, 1, 1}, {0, 0, 0}, {}, {}};
   std::vector<InverseRow> rows;
-  const InverseTotals totals = runInverse(prof, p, m, DriverLimits{}, 0.32, [&](const InverseRow& r) { rows.push_back(r); });
+  const InverseTotals totals =
+      runInverse(prof, p, m, DriverLimits{}, 0.32, [&](const InverseRow& r) { rows.push_back(r); });
   REQUIRE(rows.size() == 3);
   // F = 1 + 0.5 = 1.5 N; each side 0.75 N → 0.075 N·m, each motor 0.0375 N·m at 10 rad/s.
   for (const auto& r : rows) {

@@ -18,7 +18,8 @@ const std::string kSharp = AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml
 RunConfig lapsLoggedEveryStep(int laps) {
   Scenario sc = loadScenario(kSharp);
   const auto lap = sc.route.waypoints_m;
-  for (int k = 1; k < laps; ++k) sc.route.waypoints_m.insert(sc.route.waypoints_m.end(), lap.begin() + 1, lap.end());
+  for (int k = 1; k < laps; ++k)
+    sc.route.waypoints_m.insert(sc.route.waypoints_m.end(), lap.begin() + 1, lap.end());
   RunConfig cfg = sc.run;
   cfg.profile = buildProfile(sc.route, sc.limits);
   cfg.log_interval_s = cfg.dt_s;

@@ -15,7 +15,8 @@ TEST_CASE("value lists and grids") {
   CHECK_THROWS_AS(parseValues("1:2"), std::invalid_argument);
   CHECK_THROWS_AS(parseValues("a,b"), std::invalid_argument);
   CHECK_THROWS_AS(sweepParamFrom("speed"), std::invalid_argument);
-  const auto cases = sweepCases({{SweepParam::Payload, {0, 5}}, {SweepParam::CruiseSpeed, {0.2, 0.3, 0.4}}});
+  const auto cases =
+      sweepCases({{SweepParam::Payload, {0, 5}}, {SweepParam::CruiseSpeed, {0.2, 0.3, 0.4}}});
   REQUIRE(cases.size() == 6);
   CHECK(cases[4].values == std::vector<double>{5, 0.3});
   const auto s1 = shardOf(cases, 1, 4), s4 = shardOf(cases, 4, 4);
@@ -56,18 +57,22 @@ TEST_CASE("cases start longest first but come back in case order") {
 TEST_CASE("values a scenario cannot take are refused before any case runs") {
   const Scenario sharp = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
   const std::vector<SweepAxis> radius{{SweepParam::CornerRadius, {0.1, 0.2}}};
-  CHECK_THROWS_AS(runSweep(sharp, radius, sweepCases(radius), SweepBackends{}, 1, nullptr), InputError);
+  CHECK_THROWS_AS(runSweep(sharp, radius, sweepCases(radius), SweepBackends{}, 1, nullptr),
+                  InputError);
   const std::vector<SweepAxis> negative{{SweepParam::Payload, {-3}}};
-  CHECK_THROWS_AS(runSweep(sharp, negative, sweepCases(negative), SweepBackends{}, 1, nullptr), InputError);
+  CHECK_THROWS_AS(runSweep(sharp, negative, sweepCases(negative), SweepBackends{}, 1, nullptr),
+                  InputError);
 }
 
 TEST_CASE("merging refuses shards that do not fit together") {
-  const std::string a = "case,payload_kg,path_length_m,x.Wh_per_m,x.saturated\n0,0,4,1,0\n2,4,4,2,0\n";
+  const std::string a =
+      "case,payload_kg,path_length_m,x.Wh_per_m,x.saturated\n0,0,4,1,0\n2,4,4,2,0\n";
   const std::string b = "case,payload_kg,path_length_m,x.Wh_per_m,x.saturated\n1,2,4,0.5,0\n";
   const SweepTable m = mergeSweeps({{"a", parseSweepCsv(a, "a")}, {"b", parseSweepCsv(b, "b")}});
   REQUIRE(m.rows.size() == 3);
   CHECK(m.rows[1][1] == 2);
   CHECK(optimumRow(m, "x") == 1);
-  CHECK_THROWS_AS(mergeSweeps({{"a", parseSweepCsv(a, "a")}, {"a2", parseSweepCsv(a, "a2")}}), InputError);
+  CHECK_THROWS_AS(mergeSweeps({{"a", parseSweepCsv(a, "a")}, {"a2", parseSweepCsv(a, "a2")}}),
+                  InputError);
   CHECK_THROWS_AS(parseSweepCsv("case,path_length_m\n0,abc\n", "bad"), InputError);
 }
