@@ -11,7 +11,8 @@ namespace amr {
 
 BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   const double dt = cfg.dt_s;
-  const AnalyticCoeffs ff = coefficients(cfg.analyticAs(cfg.feedforward));
+  const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
+  const AnalyticCoeffs ff = coefficients(ff_params);
   const double R = cfg.analytic.R_m;
   // Viscous drag μv as bearing drag at each wheel, c·(R·ω) per unit rim speed with c = μv/4:
   // μv·v on a straight line and μv·b_eff²·ω in a turn, the extended variant's terms.
@@ -40,7 +41,6 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   // or the extended model's side speeds, which carry the slip that the contact law, the yaw
   // accelerations and the centripetal load ask of the friction (sideSlip, dynamics.h; warm-started
   // step to step).
-  const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
   SideSlip slip;
   double ref_heading =
       cfg.start.theta_rad;  // the plan's heading in the floor's frame (a slope's pull)
@@ -116,11 +116,11 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
     const Command cmd_mid = cursor.at(t + 0.5 * dt);
     cmd_pose.step(cmd_mid.v_m_s, cmd_mid.w_rad_s, dt);
     const Pose2 pose = robot.pose();
-    check.step(s, t, pose, robot.forwardSpeed(), robot.yawRate(), wheels);
-    acc.step(t, cmd, cmd_pose.pose(), pose, robot.forwardSpeed(), robot.yawRate(), wheels);
+    const double v = robot.forwardSpeed(), w = robot.yawRate();
+    check.step(s, t, pose, v, w, wheels);
+    acc.step(t, cmd, cmd_pose.pose(), pose, v, w, wheels);
     if (observe) {
-      PhysicsSample x{t + dt, robot.forwardSpeed(), robot.lateralSpeed(), robot.yawRate(), {}, {},
-                      {}};
+      PhysicsSample x{t + dt, v, robot.lateralSpeed(), w, {}, {}, {}};
       for (int k = 0; k < kWheels; ++k) {
         x.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
         x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm;
