@@ -76,6 +76,8 @@ add_library(amrtwin_core STATIC
   src/control/wheel_controller.cpp
   src/control/derived_gains.cpp
   src/sim/analytic_backend.cpp
+  src/sim/analytic_plant.cpp
+  src/sim/closed_loop.cpp
   src/sim/run_accumulator.cpp
   src/sim/run_config.cpp
   src/sim/state_check.cpp
@@ -83,6 +85,7 @@ add_library(amrtwin_core STATIC
   src/sim/log_spool.cpp
   src/sim/motor_sizing.cpp
   src/sim/run_verdict.cpp
+  src/sim/scenario_run.cpp
 
   src/battery/battery.cpp)
 target_include_directories(amrtwin_core PUBLIC src)
@@ -95,6 +98,9 @@ add_library(amrtwin_physics STATIC
   src/physics/bullet_robot.cpp
   src/physics/physics_backend.cpp)
 target_link_libraries(amrtwin_physics PUBLIC amrtwin_core PRIVATE PkgConfig::BULLET)
+# Running: a scenario on the chosen backends, and the feasibility search.
+add_library(amrtwin_run STATIC src/sim/run_scenario.cpp src/sim/feasibility.cpp)
+target_link_libraries(amrtwin_run PUBLIC amrtwin_physics)
 # The skidpad: steady circles in physics beside the extended model.
 add_library(amrtwin_skidpad STATIC src/sim/skidpad.cpp)
 target_link_libraries(amrtwin_skidpad PUBLIC amrtwin_physics)
@@ -141,13 +147,13 @@ add_library(amrtwin_io STATIC
   src/io/run_writer.cpp
   ${EMBED_CPP})
 target_compile_definitions(amrtwin_io PRIVATE AMRTWIN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf amrtwin_physics nlohmann_json::nlohmann_json
+target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp)
 
 # Sweeps: cases in parallel threads, shards, merging.
 find_package(Threads REQUIRED)
-add_library(amrtwin_sweep STATIC src/sweep/sweep.cpp src/sweep/sweep_table.cpp src/sweep/feasibility.cpp)
-target_link_libraries(amrtwin_sweep PUBLIC amrtwin_io Threads::Threads)
+add_library(amrtwin_sweep STATIC src/sweep/sweep.cpp src/sweep/sweep_table.cpp)
+target_link_libraries(amrtwin_sweep PUBLIC amrtwin_io amrtwin_run Threads::Threads)
 target_compile_definitions(amrtwin_sweep PRIVATE AMRTWIN_VERSION="${PROJECT_VERSION}")
 
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
@@ -170,7 +176,7 @@ target_link_libraries(amrtwin_bench PRIVATE amrtwin_io)
 add_executable(amrtwin_bench_render tests/bench/bench_render.cpp)
 target_link_libraries(amrtwin_bench_render PRIVATE amrtwin_io amrtwin_render)
 add_executable(amrtwin_bench_physics tests/bench/bench_physics.cpp)
-target_link_libraries(amrtwin_bench_physics PRIVATE amrtwin_io PkgConfig::BULLET)
+target_link_libraries(amrtwin_bench_physics PRIVATE amrtwin_io amrtwin_run PkgConfig::BULLET)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -16,13 +16,13 @@
 #include "io/output_target.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
+#include "sim/run_scenario.h"
 #include "io/summary_json.h"
 #include "motor/datasheet_loader.h"
 #include "report/run_folder.h"
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
 #include "sim/state_check.h"
-#include "sweep/feasibility.h"
 #include "urdf/package_paths.h"
 
 namespace {
@@ -74,6 +74,7 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend,
       backend == "physics" ? std::vector<amr::Variant>{} : variantsFrom(variant);
   opt.physics = backend != "analytic" && tracking != "on";
   opt.physics_tracked = backend != "analytic" && tracking != "off";
+  opt.feasibility = feasibility;
   std::vector<amr::ScenarioRun> runs;
   for (const auto& sc : loaded) {
     std::fprintf(stderr, "running %s\n", sc.run.name.c_str());
@@ -85,8 +86,6 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend,
                      "or contact law does not conserve energy here (residual_within_bound false)\n",
                      sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(),
                      100 * amr::kLedgerResidualBound);
-    if (feasibility)
-      runs.back().summary["feasibility"] = amr::feasibilityJson(amr::findFeasibility(sc));
   }
   amr::writeRunFolder(runs, target, pictures, stderr);
   std::cout << amr::comparisonTable(runs) << std::flush;

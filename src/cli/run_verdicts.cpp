@@ -26,13 +26,10 @@ bool undersizedRefusal(const std::vector<Scenario>& loaded, bool allow, std::FIL
 int reportVerdicts(const std::vector<ScenarioRun>& runs, bool strict, std::FILE* out) {
   int n = 0;
   for (const auto& run : runs) {
-    const auto& verdict = run.summary.at("verdict");
-    for (const auto& w : verdict.at("warnings")) {
-      const std::string backend = w.at("backend").get<std::string>();
+    for (const ScenarioWarning& w : run.warnings()) {
       std::fprintf(out, "warning: %s%s%s: %s: %s\n", run.scenario->run.name.c_str(),
-                   backend.empty() ? "" : " ", backend.c_str(),
-                   w.at("kind").get<std::string>().c_str(),
-                   w.at("message").get<std::string>().c_str());
+                   w.backend.empty() ? "" : " ", w.backend.c_str(), w.warning.kind.c_str(),
+                   w.warning.message.c_str());
       ++n;
     }
   }

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "io/run_writer.h"
+#include "sim/scenario_run.h"
 #include "scenario/scenario.h"
 
 namespace amr::cli {

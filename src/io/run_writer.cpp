@@ -5,31 +5,8 @@
 #include "io/output_dir.h"
 #include "io/summary_json.h"
 #include "io/timeseries_csv.h"
-#include "physics/physics_backend.h"
-#include "sim/analytic_backend.h"
-#include "sim/inverse_run.h"
 
 namespace amr {
-
-ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
-  ScenarioRun run{&sc, {}, {}};
-  for (Variant v : opt.analytic_variants) {
-    RunConfig cfg = sc.run;
-    cfg.analytic.variant = v;
-    run.results.push_back(runAnalytic(cfg));
-  }
-  if (opt.physics) run.results.push_back(runPhysics(sc.run));
-  if (opt.physics_tracked) {
-    RunConfig cfg = sc.run;
-    cfg.pose_tracking = true;
-    run.results.push_back(runPhysics(cfg));
-  }
-  const InverseTotals block =
-      inverseOfProfile(sc.run.profile, sc.run.dt_s, sc.run.analyticAs(Variant::Paper), sc.run.motor,
-                       sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
-  run.summary = summaryJson(sc, run.results, block);
-  return run;
-}
 
 std::string scenarioFolder(const std::vector<ScenarioRun>& runs, const ScenarioRun& run) {
   return runs.size() == 1 ? "" : run.scenario->run.name + "/";
@@ -39,10 +16,11 @@ void writeRunData(const std::vector<ScenarioRun>& runs, const OutputDir& out) {
   nlohmann::json all;
   for (const auto& r : runs) {
     const std::string dir = scenarioFolder(runs, r);
-    writeTextFile(out.path(dir + "summary.json"), r.summary.dump(2) + "\n");
+    const nlohmann::json summary = summaryJson(r);
+    writeTextFile(out.path(dir + "summary.json"), summary.dump(2) + "\n");
     writeStreamedFile(out.path(dir + "timeseries.csv"),
                       [&](std::ostream& os) { writeTimeseriesCsv(os, r.results); });
-    all["experiments"][r.scenario->run.name] = r.summary;
+    all["experiments"][r.scenario->run.name] = summary;
   }
   if (runs.size() > 1) writeTextFile(out.path("summary.json"), all.dump(2) + "\n");
 }

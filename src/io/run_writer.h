@@ -1,28 +1,12 @@
-// Runs scenarios on the chosen backends and writes their run folders atomically.
+// Writes the data of run scenarios (sim/run_scenario.h) into a run folder, and the terminal's table.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.h"
-#include "sim/run_result.h"
+#include "sim/scenario_run.h"
 
 namespace amr {
-
-struct RunOptions {
-  std::vector<Variant> analytic_variants = {Variant::Paper, Variant::Extended};  // empty: none
-  bool physics = true;          // open loop: the profile as commanded
-  bool physics_tracked = true;  // with the pose tracker closing the loop on the robot's pose
-};
-
-struct ScenarioRun {
-  const Scenario* scenario;
-  std::vector<BackendResult> results;
-  nlohmann::json summary;
-};
-
-ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt);
 
 class OutputDir;
 // The run folder's data. One scenario: summary.json and timeseries.csv. Several: <name>/... for

@@ -190,8 +190,26 @@ nlohmann::json inverseTotalsJson(const InverseTotals& t) {
           {"within_supply", t.within_supply}};
 }
 
-nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>& results,
-                           const InverseTotals& paper_block) {
+nlohmann::json feasibilityJson(const Feasibility& f) {
+  nlohmann::json j = {
+      {"what",
+       "largest common scale s of the motion limits (v, a, w, alpha) that keeps every motor within "
+       "its voltage and current limits, extended analytic model; checked once with contact "
+       "physics"},
+      {"saturates_as_given", f.saturates_as_given},
+      {"max_scale", f.max_scale},
+      {"bounded_by_motors", f.bounded},
+      {"physics_saturates_at_max_scale", f.physics_saturates_at_max}};
+  if (f.max_scale > 0)
+    j["limits_at_max_scale"] = {{"v_max_m_s", f.limits_at_max.v_max_m_s},
+                                {"a_max_m_s2", f.limits_at_max.a_max_m_s2},
+                                {"w_max_rad_s", f.limits_at_max.w_max_rad_s},
+                                {"alpha_max_rad_s2", f.limits_at_max.alpha_max_rad_s2}};
+  return j;
+}
+
+nlohmann::json summaryJson(const ScenarioRun& run) {
+  const Scenario& sc = *run.scenario;
   nlohmann::json j;
   j["scenario"] = sc.run.name;
   j["parameters"] = paramsJson(sc);
@@ -207,49 +225,34 @@ nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>&
   for (const auto& e : sc.run.profile.events())
     events.push_back({{"t_s", e.t_s}, {"label", e.label}});
   j["profile"] = {{"duration_s", sc.run.profile.duration()}, {"events", events}};
-  const MotorSizing sizing = sizeMotors(sc.run);
-  j["sizing"] = sizingJson(sizing);
+  j["sizing"] = sizingJson(run.sizing);
   j["sizing"]["derived_defaults"] = sc.derived_defaults;
-  j["paper_block"] = inverseTotalsJson(paper_block);
+  j["paper_block"] = inverseTotalsJson(run.paper_block);
   if (batteryAccounting(sc.run)) j["battery_and_mission"] = batteryParamsJson(sc.run);
   j["paper_block"]["what"] =
       "the paper's Simulink block: eqs (16)-(21) on the commanded profile, integrated |torque|";
-  for (const auto& r : results) j["backends"][r.backend] = backendJson(r);
-  // Every other backend against each physics run: the plant's difference, same controller.
-  for (const auto& p : results) {
-    if (p.backend.rfind("physics", 0) != 0) continue;
-    for (const auto& a : results) {
-      // Each pair once: the tracked physics run against open-loop physics, not the reverse too.
-      if (&a == &p || (p.backend == "physics" && a.backend.rfind("physics", 0) == 0)) continue;
-      auto rel = [](double x, double ref) { return ref != 0 ? (x - ref) / ref : 0.0; };
-      j["differences"][p.backend + " vs " + a.backend] = {
-          {"duration_s", p.duration_s - a.duration_s},
-          {"charge_Ah", p.charge_Ah - a.charge_Ah},
-          {"charge_relative", rel(p.charge_Ah, a.charge_Ah)},
-          {"energy_Wh", p.energy_Wh - a.energy_Wh},
-          {"energy_relative", rel(p.energy_Wh, a.energy_Wh)},
-          {"peak_motor_current_A", p.peak_motor_current_A - a.peak_motor_current_A},
-          {"paper_integrated_torque_relative",
-           rel(p.paper_integrated_torque_Nms, a.paper_integrated_torque_Nms)},
-          {"final_pose_distance_m",
-           std::hypot(p.final_pose.x_m - a.final_pose.x_m, p.final_pose.y_m - a.final_pose.y_m)},
-          {"path_deviation_rms_m",
-           {{p.backend, p.path_deviation_rms_m}, {a.backend, a.path_deviation_rms_m}}},
-      };
-    }
+  for (const auto& r : run.results) j["backends"][r.backend] = backendJson(r);
+  for (const BackendDifference& d : run.differences) {
+    const std::string of = d.of.name(), against = d.against.name();
+    j["differences"][of + " vs " + against] = {
+        {"duration_s", d.duration_s},
+        {"charge_Ah", d.charge_Ah},
+        {"charge_relative", d.charge_relative},
+        {"energy_Wh", d.energy_Wh},
+        {"energy_relative", d.energy_relative},
+        {"peak_motor_current_A", d.peak_motor_current_A},
+        {"paper_integrated_torque_relative", d.paper_integrated_torque_relative},
+        {"final_pose_distance_m", d.final_pose_distance_m},
+        {"path_deviation_rms_m",
+         {{of, d.path_deviation_rms_of_m}, {against, d.path_deviation_rms_against_m}}},
+    };
   }
-  // The scenario's verdict: every backend's warnings, and an undersized motor run anyway.
   nlohmann::json warnings = nlohmann::json::array();
-  if (sizing.undersized()) {  // the sizing report's lines, one message
-    std::string figures = sizingReport(sizing, sc.run.name, sc.motor_path);
-    std::replace(figures.begin(), figures.end(), '\n', ' ');
-    figures.pop_back();
-    warnings.push_back({{"backend", ""}, {"kind", "undersized_motor"}, {"message", figures}});
-  }
-  for (const auto& r : results)
-    for (const auto& w : r.warnings)
-      warnings.push_back({{"backend", r.backend}, {"kind", w.kind}, {"message", w.message}});
+  for (const ScenarioWarning& w : run.warnings())
+    warnings.push_back(
+        {{"backend", w.backend}, {"kind", w.warning.kind}, {"message", w.warning.message}});
   j["verdict"] = {{"ok", warnings.empty()}, {"warnings", warnings}};
+  if (run.feasibility) j["feasibility"] = feasibilityJson(*run.feasibility);
   return j;
 }
 

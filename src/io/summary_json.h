@@ -8,6 +8,7 @@
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
 #include "sim/run_result.h"
+#include "sim/scenario_run.h"
 
 namespace amr {
 
@@ -22,7 +23,7 @@ nlohmann::json sizingJson(const MotorSizing& s);
 // One scenario's summary: its resolved parameters, the motor sizing, the profile, every backend,
 // the paper's Simulink-block figure (the inverse of the commanded profile alone), and the verdict
 // (every backend's warnings, an undersized motor included).
-nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>& results,
-                           const InverseTotals& paper_block);
+nlohmann::json summaryJson(const ScenarioRun& run);
+nlohmann::json feasibilityJson(const Feasibility& f);
 
 }  // namespace amr

@@ -1,28 +1,21 @@
-// The contact-physics backend: the same commanded profile, wheel controllers and motor models as
-// the analytic backend, driving the URDF robot in Bullet; the motion comes out of wheel-floor
-// contact. The energy ledger's robot side is measured from the contact impulses and slip
-// velocities, not taken as a residual.
+// The contact-physics backend: the closed loop (sim/closed_loop.h) on the URDF robot in Bullet
+// (physics/bullet_robot.h); the motion comes out of wheel-floor contact. The energy ledger's robot
+// side is measured from the contact impulses and slip velocities, not taken as a residual.
+// No Bullet type crosses this header.
 #pragma once
 
-#include <array>
-#include <functional>
+#include <memory>
 
+#include "sim/closed_loop.h"
+#include "sim/plant.h"
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
 namespace amr {
 
-// The state at the end of one profile step, for measurements the run's figures do not hold
-// (the skidpad's steady circles, sim/skidpad.h).
-struct PhysicsSample {
-  double t_s;
-  double v_m_s, v_lateral_m_s,
-      w_rad_s;  // base-link origin in the body's axes (+x forward, +y left)
-  std::array<double, kWheels> wheel_speed_rad_s, motor_torque_Nm;  // motor torque at the axle
-  std::array<double, kWheels> electrical_W;                        // V·i over the step, each motor
-};
-using PhysicsObserver = std::function<void(const PhysicsSample&)>;
+// The robot of `cfg` in Bullet, at rest on its wheels at cfg.start, as a plant of cfg.dt_s steps.
+std::unique_ptr<Plant> makeBulletPlant(const RunConfig& cfg);
 
-BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe = nullptr);
+BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe = nullptr);
 
 }  // namespace amr

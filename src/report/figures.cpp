@@ -25,7 +25,7 @@ constexpr double kCloseUpFill = 0.5;
 // The backend whose robot the snapshots show: contact physics if it ran.
 const BackendResult& shownBackend(const ScenarioRun& run) {
   for (const auto& r : run.results)
-    if (r.backend == "physics") return r;
+    if (r.id.physics() && !r.id.tracked) return r;
   return run.results.front();
 }
 
@@ -188,7 +188,7 @@ std::vector<Figure> writeScenarioCharts(const ScenarioRun& run, const std::strin
       s.y.push_back(row.battery_current_A);
     }
     current.push_back(s);
-    if (r.backend == "analytic:paper" || r.backend == "physics:tracked") continue;
+    if ((!r.id.physics() && r.id.variant == Variant::Paper) || r.id.tracked) continue;
     for (int side = 0; side < 2; ++side) {
       Series t{r.backend + (side ? " right" : " left"),
                {},

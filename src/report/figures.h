@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "io/run_writer.h"
+#include "sim/scenario_run.h"
 #include "report/picture_options.h"
 
 namespace amr {

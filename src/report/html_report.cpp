@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/summary_json.h"
+
 namespace amr {
 namespace {
 
@@ -55,25 +57,22 @@ figcaption{font-size:.85em;color:#555}.note{color:#555;font-size:.9em}pre{backgr
 .sat{color:#b00;font-weight:bold})";
 
 // The motor sizing cases, and every warning of the scenario's runs (sim/run_verdict.h).
-void verdictSection(std::ostringstream& h, const nlohmann::json& summary) {
-  const auto& sz = summary.at("sizing");
-  h << "<table><tr><th>motor sizing at " << num(sz.at("supply_V").get<double>(), "%.3g")
+void verdictSection(std::ostringstream& h, const ScenarioRun& run) {
+  const MotorSizing& sz = run.sizing;
+  h << "<table><tr><th>motor sizing at " << num(sz.supply_V, "%.3g")
     << " V (per motor)</th><th>torque needed [N&middot;m]</th><th>at speed [rad/s]</th><th>torque "
        "available [N&middot;m]</th><th></th></tr>\n";
-  for (const auto& c : sz.at("cases"))
-    h << "<tr><td>" << esc(c.at("case").get<std::string>()) << "</td><td>"
-      << num(c.at("torque_needed_Nm").get<double>(), "%.3f") << "</td><td>"
-      << num(c.at("speed_needed_rad_s").get<double>(), "%.2f") << "</td><td>"
-      << num(c.at("torque_available_Nm").get<double>(), "%.3f") << "</td><td>"
-      << (c.at("ok").get<bool>() ? "ok" : "<span class=\"sat\">undersized</span>")
-      << "</td></tr>\n";
+  for (const auto& c : sz.cases)
+    h << "<tr><td>" << esc(sizingCaseName(c.kind)) << "</td><td>"
+      << num(c.torque_needed_Nm, "%.3f") << "</td><td>" << num(c.speed_needed_rad_s, "%.2f")
+      << "</td><td>" << num(c.torque_available_Nm, "%.3f") << "</td><td>"
+      << (c.ok ? "ok" : "<span class=\"sat\">undersized</span>") << "</td></tr>\n";
   h << "</table>\n";
-  const auto& warnings = summary.at("verdict").at("warnings");
+  const std::vector<ScenarioWarning> warnings = run.warnings();
   if (warnings.empty()) return;
   h << "<p class=\"sat\">The run did not do what was asked:</p>\n<ul class=\"sat\">\n";
   for (const auto& w : warnings)
-    h << "<li>" << esc(w.at("backend").get<std::string>()) << " "
-      << esc(w.at("kind").get<std::string>()) << ": " << esc(w.at("message").get<std::string>())
+    h << "<li>" << esc(w.backend) << " " << esc(w.warning.kind) << ": " << esc(w.warning.message)
       << "</li>\n";
   h << "</ul>\n";
 }
@@ -162,42 +161,38 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
     row("(wheel work at the axles)", &EnergyLedger::wheel_work_J);
     row("(regenerated into the bus)", &EnergyLedger::regenerated_J);
     h << "</table>\n";
-    if (s.run->summary.contains("differences")) {
+    if (!s.run->differences.empty()) {
       h << "<table><tr><th>contact physics against</th><th>charge</th><th>energy</th><th>peak "
            "motor current [A]</th>"
            "<th>paper &int;|&tau;|</th><th>final poses apart [mm]</th></tr>\n";
-      for (const auto& [pair, d] : s.run->summary["differences"].items())
-        h << "<tr><td>" << esc(pair) << "</td><td>"
-          << num(100 * d["charge_relative"].get<double>(), "%+.1f %%") << "</td><td>"
-          << num(100 * d["energy_relative"].get<double>(), "%+.1f %%") << "</td><td>"
-          << num(d["peak_motor_current_A"].get<double>(), "%+.3f") << "</td><td>"
-          << num(100 * d["paper_integrated_torque_relative"].get<double>(), "%+.1f %%")
-          << "</td><td>" << num(1e3 * d["final_pose_distance_m"].get<double>(), "%.1f")
-          << "</td></tr>\n";
+      for (const BackendDifference& d : s.run->differences)
+        h << "<tr><td>" << esc(d.of.name() + " vs " + d.against.name()) << "</td><td>"
+          << num(100 * d.charge_relative, "%+.1f %%") << "</td><td>"
+          << num(100 * d.energy_relative, "%+.1f %%") << "</td><td>"
+          << num(d.peak_motor_current_A, "%+.3f") << "</td><td>"
+          << num(100 * d.paper_integrated_torque_relative, "%+.1f %%") << "</td><td>"
+          << num(1e3 * d.final_pose_distance_m, "%.1f") << "</td></tr>\n";
       h << "</table>\n";
     }
-    if (s.run->summary.contains("feasibility")) {
-      const auto& f = s.run->summary["feasibility"];
+    if (s.run->feasibility) {
+      const Feasibility& f = *s.run->feasibility;
       h << "<p><b>Motor limits.</b> As given, the extended model "
-        << (f["saturates_as_given"].get<bool>() ? "<span class=\"sat\">saturates a motor</span>"
-                                                : "stays within the motors' limits")
+        << (f.saturates_as_given ? "<span class=\"sat\">saturates a motor</span>"
+                                 : "stays within the motors' limits")
         << ". ";
-      if (f.contains("limits_at_max_scale")) {
-        const auto& l = f["limits_at_max_scale"];
-        h << (f["bounded_by_motors"].get<bool>() ? "The fastest limits the motors can follow"
-                                                 : "No saturation even at")
-          << ": " << num(f["max_scale"].get<double>(), "%.2f")
-          << "&times; the scenario's, v<sub>max</sub> " << num(l["v_max_m_s"].get<double>(), "%.2f")
-          << " m/s, a<sub>max</sub> " << num(l["a_max_m_s2"].get<double>(), "%.2f")
-          << " m/s&sup2;, &omega;<sub>max</sub> " << num(l["w_max_rad_s"].get<double>(), "%.2f")
-          << " rad/s, &alpha;<sub>max</sub> " << num(l["alpha_max_rad_s2"].get<double>(), "%.2f")
+      if (f.max_scale > 0) {
+        const MotionLimits& l = f.limits_at_max;
+        h << (f.bounded ? "The fastest limits the motors can follow" : "No saturation even at")
+          << ": " << num(f.max_scale, "%.2f") << "&times; the scenario's, v<sub>max</sub> "
+          << num(l.v_max_m_s, "%.2f") << " m/s, a<sub>max</sub> " << num(l.a_max_m_s2, "%.2f")
+          << " m/s&sup2;, &omega;<sub>max</sub> " << num(l.w_max_rad_s, "%.2f")
+          << " rad/s, &alpha;<sub>max</sub> " << num(l.alpha_max_rad_s2, "%.2f")
           << " rad/s&sup2;; contact physics there "
-          << (f["physics_saturates_at_max_scale"].get<bool>() ? "saturates" : "does not saturate")
-          << ".";
+          << (f.physics_saturates_at_max ? "saturates" : "does not saturate") << ".";
       }
       h << "</p>\n";
     }
-    verdictSection(h, s.run->summary);
+    verdictSection(h, *s.run);
     for (const auto& r : s.run->results)
       if (r.battery.present) {
         const BatteryReport& B = r.battery;
@@ -214,7 +209,7 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
     figureGrid(h, s.charts, "charts");
     figureGrid(h, s.snapshots, "snaps");
     h << "<details><summary>Resolved parameters</summary><pre>"
-      << esc(s.run->summary["parameters"].dump(2)) << "</pre></details>\n";
+      << esc(paramsJson(*s.run->scenario).dump(2)) << "</pre></details>\n";
   }
   h << "</body></html>\n";
   return h.str();

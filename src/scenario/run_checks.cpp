@@ -85,8 +85,9 @@ void checkWork(const RunConfig& run, const RunCheckSites& at, bool allow_large) 
   };
   bound((duration + run.physics.settle_s) / run.dt_s, limits::kMaxSteps, at.dt,
         "steps ((duration + settle_s) / dt_s)");
-  bound(duration / run.log_interval_s, limits::kMaxLogRows, at.log_interval,
-        "logged rows (duration / log_interval_s)");
+  if (run.log_time_series)
+    bound(duration / run.log_interval_s, limits::kMaxLogRows, at.log_interval,
+          "logged rows (duration / log_interval_s)");
 }
 
 }  // namespace

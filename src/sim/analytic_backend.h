@@ -1,6 +1,5 @@
-// The analytic backend: the commanded profile through the shared wheel controllers and motors
-// into the lumped plant of eqs (14)-(15) and the kinematics (1)-(5). Wheels roll without slip:
-// each wheel's speed follows from v, ω by (4)-(5). The controller's feed-forward is the plant's
+// The analytic backend: the closed loop (sim/closed_loop.h) on the analytic plant
+// (sim/analytic_plant.h) of cfg.analytic's variant. The controller's feed-forward is the plant's
 // own inverse (model-matched); `RunConfig::feedforward` is the physics backend's choice.
 #pragma once
 

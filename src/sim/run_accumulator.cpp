@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "sim/analytic_backend.h"
 #include "sim/log_spool.h"
@@ -17,6 +18,10 @@ constexpr double kProgressEvery_s = 0.5;  // [s] between progress lines
 
 LogSpacing logSpacing(const RunConfig& cfg) {
   LogSpacing s;
+  if (!cfg.log_time_series) {  // a step count never reached: no row
+    s.log_every_steps = std::numeric_limits<long>::max();
+    return s;
+  }
   s.log_every_steps = std::max(1L, std::lround(cfg.log_interval_s / cfg.dt_s));
   s.rows = std::lround(plannedDuration(cfg) / cfg.dt_s) / s.log_every_steps;
   const long kept_max = std::max(1L, cfg.max_kept_log_rows);
@@ -24,12 +29,13 @@ LogSpacing logSpacing(const RunConfig& cfg) {
   return s;
 }
 
-RunAccumulator::RunAccumulator(const RunConfig& cfg, std::string backend)
+RunAccumulator::RunAccumulator(const RunConfig& cfg, const BackendId& backend)
     : cfg_(cfg),
       battery_(cfg.battery.model, cfg.driver.supply_V, cfg.dt_s),
       accounting_(batteryAccounting(cfg)),
       dt_(cfg.dt_s) {
-  r_.backend = std::move(backend);
+  r_.id = backend;
+  r_.backend = backend.name();
   started_ = std::chrono::steady_clock::now();
   BatteryReport& B = r_.battery;
   B.present = accounting_;

@@ -30,7 +30,7 @@ LogSpacing logSpacing(const RunConfig& cfg);
 
 class RunAccumulator {
  public:
-  RunAccumulator(const RunConfig& cfg, std::string backend);
+  RunAccumulator(const RunConfig& cfg, const BackendId& backend);
 
   // What the driver may apply in the next step: its supply is the battery's terminal voltage.
   // The one place the supply voltage enters the wheel controllers.

@@ -54,6 +54,7 @@ struct RunConfig {
   Pose2 start;
   double dt_s = 1e-3;
   double log_interval_s = 0.01;
+  bool log_time_series = true;  // false: no log rows, only the totals (sweeps, searches)
   // The log rows a run holds in memory, for the pictures: a longer log holds every k-th row there
   // and streams every row to a temporary file (BackendResult::full_log), so memory stays flat.
   long max_kept_log_rows = 20000;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analytic/dynamics.h"
 #include "analytic/kinematics.h"
 #include "model/robot_model.h"
 #include "sim/run_verdict.h"
@@ -131,8 +132,28 @@ struct BatteryReport {
 
 class LogSpool;
 
+// Which plant produced a result, and how the loop was closed on it.
+struct BackendId {
+  enum class Engine { Analytic, Physics };
+  Engine engine = Engine::Analytic;
+  Variant variant = Variant::Paper;  // the analytic plant's model (analytic only)
+  bool tracked = false;              // the pose tracker closed the loop on the plant's pose
+  bool physics() const { return engine == Engine::Physics; }
+  // "analytic:paper", "analytic:extended", "physics", with ":tracked" when tracked.
+  std::string name() const;
+  bool operator==(const BackendId& o) const {
+    return engine == o.engine && (physics() || variant == o.variant) && tracked == o.tracked;
+  }
+};
+
+inline std::string BackendId::name() const {
+  std::string n = physics() ? "physics" : std::string("analytic:") + variantName(variant);
+  return tracked ? n + ":tracked" : n;
+}
+
 struct BackendResult {
-  std::string backend;  // "analytic:paper", "analytic:extended", "physics"
+  BackendId id;
+  std::string backend;  // id.name(): the key in the summary and the time series
   double duration_s = 0;
   double distance_m = 0;
   double peak_motor_current_A = 0;

@@ -21,13 +21,13 @@ CircleFigures& derive(CircleFigures& f, double b, double R) {
 }
 
 // Means over samples [first, last) of the measured speeds, torques and powers.
-CircleFigures windowMean(const std::vector<PhysicsSample>& s, size_t first, size_t last, double R) {
+CircleFigures windowMean(const std::vector<StepSample>& s, size_t first, size_t last, double R) {
   CircleFigures f;
   for (size_t i = first; i < last; ++i) {
-    const PhysicsSample& x = s[i];
-    f.v_m_s += x.v_m_s;
-    f.v_lateral_m_s += x.v_lateral_m_s;
-    f.w_rad_s += x.w_rad_s;
+    const StepSample& x = s[i];
+    f.v_m_s += x.twist.v_m_s;
+    f.v_lateral_m_s += x.twist.v_lateral_m_s;
+    f.w_rad_s += x.twist.w_rad_s;
     for (int k = 0; k < kWheels; ++k) {
       const bool left = isLeft(k);
       (left ? f.u_left_m_s : f.u_right_m_s) += 0.5 * R * x.wheel_speed_rad_s[k];
@@ -64,8 +64,8 @@ SkidpadCircle driveCircle(const RunConfig& base, const SkidpadOptions& o, double
   const double ramps = c.w_cmd_rad_s / o.yaw_accel_rad_s2 + c.v_cmd_m_s / o.accel_m_s2;
   cfg.profile = radius > 0 ? arc(o.speed_m_s, radius, o.accel_m_s2, o.yaw_accel_rad_s2, o.hold_s)
                            : turnInPlace(c.w_cmd_rad_s, o.yaw_accel_rad_s2, o.hold_s);
-  std::vector<PhysicsSample> held;
-  runPhysics(cfg, [&](const PhysicsSample& x) {
+  std::vector<StepSample> held;
+  runPhysics(cfg, [&](const StepSample& x) {
     if (x.t_s > ramps && x.t_s <= ramps + o.hold_s) held.push_back(x);
   });
   const double R = cfg.analytic.R_m, b = 0.5 * cfg.analytic.L_m;

@@ -189,14 +189,13 @@ SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const
     row.path_length_m +=
         std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
   RunConfig cfg = sc.run;
-  cfg.log_interval_s = plannedDuration(cfg) + 1;  // no time series: only the totals are kept
+  cfg.log_time_series = false;  // only the totals are kept
   if (b.analytic)
     for (Variant v : {Variant::Paper, Variant::Extended}) {
       cfg.analytic.variant = v;
       row.results.push_back(runAnalytic(cfg));
     }
   if (b.physics) row.results.push_back(runPhysics(cfg));
-  for (auto& r : row.results) r.log.clear();
   return row;
 }
 }  // namespace

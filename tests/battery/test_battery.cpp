@@ -5,7 +5,7 @@
 #include "../io/temp_dir.h"
 #include "battery/battery.h"
 #include "battery/battery_loader.h"
-#include "io/run_writer.h"
+#include "sim/run_scenario.h"
 #include "io/summary_json.h"
 #include "physics/physics_backend.h"
 #include "scenario/scenario.h"
@@ -126,8 +126,8 @@ TEST_CASE("battery: `battery: ideal` gives today's run, byte for byte") {
   const std::string limits = "{v_max_m_s: 0.3, a_max_m_s2: 0.5, w_max_rad_s: 2.7}";
   const Scenario a = loadScenario(scenario(dir, "same", route, limits, ""));
   const Scenario b = loadScenario(scenario(dir, "same", route, limits, "battery: ideal\n"));
-  CHECK(runScenario(a, analyticOnly()).summary.dump() ==
-        runScenario(b, analyticOnly()).summary.dump());
+  CHECK(summaryJson(runScenario(a, analyticOnly())).dump() ==
+        summaryJson(runScenario(b, analyticOnly())).dump());
 }
 
 TEST_CASE("battery: a nearly empty pack saturates the motors where a full one does not") {

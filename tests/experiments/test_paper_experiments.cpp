@@ -1,7 +1,7 @@
 // The comparisons the README states about the paper's experiments, checked on every backend.
 #include <catch2/catch.hpp>
 
-#include "io/run_writer.h"
+#include "sim/run_scenario.h"
 #include "scenario/scenario.h"
 
 using namespace amr;
@@ -43,8 +43,8 @@ TEST_CASE(
       CHECK(b.results[k].paper_integrated_torque_Nms < a.results[k].paper_integrated_torque_Nms);
     }
     // The paper's own Simulink-block figure agrees.
-    CHECK(b.summary["paper_block"]["paper_current_figure_As"].get<double>() <
-          a.summary["paper_block"]["paper_current_figure_As"].get<double>());
+    CHECK(b.paper_block.paper_current_figure_As <
+          a.paper_block.paper_current_figure_As);
   }
 }
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "io/run_writer.h"
+#include "sim/run_scenario.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
 #include "sim/analytic_backend.h"

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "io/run_writer.h"
+#include "sim/run_scenario.h"
 #include "io/summary_json.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
@@ -50,7 +50,7 @@ TEST_CASE("both squares: ledger closes, tracking is tight, paper figure matches 
       CHECK(r.energy_Wh == Approx(r.charge_Ah * sc.run.driver.supply_V));
       CHECK(r.peak_motor_current_A < 5.5);
     }
-    const double block = run.summary["paper_block"]["paper_integrated_torque_Nms"];
+    const double block = run.paper_block.paper_integrated_torque_Nms;
     CHECK(run.results[0].backend == "analytic:paper");
     CHECK(run.results[0].paper_integrated_torque_Nms == Approx(block).epsilon(kModelMatchedTorque));
   }
@@ -70,8 +70,8 @@ TEST_CASE("the extended variant costs less than the paper's on this robot, for k
 
 TEST_CASE("two identical runs give identical bytes") {
   const Scenario sc = loadScenario(kRounded);
-  const std::string a = runScenario(sc, analyticOnly()).summary.dump();
-  const std::string b = runScenario(sc, analyticOnly()).summary.dump();
+  const std::string a = summaryJson(runScenario(sc, analyticOnly())).dump();
+  const std::string b = summaryJson(runScenario(sc, analyticOnly())).dump();
   CHECK(a == b);
 }
 

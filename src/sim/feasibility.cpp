@@ -1,4 +1,4 @@
-#include "sweep/feasibility.h"
+#include "sim/feasibility.h"
 
 #include "physics/physics_backend.h"
 #include "sim/analytic_backend.h"
@@ -18,7 +18,7 @@ bool runAt(const Scenario& sc, double s, bool physics, bool& saturated) {
   } catch (const RouteError&) {
     return false;
   }
-  cfg.log_interval_s = cfg.profile.duration() + 1;
+  cfg.log_time_series = false;
   cfg.mission = MissionOptions{};  // the motion's limits: one route, not a shift
   cfg.analytic.variant = Variant::Extended;
   saturated = !(physics ? runPhysics(cfg) : runAnalytic(cfg)).saturation.empty();
@@ -54,24 +54,6 @@ Feasibility findFeasibility(const Scenario& sc) {
   runAt(sc, lo, true, saturated);
   f.physics_saturates_at_max = saturated;
   return f;
-}
-
-nlohmann::json feasibilityJson(const Feasibility& f) {
-  nlohmann::json j = {
-      {"what",
-       "largest common scale s of the motion limits (v, a, w, alpha) that keeps every motor within "
-       "its "
-       "voltage and current limits, extended analytic model; checked once with contact physics"},
-      {"saturates_as_given", f.saturates_as_given},
-      {"max_scale", f.max_scale},
-      {"bounded_by_motors", f.bounded},
-      {"physics_saturates_at_max_scale", f.physics_saturates_at_max}};
-  if (f.max_scale > 0)
-    j["limits_at_max_scale"] = {{"v_max_m_s", f.limits_at_max.v_max_m_s},
-                                {"a_max_m_s2", f.limits_at_max.a_max_m_s2},
-                                {"w_max_rad_s", f.limits_at_max.w_max_rad_s},
-                                {"alpha_max_rad_s2", f.limits_at_max.alpha_max_rad_s2}};
-  return j;
 }
 
 }  // namespace amr

@@ -4,8 +4,6 @@
 // contact physics.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "scenario/scenario.h"
 
 namespace amr {
@@ -22,6 +20,5 @@ constexpr double kMinScale = 0.05, kMaxScale = 6.0;
 constexpr int kBisections = 12;  // s to 0.1 % of the range
 
 Feasibility findFeasibility(const Scenario& sc);
-nlohmann::json feasibilityJson(const Feasibility& f);
 
 }  // namespace amr

@@ -1,0 +1,46 @@
+#include "sim/analytic_plant.h"
+
+#include <cmath>
+
+namespace amr {
+
+AnalyticPlant::AnalyticPlant(const RunConfig& cfg)
+    : c_(coefficients(cfg.analytic)),
+      stepper_(c_, cfg.dt_s),
+      dt_(cfg.dt_s),
+      pose_(cfg.start) {}
+
+void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
+  const double heading = pose_.pose().theta_rad;
+  const BodyVelocity next = stepper_.step(body_, tau[kFrontLeft] + tau[kRearLeft],
+                                          tau[kFrontRight] + tau[kRearRight], heading);
+  const double v_mid = 0.5 * (body_.v_m_s + next.v_m_s),
+               w_mid = 0.5 * (body_.w_rad_s + next.w_rad_s);
+  pose_.step(v_mid, w_mid, dt_);
+
+  // Where the wheel work went, at the step's mid speeds.
+  EnergyLedger& L = ledger_;
+  L.kinetic_energy_change_J +=
+      0.5 * c_.m_eff_kg * (next.v_m_s * next.v_m_s - body_.v_m_s * body_.v_m_s) +
+      0.5 * c_.Iz_eff_kgm2 * (next.w_rad_s * next.w_rad_s - body_.w_rad_s * body_.w_rad_s);
+  const RollingLoad roll = rollingLoad(c_, v_mid, w_mid, kRollingSignEps_m_s);
+  L.rolling_resistance_J += (roll.F_N * v_mid + roll.M_Nm * w_mid) * dt_;
+  L.sliding_friction_J += c_.M_slide_Nm * std::abs(w_mid) * dt_;
+  L.viscous_J += (c_.c_lin_N_s_per_m * v_mid * v_mid + c_.c_rot_Nm_s * w_mid * w_mid) * dt_;
+  L.potential_energy_change_J += gradeForce(c_, heading) * v_mid * dt_;  // m·g·Δh on a slope
+  body_ = next;
+  const SideSpeeds w = wheelSpeedsFor(body_.v_m_s, body_.w_rad_s, c_.R_m, c_.L_m);
+  wheel_left_rad_s_ = w.left_rad_s;
+  wheel_right_rad_s_ = w.right_rad_s;
+}
+
+void AnalyticPlant::report(BackendResult& r) const {
+  EnergyLedger& L = r.ledger;
+  L.kinetic_energy_change_J = ledger_.kinetic_energy_change_J;
+  L.rolling_resistance_J = ledger_.rolling_resistance_J;
+  L.sliding_friction_J = ledger_.sliding_friction_J;
+  L.viscous_J = ledger_.viscous_J;
+  L.potential_energy_change_J = ledger_.potential_energy_change_J;
+}
+
+}  // namespace amr

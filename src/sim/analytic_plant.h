@@ -1,0 +1,35 @@
+// The analytic model as a plant: the lumped body of eqs (14)-(15) under the side torques (each
+// side's two wheel torques summed), the kinematics (1)-(3) for the pose, and wheels that roll
+// without slip: each wheel's speed follows from v, ω by (4)-(5) with the variant's track, so a
+// side's two wheels turn at one speed. The robot's half of the ledger is the model's own terms
+// at each step's mid speeds.
+#pragma once
+
+#include "sim/plant.h"
+#include "sim/run_config.h"
+
+namespace amr {
+
+class AnalyticPlant final : public Plant {
+ public:
+  explicit AnalyticPlant(const RunConfig& cfg);
+  double wheelSpeed(int k) const override {
+    return isLeft(k) ? wheel_left_rad_s_ : wheel_right_rad_s_;
+  }
+  void step(const std::array<double, kWheels>& motor_torque_Nm) override;
+  Pose2 pose() const override { return pose_.pose(); }
+  Twist twist() const override { return {body_.v_m_s, 0.0, body_.w_rad_s}; }
+  void beginAccounting() override { ledger_ = EnergyLedger{}; }
+  void report(BackendResult& r) const override;
+
+ private:
+  AnalyticCoeffs c_;
+  ForwardStepper stepper_;
+  double dt_;
+  BodyVelocity body_;
+  PoseIntegrator pose_;
+  double wheel_left_rad_s_ = 0, wheel_right_rad_s_ = 0;
+  EnergyLedger ledger_;  // the robot's half only
+};
+
+}  // namespace amr

@@ -1,0 +1,45 @@
+// The one closed loop every backend runs: the commanded profile (on the mission clock) → the
+// optional pose tracker → one wheel-speed controller a side (feed-forward from an inverse model,
+// eqs (16)-(21), plus PI) → the DC motors (12)-(13) → a Plant (sim/plant.h) → the shared
+// accounting (RunAccumulator) and the watchdog (StateCheck). What differs between two backends'
+// results is then the plant alone.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+
+#include "sim/plant.h"
+#include "sim/run_config.h"
+#include "sim/run_result.h"
+
+namespace amr {
+
+// How the controller drives a plant.
+struct LoopSetup {
+  BackendId backend;
+  // The controller's inverse model (16)-(21) for the feed-forward torques and wheel-speed targets.
+  AnalyticParams feedforward;
+  // Wheel-speed targets carry the side slip the extended model's friction asks (sideSlip,
+  // dynamics.h) instead of the rolling kinematics (4)-(5): for a plant whose wheels slip.
+  bool slip_targets = false;
+  // The plant has soft contacts: the watchdog's contact bounds apply, and it settles for
+  // settle_s [s] under motors holding still before the run (not part of the run).
+  bool contact = false;
+  double settle_s = 0;
+};
+
+// The state at the end of one step, for measurements the run's figures do not hold (the
+// skidpad's steady circles, sim/skidpad.h).
+struct StepSample {
+  double t_s;  // the step's end
+  Twist twist;
+  std::array<double, kWheels> wheel_speed_rad_s, motor_torque_Nm;  // motor torque at the axle
+  std::array<double, kWheels> electrical_W;                        // V·i over the step, each motor
+};
+using StepObserver = std::function<void(const StepSample&)>;
+
+BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup& setup,
+                            const StepObserver& observe = nullptr);
+
+}  // namespace amr

@@ -1,0 +1,11 @@
+// One place runs a scenario: every backend the options name, through the one closed loop
+// (sim/closed_loop.h), used by the command line, sweeps and the feasibility search.
+#pragma once
+
+#include "sim/scenario_run.h"
+
+namespace amr {
+
+ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt);
+
+}  // namespace amr
