@@ -85,7 +85,6 @@ add_library(amrtwin_core STATIC
   src/sim/log_spool.cpp
   src/sim/motor_sizing.cpp
   src/sim/run_verdict.cpp
-  src/sim/scenario_run.cpp
 
   src/battery/battery.cpp)
 target_include_directories(amrtwin_core PUBLIC src)
@@ -99,10 +98,10 @@ add_library(amrtwin_physics STATIC
   src/physics/physics_backend.cpp)
 target_link_libraries(amrtwin_physics PUBLIC amrtwin_core PRIVATE PkgConfig::BULLET)
 # Running: a scenario on the chosen backends, and the feasibility search.
-add_library(amrtwin_run STATIC src/sim/run_scenario.cpp src/sim/feasibility.cpp)
+add_library(amrtwin_run STATIC src/run/run_scenario.cpp src/run/scenario_run.cpp src/run/feasibility.cpp)
 target_link_libraries(amrtwin_run PUBLIC amrtwin_physics)
 # The skidpad: steady circles in physics beside the extended model.
-add_library(amrtwin_skidpad STATIC src/sim/skidpad.cpp)
+add_library(amrtwin_skidpad STATIC src/run/skidpad.cpp)
 target_link_libraries(amrtwin_skidpad PUBLIC amrtwin_physics)
 
 # Triangle meshes through Assimp: visuals for the renderer, convex hulls of mesh collisions.

@@ -1,4 +1,4 @@
-// `amrtwin characterize`: the skidpad (sim/skidpad.h) on a scenario's robot, its tables, charts
+// `amrtwin characterize`: the skidpad (run/skidpad.h) on a scenario's robot, its tables, charts
 // and a ROS 2 diff_drive_controller parameter block.
 #pragma once
 

@@ -16,7 +16,7 @@
 #include "io/output_target.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
-#include "sim/run_scenario.h"
+#include "run/run_scenario.h"
 #include "io/summary_json.h"
 #include "motor/datasheet_loader.h"
 #include "report/run_folder.h"

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "sim/scenario_run.h"
+#include "run/scenario_run.h"
 #include "scenario/scenario.h"
 
 namespace amr::cli {

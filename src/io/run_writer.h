@@ -1,10 +1,10 @@
-// Writes the data of run scenarios (sim/run_scenario.h) into a run folder, and the terminal's table.
+// Writes the data of run scenarios (run/run_scenario.h) into a run folder, and the terminal's table.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "sim/scenario_run.h"
+#include "run/scenario_run.h"
 
 namespace amr {
 

@@ -8,7 +8,7 @@
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
 #include "sim/run_result.h"
-#include "sim/scenario_run.h"
+#include "run/scenario_run.h"
 
 namespace amr {
 

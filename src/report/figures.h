@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_run.h"
+#include "run/scenario_run.h"
 #include "report/picture_options.h"
 
 namespace amr {

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "io/output_dir.h"
-#include "sim/skidpad.h"
+#include "run/skidpad.h"
 
 namespace amr {
 

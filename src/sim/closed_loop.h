@@ -30,7 +30,7 @@ struct LoopSetup {
 };
 
 // The state at the end of one step, for measurements the run's figures do not hold (the
-// skidpad's steady circles, sim/skidpad.h).
+// skidpad's steady circles, run/skidpad.h).
 struct StepSample {
   double t_s;  // the step's end
   Twist twist;

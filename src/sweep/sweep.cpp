@@ -14,9 +14,8 @@
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "io/csv_format.h"
-#include "physics/physics_backend.h"
 #include "scenario/run_checks.h"
-#include "sim/analytic_backend.h"
+#include "run/run_scenario.h"
 #include "trajectory/mission_profile.h"
 
 namespace amr {
@@ -188,14 +187,13 @@ SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const
   for (const auto& p : sc.run.profile.pieces())
     row.path_length_m +=
         std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
-  RunConfig cfg = sc.run;
-  cfg.log_time_series = false;  // only the totals are kept
-  if (b.analytic)
-    for (Variant v : {Variant::Paper, Variant::Extended}) {
-      cfg.analytic.variant = v;
-      row.results.push_back(runAnalytic(cfg));
-    }
-  if (b.physics) row.results.push_back(runPhysics(cfg));
+  RunOptions opt;
+  opt.analytic_variants = b.analytic ? std::vector<Variant>{Variant::Paper, Variant::Extended}
+                                     : std::vector<Variant>{};
+  opt.physics = b.physics;
+  opt.physics_tracked = false;
+  opt.time_series = false;  // only the totals are kept
+  row.results = runScenario(sc, opt).results;
   return row;
 }
 }  // namespace

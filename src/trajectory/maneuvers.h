@@ -1,5 +1,5 @@
 // Steady manoeuvres as profiles: an in-place turn and a constant-radius arc, for the skidpad
-// (sim/skidpad.h) and the engine-vs-model tests.
+// (run/skidpad.h) and the engine-vs-model tests.
 #pragma once
 
 #include "trajectory/profile.h"

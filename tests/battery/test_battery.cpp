@@ -5,7 +5,7 @@
 #include "../io/temp_dir.h"
 #include "battery/battery.h"
 #include "battery/battery_loader.h"
-#include "sim/run_scenario.h"
+#include "run/run_scenario.h"
 #include "io/summary_json.h"
 #include "physics/physics_backend.h"
 #include "scenario/scenario.h"

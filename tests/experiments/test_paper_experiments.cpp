@@ -1,7 +1,7 @@
 // The comparisons the README states about the paper's experiments, checked on every backend.
 #include <catch2/catch.hpp>
 
-#include "sim/run_scenario.h"
+#include "run/run_scenario.h"
 #include "scenario/scenario.h"
 
 using namespace amr;

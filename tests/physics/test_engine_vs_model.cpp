@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sim/run_scenario.h"
+#include "run/run_scenario.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
 #include "sim/analytic_backend.h"

@@ -1,4 +1,4 @@
-// The skidpad (sim/skidpad.h) on the default robot under Coulomb's circle. In place the sides turn
+// The skidpad (run/skidpad.h) on the default robot under Coulomb's circle. In place the sides turn
 // as if the track were (a²+b²)/b² times the geometric one; on an arc a translation adds no slip,
 // so the ratio is the same at any radius but for the centripetal load m·v²/r, which takes friction
 // from the turn on tight circles (the sides' ICRs move inwards: the ratio falls there).
@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "maneuvers.h"
-#include "sim/skidpad.h"
+#include "run/skidpad.h"
 
 using namespace amr;
 

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sim/run_scenario.h"
+#include "run/run_scenario.h"
 #include "io/summary_json.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"

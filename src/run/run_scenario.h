@@ -2,7 +2,7 @@
 // (sim/closed_loop.h), used by the command line, sweeps and the feasibility search.
 #pragma once
 
-#include "sim/scenario_run.h"
+#include "run/scenario_run.h"
 
 namespace amr {
 

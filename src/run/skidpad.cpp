@@ -1,4 +1,4 @@
-#include "sim/skidpad.h"
+#include "run/skidpad.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sim/scenario_run.h"
+#include "run/scenario_run.h"
 
 #include <algorithm>
 

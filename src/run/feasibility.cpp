@@ -1,4 +1,4 @@
-#include "sim/feasibility.h"
+#include "run/feasibility.h"
 
 #include "physics/physics_backend.h"
 #include "sim/analytic_backend.h"

@@ -1,4 +1,4 @@
-#include "sim/run_scenario.h"
+#include "run/run_scenario.h"
 
 #include <cmath>
 
@@ -32,14 +32,15 @@ BackendDifference difference(const BackendResult& p, const BackendResult& a) {
 
 ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
   ScenarioRun run{&sc, {}, {}, sizeMotors(sc.run), {}, std::nullopt};
+  RunConfig cfg = sc.run;
+  cfg.log_time_series = opt.time_series;
   for (Variant v : opt.analytic_variants) {
-    RunConfig cfg = sc.run;
     cfg.analytic.variant = v;
     run.results.push_back(runAnalytic(cfg));
   }
-  if (opt.physics) run.results.push_back(runPhysics(sc.run));
+  cfg.analytic.variant = sc.run.analytic.variant;
+  if (opt.physics) run.results.push_back(runPhysics(cfg));
   if (opt.physics_tracked) {
-    RunConfig cfg = sc.run;
     cfg.pose_tracking = true;
     run.results.push_back(runPhysics(cfg));
   }

@@ -1,4 +1,4 @@
-// What running a scenario gives (sim/run_scenario.h): the chosen backends' results side by side
+// What running a scenario gives (run/run_scenario.h): the chosen backends' results side by side
 // on the same commanded profile, the paper's Simulink block on it, each physics run's differences
 // from the other backends, the motor sizing and, when asked, the feasibility search. Typed
 // results: io/ writes them, the report and the command line read them.
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "scenario/scenario.h"
-#include "sim/feasibility.h"
+#include "run/feasibility.h"
 #include "sim/inverse_run.h"
 #include "sim/motor_sizing.h"
 #include "sim/run_result.h"
@@ -20,7 +20,8 @@ struct RunOptions {
   std::vector<Variant> analytic_variants = {Variant::Paper, Variant::Extended};  // empty: none
   bool physics = true;          // open loop: the profile as commanded
   bool physics_tracked = true;  // with the pose tracker closing the loop on the robot's pose
-  bool feasibility = false;     // the fastest motion limits the motors can follow (sim/feasibility.h)
+  bool feasibility = false;  // the fastest motion limits the motors can follow (run/feasibility.h)
+  bool time_series = true;   // false: no log rows, only the totals (RunConfig::log_time_series)
 };
 
 // A physics run against another backend's: the plants' difference, same controller.
