@@ -1,4 +1,5 @@
-// Writes the data of run scenarios (run/run_scenario.h) into a run folder, and the terminal's table.
+// Writes the data of run scenarios (run/run_scenario.h) into a run folder, and the terminal's
+// table.
 #pragma once
 
 #include <string>

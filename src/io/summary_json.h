@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "run/scenario_run.h"
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
 #include "sim/run_result.h"
-#include "run/scenario_run.h"
 
 namespace amr {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "run/scenario_run.h"
 #include "report/picture_options.h"
+#include "run/scenario_run.h"
 
 namespace amr {
 

@@ -63,9 +63,9 @@ void verdictSection(std::ostringstream& h, const ScenarioRun& run) {
     << " V (per motor)</th><th>torque needed [N&middot;m]</th><th>at speed [rad/s]</th><th>torque "
        "available [N&middot;m]</th><th></th></tr>\n";
   for (const auto& c : sz.cases)
-    h << "<tr><td>" << esc(sizingCaseName(c.kind)) << "</td><td>"
-      << num(c.torque_needed_Nm, "%.3f") << "</td><td>" << num(c.speed_needed_rad_s, "%.2f")
-      << "</td><td>" << num(c.torque_available_Nm, "%.3f") << "</td><td>"
+    h << "<tr><td>" << esc(sizingCaseName(c.kind)) << "</td><td>" << num(c.torque_needed_Nm, "%.3f")
+      << "</td><td>" << num(c.speed_needed_rad_s, "%.2f") << "</td><td>"
+      << num(c.torque_available_Nm, "%.3f") << "</td><td>"
       << (c.ok ? "ok" : "<span class=\"sat\">undersized</span>") << "</td></tr>\n";
   h << "</table>\n";
   const std::vector<ScenarioWarning> warnings = run.warnings();

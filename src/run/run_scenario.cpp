@@ -52,7 +52,8 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& p : run.results) {
     if (!p.id.physics()) continue;
     for (const auto& a : run.results)
-      if (&a != &p && !(a.id.physics() && !p.id.tracked)) run.differences.push_back(difference(p, a));
+      if (&a != &p && !(a.id.physics() && !p.id.tracked))
+        run.differences.push_back(difference(p, a));
   }
   if (opt.feasibility) run.feasibility = findFeasibility(sc);
   return run;

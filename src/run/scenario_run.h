@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.h"
 #include "run/feasibility.h"
+#include "scenario/scenario.h"
 #include "sim/inverse_run.h"
 #include "sim/motor_sizing.h"
 #include "sim/run_result.h"

@@ -5,10 +5,7 @@
 namespace amr {
 
 AnalyticPlant::AnalyticPlant(const RunConfig& cfg)
-    : c_(coefficients(cfg.analytic)),
-      stepper_(c_, cfg.dt_s),
-      dt_(cfg.dt_s),
-      pose_(cfg.start) {}
+    : c_(coefficients(cfg.analytic)), stepper_(c_, cfg.dt_s), dt_(cfg.dt_s), pose_(cfg.start) {}
 
 void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   const double heading = pose_.pose().theta_rad;

@@ -56,10 +56,9 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
                 rear = side == 0 ? kRearLeft : kRearRight;
       const double w_side = 0.5 * (plant.wheelSpeed(front) + plant.wheelSpeed(rear));
       // Two motors a side share the side torque.
-      side_command[side] =
-          controllers[side].update(motor, driver, cfg.gains,
-                                   side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
-                                   0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+      side_command[side] = controllers[side].update(
+          motor, driver, cfg.gains, side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
+          0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
     }
     for (int k = 0; k < kWheels; ++k) {
       WheelStep& ws = wheels[k];
@@ -69,7 +68,8 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
       const WheelStep& front = wheels[isLeft(k) ? kFrontLeft : kFrontRight];
       // A rear motor with its front motor's speed and current (a plant that ties a side's wheels,
       // as the analytic one does) gives its front motor's step: computed once.
-      if (k != kFrontLeft && k != kFrontRight && ws.w_rad_s == front.w_rad_s && ws.i0_A == front.i0_A)
+      if (k != kFrontLeft && k != kFrontRight && ws.w_rad_s == front.w_rad_s &&
+          ws.i0_A == front.i0_A)
         ws.motor = front.motor;
       else
         ws.motor = motor.step(current[k], ws.command.V, ws.w_rad_s);

@@ -14,8 +14,8 @@
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "io/csv_format.h"
-#include "scenario/run_checks.h"
 #include "run/run_scenario.h"
+#include "scenario/run_checks.h"
 #include "trajectory/mission_profile.h"
 
 namespace amr {
@@ -188,8 +188,8 @@ SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const
     row.path_length_m +=
         std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
   RunOptions opt;
-  opt.analytic_variants = b.analytic ? std::vector<Variant>{Variant::Paper, Variant::Extended}
-                                     : std::vector<Variant>{};
+  opt.analytic_variants =
+      b.analytic ? std::vector<Variant>{Variant::Paper, Variant::Extended} : std::vector<Variant>{};
   opt.physics = b.physics;
   opt.physics_tracked = false;
   opt.time_series = false;  // only the totals are kept

@@ -5,9 +5,9 @@
 #include "../io/temp_dir.h"
 #include "battery/battery.h"
 #include "battery/battery_loader.h"
-#include "run/run_scenario.h"
 #include "io/summary_json.h"
 #include "physics/physics_backend.h"
+#include "run/run_scenario.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
 

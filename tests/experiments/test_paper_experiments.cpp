@@ -43,8 +43,7 @@ TEST_CASE(
       CHECK(b.results[k].paper_integrated_torque_Nms < a.results[k].paper_integrated_torque_Nms);
     }
     // The paper's own Simulink-block figure agrees.
-    CHECK(b.paper_block.paper_current_figure_As <
-          a.paper_block.paper_current_figure_As);
+    CHECK(b.paper_block.paper_current_figure_As < a.paper_block.paper_current_figure_As);
   }
 }
 

@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "run/run_scenario.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
+#include "run/run_scenario.h"
 #include "sim/analytic_backend.h"
 
 using namespace amr;

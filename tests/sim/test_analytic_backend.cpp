@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "run/run_scenario.h"
 #include "io/summary_json.h"
+#include "run/run_scenario.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
 
