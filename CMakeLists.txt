@@ -91,6 +91,7 @@ target_link_libraries(amrtwin_core PUBLIC Eigen3::Eigen)
 # Adapters: one per third-party library.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)  # double: energy sums over 1e5 steps
 add_library(amrtwin_physics STATIC
+  src/physics/multibody_mobility.cpp
   src/physics/wheel_aligned_solver.cpp
   src/physics/bullet_robot.cpp
   src/physics/physics_backend.cpp)

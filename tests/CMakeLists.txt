@@ -25,6 +25,7 @@ add_executable(amrtwin_tests
   physics/test_skidpad.cpp
   physics/test_slope.cpp
   physics/test_physics_accuracy.cpp
+  physics/test_multibody_mobility.cpp
   render/test_renderer.cpp
   render/test_mesh_visuals.cpp
   render/test_camera_framing.cpp

@@ -19,6 +19,7 @@ int WheelAlignedSolver::wheelOf(const btCollisionObject* o) const {
 void WheelAlignedSolver::convertContacts(btPersistentManifold** manifolds, int count,
                                          const btContactSolverInfo& info) {
   pending_.clear();
+  mobility_updated_ = false;
   for (int i = 0; i < count; ++i) {
     btPersistentManifold* m = manifolds[i];
     const int wa = wheelOf(m->getBody0()), wb = wheelOf(m->getBody1());
@@ -38,18 +39,18 @@ void WheelAlignedSolver::convertContacts(btPersistentManifold** manifolds, int c
     is_wheel_row_[p.friction_row] = is_wheel_row_[p.friction_row + 1] = 1;
 }
 
+void WheelAlignedSolver::setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders) {
+  wheels_ = colliders;
+  rolling_warm_start_.assign(colliders.size(), 0.0);
+  mobility_.emplace(*colliders.at(0)->m_multiBody);
+}
+
 // One wheel manifold: a normal row, two friction rows along the wheel and across it, and rolling
 // friction about the axle, following the structure of Bullet's convertMultiBodyContact.
 void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel, bool wheel_is_a,
                                              const btContactSolverInfo& info) {
   auto* col0 = const_cast<btCollisionObject*>(m->getBody0());
   auto* col1 = const_cast<btCollisionObject*>(m->getBody1());
-  const btMultiBodyLinkCollider* fa = btMultiBodyLinkCollider::upcast(col0);
-  const btMultiBodyLinkCollider* fb = btMultiBodyLinkCollider::upcast(col1);
-  btMultiBody* mba = fa ? fa->m_multiBody : nullptr;
-  btMultiBody* mbb = fb ? fb->m_multiBody : nullptr;
-  const int body_a = mba ? -1 : getOrInitSolverBody(*col0, info.m_timeStep);
-  const int body_b = mbb ? -1 : getOrInitSolverBody(*col1, info.m_timeStep);
   const btMultiBodyLinkCollider* wheel_col = wheels_[wheel];
   const btVector3 axle = wheel_col->getWorldTransform().getBasis().getColumn(1);  // link +y
 
@@ -60,20 +61,13 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
       cp.m_prevRHS = 0;
       continue;
     }
-    btScalar relaxation;
+    if (!mobility_updated_) {  // the robot's M⁻¹ for this step, once
+      mobility_->update(*wheel_col->m_multiBody);
+      mobility_updated_ = true;
+    }
     const int normal_row = m_multiBodyNormalContactConstraints.size();
-    btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints.expandNonInitializing();
-    c.m_orgConstraint = nullptr;
-    c.m_orgDofIndex = -1;
-    c.m_solverBodyIdA = body_a;
-    c.m_solverBodyIdB = body_b;
-    c.m_multiBodyA = mba;
-    c.m_linkA = fa ? fa->m_link : -1;
-    c.m_multiBodyB = mbb;
-    c.m_linkB = fb ? fb->m_link : -1;
-    c.m_originalContactPoint = &cp;
-    setupMultiBodyContactConstraint(c, cp.m_normalWorldOnB, cp.m_appliedImpulse, cp, info,
-                                    relaxation, false);
+    addWheelRow(m_multiBodyNormalContactConstraints, RowKind::Normal, cp.m_normalWorldOnB, m, -1,
+                cp, info);
     // Friction rows: across the wheel (the axle projected on the contact plane) and along it.
     const btVector3& n = cp.m_normalWorldOnB;
     btVector3 across = axle - n * axle.dot(n);
@@ -87,18 +81,18 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
     int torsional_row = -1;
     if (cp.m_combinedRollingFriction > 0) {
       torsional_row = m_multiBodyFrictionContactConstraints.size();
-      addMultiBodyTorsionalFrictionConstraint(
-          across, m, normal_row, cp, cp.m_combinedRollingFriction, col0, col1, relaxation, info);
+      addWheelRow(m_multiBodyFrictionContactConstraints, RowKind::Rolling, across, m, normal_row,
+                  cp, info);
     }
     if (cp.m_combinedSpinningFriction > 0)
       addMultiBodySpinningFrictionConstraint(n, m, normal_row, cp, cp.m_combinedSpinningFriction,
-                                             col0, col1, relaxation, info);
+                                             col0, col1, info.m_sor, info);
     const int friction_row = m_multiBodyFrictionContactConstraints.size();
     m_multiBodyNormalContactConstraints[normal_row].m_frictionIndex = friction_row;
-    addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir1, cp.m_appliedImpulseLateral1, m,
-                                   normal_row, cp, col0, col1, relaxation, info);
-    addMultiBodyFrictionConstraint(cp.m_lateralFrictionDir2, cp.m_appliedImpulseLateral2, m,
-                                   normal_row, cp, col0, col1, relaxation, info);
+    addWheelRow(m_multiBodyFrictionContactConstraints, RowKind::Friction, cp.m_lateralFrictionDir1,
+                m, normal_row, cp, info);
+    addWheelRow(m_multiBodyFrictionContactConstraints, RowKind::Friction, across, m, normal_row, cp,
+                info);
 
     WheelContactRecord r;
     r.wheel = wheel;
@@ -118,6 +112,154 @@ void WheelAlignedSolver::convertWheelContact(btPersistentManifold* m, int wheel,
     }
     pending_.push_back(p);
   }
+}
+
+// Bullet 3.24's setupMultiBodyContactConstraint (normal and friction rows) and
+// setupMultiBodyTorsionalFrictionConstraint (rolling friction: an angular row about dir), for a
+// pair of the robot and a static collision object, without articulated warm starting (not set by
+// BulletRobot). Only the row's response differs: M⁻¹Jᵀ from the step's mobility instead of an
+// articulated-body pass (calcAccelerationDeltasMultiDof); the same up to rounding.
+btMultiBodySolverConstraint& WheelAlignedSolver::addWheelRow(
+    btAlignedObjectArray<btMultiBodySolverConstraint>& rows, RowKind kind, const btVector3& dir,
+    btPersistentManifold* m, int normal_row, btManifoldPoint& cp, const btContactSolverInfo& info) {
+  if (info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING)
+    throw std::logic_error("WheelAlignedSolver: articulated warm starting");
+  auto* col0 = const_cast<btCollisionObject*>(m->getBody0());
+  auto* col1 = const_cast<btCollisionObject*>(m->getBody1());
+  const btMultiBodyLinkCollider* fa = btMultiBodyLinkCollider::upcast(col0);
+  const btMultiBodyLinkCollider* fb = btMultiBodyLinkCollider::upcast(col1);
+  if (fa && fb) throw std::logic_error("WheelAlignedSolver: a contact between two multibody links");
+  const bool robot_is_a = fa != nullptr;
+  const btMultiBodyLinkCollider* robot = robot_is_a ? fa : fb;
+  btMultiBody* mb = robot->m_multiBody;
+  const int other = getOrInitSolverBody(robot_is_a ? *col1 : *col0, info.m_timeStep);
+  if (m_tmpSolverBodyPool[other].m_originalBody)
+    throw std::logic_error("WheelAlignedSolver: a wheel against a moving rigid body");
+
+  btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+  c.m_orgConstraint = nullptr;
+  c.m_orgDofIndex = -1;
+  c.m_frictionIndex = normal_row;
+  c.m_solverBodyIdA = robot_is_a ? -1 : other;
+  c.m_solverBodyIdB = robot_is_a ? other : -1;
+  c.m_multiBodyA = robot_is_a ? mb : nullptr;
+  c.m_linkA = robot_is_a ? robot->m_link : -1;
+  c.m_multiBodyB = robot_is_a ? nullptr : mb;
+  c.m_linkB = robot_is_a ? -1 : robot->m_link;
+  c.m_originalContactPoint = &cp;
+
+  // The row's Jacobian on the robot's side, along dir for A and −dir for B; its response.
+  const double s = robot_is_a ? 1.0 : -1.0;
+  const int ndof = mb->getNumDofs() + 6;
+  const btVector3& p_robot = robot_is_a ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
+  int& vel_index = robot_is_a ? c.m_deltaVelAindex : c.m_deltaVelBindex;
+  vel_index = mb->getCompanionId();
+  if (vel_index < 0) {
+    vel_index = m_data.m_deltaVelocities.size();
+    mb->setCompanionId(vel_index);
+    m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + ndof);
+  }
+  const int jac_index = m_data.m_jacobians.size();
+  (robot_is_a ? c.m_jacAindex : c.m_jacBindex) = jac_index;
+  m_data.m_jacobians.resize(jac_index + ndof);
+  m_data.m_deltaVelocitiesUnitImpulse.resize(jac_index + ndof);
+  btScalar* jac = &m_data.m_jacobians[jac_index];
+  btScalar* response = &m_data.m_deltaVelocitiesUnitImpulse[jac_index];
+  const btVector3 zero(0, 0, 0);
+  if (kind == RowKind::Rolling)
+    MultiBodyMobility::jacobian(*mb, robot->m_link, p_robot, zero, s * dir, jac);
+  else
+    MultiBodyMobility::jacobian(*mb, robot->m_link, p_robot, s * dir, zero, jac);
+  mobility_->apply(jac, response);
+
+  // The two sides' terms as Bullet keeps them (used in its write-back of constraint forces).
+  if (kind == RowKind::Rolling) {
+    c.m_relpos1CrossNormal = dir;
+    c.m_relpos2CrossNormal = -dir;
+    c.m_contactNormal1 = c.m_contactNormal2 = zero;
+  } else {
+    const btVector3 o_robot = robot->m_link < 0
+                                  ? mb->getBasePos()
+                                  : mb->getLink(robot->m_link).m_cachedWorldTransform.getOrigin();
+    const btVector3 o_other = m_tmpSolverBodyPool[other].getWorldTransform().getOrigin();
+    const btVector3 r1 =
+        robot_is_a ? cp.getPositionWorldOnA() - o_robot : cp.getPositionWorldOnA() - o_other;
+    const btVector3 r2 =
+        robot_is_a ? cp.getPositionWorldOnB() - o_other : cp.getPositionWorldOnB() - o_robot;
+    c.m_relpos1CrossNormal = r1.cross(dir);
+    c.m_relpos2CrossNormal = -r2.cross(dir);
+    c.m_contactNormal1 = dir;
+    c.m_contactNormal2 = -dir;
+  }
+  (robot_is_a ? c.m_angularComponentB : c.m_angularComponentA) = zero;  // static side
+
+  // CFM and ERP: the contact's stiffness and damping for the normal row (cfm = 1/(dt·k + d),
+  // erp = dt·k/(dt·k + d)), the solver's for friction, the global CFM for rolling friction.
+  double cfm = info.m_globalCfm, erp = info.m_erp2;
+  if (kind == RowKind::Friction) {
+    cfm = info.m_frictionCFM;
+    erp = info.m_frictionERP;
+  } else if (kind == RowKind::Normal) {
+    if (cp.m_contactPointFlags &
+        (BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP)) {
+      if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) cfm = cp.m_contactCFM;
+      if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_ERP) erp = cp.m_contactERP;
+    } else if (cp.m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING) {
+      const double denom = std::max<double>(
+          info.m_timeStep * cp.m_combinedContactStiffness1 + cp.m_combinedContactDamping1,
+          SIMD_EPSILON);
+      cfm = 1 / denom;
+      erp = info.m_timeStep * cp.m_combinedContactStiffness1 / denom;
+    }
+  }
+  if (kind != RowKind::Rolling) cfm *= 1 / info.m_timeStep;  // Bullet's evaluation order
+  double denom = 0, rel_vel = 0;
+  for (int i = 0; i < ndof; ++i) {
+    denom += jac[i] * response[i];
+    rel_vel += mb->getVelocityVector()[i] * jac[i];
+  }
+  const double d = denom + cfm;
+  c.m_jacDiagABInv = d > SIMD_EPSILON ? info.m_sor / d : 0;
+
+  double positional_error = 0, velocity_error = -rel_vel;
+  switch (kind) {
+    case RowKind::Normal: {
+      const double restitution = std::max<double>(
+          restitutionCurve(rel_vel, cp.m_combinedRestitution, info.m_restitutionVelocityThreshold),
+          0);
+      velocity_error += restitution;
+      const double distance = cp.getDistance() + info.m_linearSlop;
+      if (distance > 0)
+        velocity_error -= distance / info.m_timeStep;
+      else
+        positional_error = -distance * erp / info.m_timeStep;
+      c.m_friction = cp.m_combinedFriction;
+      c.m_lowerLimit = 0;
+      c.m_upperLimit = 1e10f;
+      break;
+    }
+    case RowKind::Friction: {
+      const double distance = cp.m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR
+                                  ? (cp.getPositionWorldOnA() - cp.getPositionWorldOnB()).dot(dir)
+                                  : 0.0;
+      positional_error = -distance * erp / info.m_timeStep;
+      c.m_friction = cp.m_combinedFriction;
+      c.m_lowerLimit = -c.m_friction;
+      c.m_upperLimit = c.m_friction;
+      break;
+    }
+    case RowKind::Rolling:
+      c.m_friction = cp.m_combinedRollingFriction;
+      c.m_lowerLimit = -c.m_friction;
+      c.m_upperLimit = c.m_friction;
+      break;
+  }
+  c.m_rhs = positional_error * c.m_jacDiagABInv + velocity_error * c.m_jacDiagABInv;
+  c.m_rhsPenetration = 0;
+  c.m_cfm = cfm * c.m_jacDiagABInv;
+  c.m_appliedImpulse = 0;
+  c.m_appliedPushImpulse = 0;
+  return c;
 }
 
 // Row i's Jacobian and its velocity change per unit impulse (M⁻¹Jᵀ) on the robot's side of the

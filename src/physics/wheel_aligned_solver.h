@@ -16,9 +16,16 @@
 //
 // Why dense: the world holds one multibody (the robot) against static bodies, so the step's rows
 // (16 for four wheel contacts) couple only through the robot's 10 degrees of freedom. The solver
-// builds the Delassus matrix A = J·M⁻¹·Jᵀ once from the rows Bullet set up and iterates on it;
-// the same Gauss-Seidel arithmetic as Bullet's row loop at a tenth of its cost (measured with
-// callgrind: the iterations were 46 % of a step).
+// builds the Delassus matrix A = J·M⁻¹·Jᵀ once from the step's rows and iterates on it; the same
+// Gauss-Seidel arithmetic as Bullet's row loop at a tenth of its cost (measured with callgrind:
+// the iterations were 46 % of a step).
+//
+// Why its own row setup for the wheels: Bullet sets up each row with one articulated-body pass
+// for its response M⁻¹Jᵀ and one pass over the link's chain for its Jacobian (together 47 % of a
+// step after the dense iteration). The wheel rows here are Bullet's rows, field by field, with
+// M⁻¹ kept for the step (multibody_mobility.h: measured with Bullet's pass once for a robot on
+// round wheels) and the Jacobian from the link's world transform. Chassis contacts keep Bullet's
+// own setup.
 //
 // It also records, per wheel contact, the impulses the solver found (normal, the two friction
 // rows and rolling friction about the axle), which Bullet does not keep for rolling friction.
@@ -27,9 +34,11 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "analytic/contact_law.h"
+#include "physics/multibody_mobility.h"
 
 class btMultiBodyLinkCollider;
 
@@ -49,10 +58,8 @@ struct WheelContactRecord {
 class WheelAlignedSolver : public btMultiBodyConstraintSolver {
  public:
   // colliders[k] is wheel k's collider. Wheels touch only static bodies (the floor).
-  void setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders) {
-    wheels_ = colliders;
-    rolling_warm_start_.assign(colliders.size(), 0.0);
-  }
+  // The robot is finalised (its links and colliders set up).
+  void setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders);
   void setContactLaw(ContactLaw law, double longitudinal_friction_ratio) {
     law_ = law;
     longitudinal_ratio_ = longitudinal_friction_ratio;
@@ -86,6 +93,14 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   };
   void convertWheelContact(btPersistentManifold* m, int wheel, bool wheel_is_a,
                            const btContactSolverInfo& info);
+  // A wheel contact row as Bullet's setupMultiBodyContactConstraint and
+  // setupMultiBodyTorsionalFrictionConstraint set it up (the robot on one side, the static floor
+  // on the other), with the row's response M⁻¹Jᵀ from the step's mobility.
+  enum class RowKind { Normal, Friction, Rolling };
+  btMultiBodySolverConstraint& addWheelRow(btAlignedObjectArray<btMultiBodySolverConstraint>& rows,
+                                           RowKind kind, const btVector3& dir,
+                                           btPersistentManifold* m, int normal_row,
+                                           btManifoldPoint& cp, const btContactSolverInfo& info);
   int wheelOf(const btCollisionObject* o) const;
   // One row of the step's Delassus form: its Jacobian and M⁻¹Jᵀ on the robot's side [10 dofs].
   struct DenseRow {
@@ -101,6 +116,8 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   ContactLaw law_ = ContactLaw::Circle;
   double longitudinal_ratio_ = 1.0;
   std::vector<const btMultiBodyLinkCollider*> wheels_;
+  std::optional<MultiBodyMobility> mobility_;  // the robot's
+  bool mobility_updated_ = false;              // for this step
   std::vector<WheelContactRecord> records_;
   std::vector<Pending> pending_;
   std::vector<char> is_wheel_row_;  // per row of m_multiBodyFrictionContactConstraints
