@@ -340,13 +340,19 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
   const int n = static_cast<int>(rows_.size());
   if (n == 0) return 0;
   const int dofs = body_->getNumDofs() + 6;
-  A_.assign(static_cast<size_t>(n) * n, 0.0);
-  for (int i = 0; i < n; ++i)
+  // Every entry is written. A wheel row's Jacobian has 7 non-zero entries of 10 (the base's six
+  // and its wheel's); the sums skip the zero terms, which leaves them as they are.
+  A_.resize(static_cast<size_t>(n) * n);
+  for (int i = 0; i < n; ++i) {
+    nonzero_.clear();
+    for (int k = 0; k < dofs; ++k)
+      if (rows_[i].jac[k] != 0) nonzero_.push_back(k);
     for (int j = i; j < n; ++j) {
       double s = 0;
-      for (int k = 0; k < dofs; ++k) s += rows_[i].jac[k] * rows_[j].deltas[k];
+      for (const int k : nonzero_) s += rows_[i].jac[k] * rows_[j].deltas[k];
       A_[static_cast<size_t>(i) * n + j] = A_[static_cast<size_t>(j) * n + i] = s;
     }
+  }
   // Impulses Bullet's setup applied to the robot already (none unless its articulated warm
   // start is on); the velocity change still to apply at the end is that of λ − start_.
   start_.resize(n);

@@ -129,6 +129,7 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   std::vector<DenseRow> rows_;
   int dense_friction_ = 0;
   std::vector<double> A_, u_, start_, dv_;
+  std::vector<int> nonzero_;  // scratch: the dofs of a row's non-zero Jacobian entries
   std::vector<double> rolling_warm_start_;  // per wheel: the last rolling-friction impulse [N·m·s]
   long iterations_ = 0, solves_ = 0;
 };
