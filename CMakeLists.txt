@@ -105,7 +105,7 @@ add_library(amrtwin_mesh STATIC src/render/mesh_loader.cpp)
 target_link_libraries(amrtwin_mesh PUBLIC amrtwin_core PRIVATE PkgConfig::ASSIMP)
 
 add_library(amrtwin_urdf STATIC src/urdf/urdf_loader.cpp src/urdf/package_paths.cpp
-                                src/urdf/xacro_leftovers.cpp)
+                                src/urdf/stand_in_box.cpp src/urdf/xacro_leftovers.cpp)
 target_link_libraries(amrtwin_urdf PUBLIC amrtwin_core PRIVATE amrtwin_mesh urdfdom::urdfdom_model PkgConfig::TINYXML)
 
 # Pictures: OSMesa for snapshots (link OSMesa, not libGL: both together make glGetString NULL),

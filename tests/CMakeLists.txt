@@ -13,6 +13,7 @@ add_executable(amrtwin_tests
   sim/test_inverse_run.cpp
   sim/test_log_memory.cpp
   sim/test_motor_sizing.cpp
+  sim/test_drive_topology.cpp
   sim/test_run_verdict.cpp
   io/test_bad_input.cpp
   io/test_robot_model.cpp

@@ -4,9 +4,11 @@
 
 namespace amr {
 
-double wheelLoopInertia_kgm2(const AnalyticParams& a) {
+double motorLoopInertia_kgm2(const AnalyticParams& a, DriveTopology drive) {
   const double R2 = a.R_m * a.R_m;
-  return std::min(a.m_kg * R2 / 4, a.Iz_kgm2 * R2 / (a.L_m * a.L_m)) + a.wheel_inertia_kgm2;
+  // a.wheel_inertia_kgm2 holds the wheel's share of its motor's rotor (setRobot, run_config.h).
+  return wheelsPerMotor(drive) *
+         (std::min(a.m_kg * R2 / 4, a.Iz_kgm2 * R2 / (a.L_m * a.L_m)) + a.wheel_inertia_kgm2);
 }
 
 double mechanicalTimeConstant_s(const MotorParams& m, double J) {

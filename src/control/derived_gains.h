@@ -6,12 +6,14 @@
 //   PI V = Kp·e + Ki·∫e dt with its zero on the plant's pole, Kp/Ki = τm, leaves the open loop
 //     Kp/(Ke·τm·s): a first-order closed loop of time constant τcl = Ke·τm/Kp.
 //   Choosing τcl = τm/n:   Kp = n·Ke,   Ki = Kp/τm = n·Kt·Ke²/(J·Ra).
-// J is the inertia one wheel's loop drives: the lighter of the body's mass and yaw inertia as one
-// wheel feels it (m·R²/4, Iz·R²/L²), plus the wheel's spin and reflected rotor inertia.
+// J is the inertia one motor's loop drives: the lighter of the body's mass and yaw inertia as one
+// wheel feels it (m·R²/4, Iz·R²/L²), plus the wheel's spin and reflected rotor inertia, for each
+// wheel the motor drives (per side: both wheels of the side and the one rotor, twice a wheel's).
 #pragma once
 
 #include "analytic/dynamics.h"
 #include "control/wheel_controller.h"
+#include "model/drive_topology.h"
 #include "motor/dc_motor.h"
 
 namespace amr {
@@ -22,8 +24,8 @@ namespace amr {
 // Ki = 27.6 V/rad, near the hand-tuned 2.0 and 20 of the paper's experiments.
 constexpr double kSpeedLoopBandwidthFactor = 4.0;
 
-// [kg·m²] the inertia at one wheel's axle its speed loop drives (see above).
-double wheelLoopInertia_kgm2(const AnalyticParams& a);
+// [kg·m²] the inertia at one motor's output shaft its speed loop drives (see above).
+double motorLoopInertia_kgm2(const AnalyticParams& a, DriveTopology drive);
 // [s] τm = J·Ra/(Kt·Ke).
 double mechanicalTimeConstant_s(const MotorParams& m, double J_kgm2);
 // Kp = n·Ke, Ki = Kp/τm.

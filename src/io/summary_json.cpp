@@ -207,6 +207,14 @@ nlohmann::json summaryJson(const Scenario& sc, const std::vector<BackendResult>&
   for (const auto& e : sc.run.profile.events())
     events.push_back({{"t_s", e.t_s}, {"label", e.label}});
   j["profile"] = {{"duration_s", sc.run.profile.duration()}, {"events", events}};
+  const DriveTopology drive = sc.run.drive;
+  j["drive"] = {{"topology", driveName(drive)},
+                {"motors", motorCount(drive)},
+                {"wheels_per_motor", wheelsPerMotor(drive)},
+                {"what", drive == DriveTopology::PerSide
+                             ? "one motor a side drives both of its wheels through a chain or belt "
+                               "(both at one speed)"
+                             : "one motor a wheel"}};
   const MotorSizing sizing = sizeMotors(sc.run);
   j["sizing"] = sizingJson(sizing);
   j["sizing"]["derived_defaults"] = sc.derived_defaults;

@@ -57,7 +57,7 @@ btVector3 basePrincipalInertia(const LinkDesc& l, btQuaternion& q_LC) {
 
 BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
                          const PhysicsSettings& s, double g, double dt, const Pose2& start,
-                         double rotor_inertia_kgm2)
+                         double rotor_inertia_kgm2, DriveTopology drive)
     : g_(g), dt_(dt) {
   // The floor tilted by θ about the horizontal axis normal to the uphill direction ψ_up: that
   // direction rises at θ, gravity stays −z.
@@ -108,7 +108,7 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
     link_mass_.push_back(l.mass_kg);
     link_inertia_.push_back(principalInertia(l, src));
     if (j.type == JointType::Continuous)
-      link_inertia_.back() += rotor_inertia_kgm2 * bt(j.axis).absolute();
+      link_inertia_.back() += rotor_inertia_kgm2 / wheelsPerMotor(drive) * bt(j.axis).absolute();
     // Bullet wants the rotation that takes parent-frame (the base's principal C) vectors into
     // this link's frame, and the pivot in C.
     const btQuaternion rot_parent_to_this = bt(j.origin.q).inverse() * q_LC_;
@@ -209,6 +209,22 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
       wheel_colliders.push_back(static_cast<const btMultiBodyLinkCollider*>(objects_.back().get()));
   }
   solver_->setWheels(wheel_colliders);
+
+  // Per side: the chain, q̇_front + ratio·q̇_rear = 0 with ratio −1 (wheelSpeed is the joint speed
+  // of either wheel, + forward). No position term (erp 0): only the speeds are tied. Its impulse
+  // is unbounded: a chain that never slips.
+  if (drive == DriveTopology::PerSide)
+    for (const auto& [front, rear] :
+         {std::pair{kFrontLeft, kRearLeft}, std::pair{kFrontRight, kRearRight}}) {
+      const int a = link_of_wheel_[front], b = link_of_wheel_[rear];
+      auto chain = std::make_unique<btMultiBodyGearConstraint>(
+          body_.get(), a, body_.get(), b, btVector3(0, 0, 0), btVector3(0, 0, 0),
+          btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+      chain->setGearRatio(-1);
+      chain->setMaxAppliedImpulse(BT_LARGE_FLOAT);
+      world_->addMultiBodyConstraint(chain.get());
+      chains_.push_back(std::move(chain));
+    }
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   body_->forwardKinematics(scratch_q, scratch_m);
@@ -227,6 +243,7 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
 }
 
 BulletRobot::~BulletRobot() {
+  for (auto& c : chains_) world_->removeMultiBodyConstraint(c.get());
   for (auto& o : objects_) world_->removeCollisionObject(o.get());
   world_->removeMultiBody(body_.get());
 }

@@ -9,7 +9,10 @@
 //  - soft wheel contacts (PhysicsSettings), contact processing threshold 0 (no speculative points);
 //  - inertias passed explicitly from the URDF; the base is placed at its CoM, in its principal
 //    axes (a full inertia tensor rotates Bullet's base frame against the base link's);
-//  - mesh collisions as convex hulls (btConvexHullShape of the mesh's vertices).
+//  - mesh collisions as convex hulls (btConvexHullShape of the mesh's vertices);
+//  - a per-side drive (model/drive_topology.h) as a btMultiBodyGearConstraint of ratio −1 between
+//    a side's front and rear wheel joints (q̇_front − q̇_rear = 0, a chain that neither slips nor
+//    stretches), solved by WheelAlignedSolver with the contacts.
 // A sloped floor (FloorParams::grade_rad) tilts the ground plane, gravity staying vertical; poses,
 // yaw rate and the start pose are in the floor's frame (x, y on the plane, z along its normal).
 #pragma once
@@ -18,6 +21,7 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <array>
@@ -25,6 +29,7 @@
 #include <vector>
 
 #include "analytic/kinematics.h"
+#include "model/drive_topology.h"
 #include "model/floor.h"
 #include "model/robot_model.h"
 #include "physics/wheel_aligned_solver.h"
@@ -39,10 +44,13 @@ struct RigidState {
 
 class BulletRobot {
  public:
-  // rotor_inertia_kgm2: each motor's rotor inertia reflected to its wheel, added to the wheel
-  // link's spin inertia (the rotor turns with the wheel through the gearbox).
+  // rotor_inertia_kgm2: each motor's rotor inertia reflected to its output shaft, added to the
+  // spin inertia of the wheels it drives (the rotor turns with them through the gearbox): whole
+  // to its wheel, or per side half to each of the two wheels the chain holds at one speed, which
+  // reflects the one rotor once.
   BulletRobot(const RobotModel& robot, const FloorParams& floor, const PhysicsSettings& s,
-              double gravity_m_s2, double dt_s, const Pose2& start, double rotor_inertia_kgm2);
+              double gravity_m_s2, double dt_s, const Pose2& start, double rotor_inertia_kgm2,
+              DriveTopology drive = DriveTopology::PerWheel);
   ~BulletRobot();
   BulletRobot(const BulletRobot&) = delete;
   BulletRobot& operator=(const BulletRobot&) = delete;
@@ -84,7 +92,8 @@ class BulletRobot {
   std::unique_ptr<btMultiBodyDynamicsWorld> world_;
   std::unique_ptr<btMultiBody> body_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<std::unique_ptr<btCollisionObject>> objects_;  // floor and colliders
+  std::vector<std::unique_ptr<btCollisionObject>> objects_;         // floor and colliders
+  std::vector<std::unique_ptr<btMultiBodyGearConstraint>> chains_;  // per side: front to rear
 };
 
 }  // namespace amr

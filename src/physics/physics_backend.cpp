@@ -19,7 +19,11 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
   const double c_bearing_Nm_s = 0.25 * cfg.analytic.mu_v * R * R;
   const MotorIntegrator motor(cfg.motor, dt);
   BulletRobot robot(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, dt, cfg.start,
-                    cfg.motor.rotor_inertia_kgm2);
+                    cfg.motor.rotor_inertia_kgm2, cfg.drive);
+  // The motors (model/drive_topology.h): one a wheel, or one a side whose torque its chain splits
+  // over the side's two wheels (half each on the joints, the coupling carrying the difference).
+  const double motors_per_side = motorsPerSide(cfg.drive),
+               wheels_per_motor = wheelsPerMotor(cfg.drive);
   RunAccumulator acc(cfg, cfg.pose_tracking ? "physics:tracked" : "physics");
   const StateCheck check(cfg, acc.result().backend, true);
   // One speed controller a side, measuring the side's mean wheel speed and commanding both its
@@ -63,17 +67,23 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
       const double w_side = 0.5 * (robot.wheelSpeed(front) + robot.wheelSpeed(rear));
       side_command[side] = controllers[side].update(
           motor, acc.driver(), cfg.gains, side == 0 ? target.left_rad_s : target.right_rad_s,
-          w_side, 0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+          w_side, (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm) / motors_per_side, dt);
     }
-    for (int k = 0; k < kWheels; ++k) {
-      const double w = robot.wheelSpeed(k);
+    for (int k = 0; k < kWheels; ++k) wheels[k].w_rad_s = robot.wheelSpeed(k);
+    for (int k = 0; k < kWheels; ++k) {  // a side's front wheel first: its motor, if shared
       WheelStep& ws = wheels[k];
-      ws.w_rad_s = w;
-      ws.i0_A = current[k];
-      ws.command = side_command[isLeft(k) ? 0 : 1];
-      ws.motor = motor.step(current[k], ws.command.V, w);
-      current[k] = ws.motor.i_end_A;
-      joint_torque[k] = ws.motor.torque_Nm - c_bearing_Nm_s * w;
+      const int at = motorWheel(cfg.drive, k);
+      if (at == k) {
+        ws.i0_A = current[k];
+        ws.command = side_command[isLeft(k) ? 0 : 1];
+        ws.motor = motor.step(current[k], ws.command.V, motorSpeed(cfg.drive, wheels, k));
+        current[k] = ws.motor.i_end_A;
+      } else {
+        ws.i0_A = wheels[at].i0_A;
+        ws.command = wheels[at].command;
+        ws.motor = wheels[at].motor;
+      }
+      joint_torque[k] = ws.motor.torque_Nm / wheels_per_motor - c_bearing_Nm_s * ws.w_rad_s;
     }
     robot.step(joint_torque);
   };
@@ -122,8 +132,8 @@ BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
       PhysicsSample x{t + dt, v, robot.lateralSpeed(), w, {}, {}, {}};
       for (int k = 0; k < kWheels; ++k) {
         x.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
-        x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm;
-        x.electrical_W[k] = wheels[k].command.V * wheels[k].motor.i_mean_A;
+        x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm / wheels_per_motor;
+        x.electrical_W[k] = wheels[k].command.V * wheels[k].motor.i_mean_A / wheels_per_motor;
       }
       observe(x);
     }

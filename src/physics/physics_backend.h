@@ -18,8 +18,10 @@ struct PhysicsSample {
   double t_s;
   double v_m_s, v_lateral_m_s,
       w_rad_s;  // base-link origin in the body's axes (+x forward, +y left)
-  std::array<double, kWheels> wheel_speed_rad_s, motor_torque_Nm;  // motor torque at the axle
-  std::array<double, kWheels> electrical_W;                        // V·i over the step, each motor
+  // Per wheel: its speed, the motor torque at its axle and its motor's V·i over the step, a
+  // per-side motor's torque and power split half to each wheel (sums over wheels hold).
+  std::array<double, kWheels> wheel_speed_rad_s, motor_torque_Nm;  // [rad/s], [N·m]
+  std::array<double, kWheels> electrical_W;                        // [W]
 };
 using PhysicsObserver = std::function<void(const PhysicsSample&)>;
 

@@ -133,6 +133,27 @@ WheelAlignedSolver::DenseRow WheelAlignedSolver::denseRow(btMultiBodySolverConst
   return {&c, &m_data.m_jacobians[at], &m_data.m_deltaVelocitiesUnitImpulse[at]};
 }
 
+// A coupling row between two links of the robot: J = J_A + J_B and M⁻¹Jᵀ = M⁻¹J_Aᵀ + M⁻¹J_Bᵀ over
+// the robot's degrees of freedom (the row's velocity is J_A·v + J_B·v, its impulse moves both).
+WheelAlignedSolver::DenseRow WheelAlignedSolver::couplingRow(btMultiBodySolverConstraint& c,
+                                                             size_t slot) {
+  if (!c.m_multiBodyA || c.m_multiBodyA != c.m_multiBodyB || (body_ && c.m_multiBodyA != body_))
+    throw std::logic_error("WheelAlignedSolver: a joint constraint off the robot");
+  body_ = c.m_multiBodyA;
+  const int dofs = body_->getNumDofs() + 6;
+  const size_t size = 2 * static_cast<size_t>(dofs);
+  if (slot == 0)
+    coupling_.assign(size * static_cast<size_t>(m_multiBodyNonContactConstraints.size()), 0);
+  btScalar* jac = &coupling_[size * slot];
+  btScalar* deltas = jac + dofs;
+  for (int k = 0; k < dofs; ++k) {
+    jac[k] = m_data.m_jacobians[c.m_jacAindex + k] + m_data.m_jacobians[c.m_jacBindex + k];
+    deltas[k] = m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex + k] +
+                m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex + k];
+  }
+  return {&c, jac, deltas};
+}
+
 // Bullet's projected Gauss-Seidel row update (btMultiBodyConstraintSolver's generic row: the
 // impulse change from the row's rhs, its CFM and the velocity change so far, clamped to its
 // limits), on the Delassus form: the velocity change of every row is kept in u = A·λ.
@@ -185,9 +206,8 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
     btCollisionObject** /*bodies*/, int /*numBodies*/, btPersistentManifold** /*manifolds*/,
     int /*numManifolds*/, btTypedConstraint** /*constraints*/, int /*numConstraints*/,
     const btContactSolverInfo& info, btIDebugDraw* /*debugDrawer*/) {
-  if (m_tmpSolverContactConstraintPool.size() || m_tmpSolverNonContactConstraintPool.size() ||
-      m_multiBodyNonContactConstraints.size())
-    throw std::logic_error("WheelAlignedSolver: rigid bodies or joint constraints in the world");
+  if (m_tmpSolverContactConstraintPool.size() || m_tmpSolverNonContactConstraintPool.size())
+    throw std::logic_error("WheelAlignedSolver: rigid bodies or typed constraints in the world");
   rows_.clear();
   body_ = nullptr;
   for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i)
@@ -195,6 +215,9 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
   dense_friction_ = static_cast<int>(rows_.size());
   for (int i = 0; i < m_multiBodyFrictionContactConstraints.size(); ++i)
     rows_.push_back(denseRow(m_multiBodyFrictionContactConstraints[i]));
+  dense_coupling_ = static_cast<int>(rows_.size());
+  for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i)
+    rows_.push_back(couplingRow(m_multiBodyNonContactConstraints[i], static_cast<size_t>(i)));
   const int n = static_cast<int>(rows_.size());
   if (n == 0) return 0;
   const int dofs = body_->getNumDofs() + 6;
@@ -205,6 +228,15 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
       for (int k = 0; k < dofs; ++k) s += rows_[i].jac[k] * rows_[j].deltas[k];
       A_[static_cast<size_t>(i) * n + j] = A_[static_cast<size_t>(j) * n + i] = s;
     }
+  // A coupling's effective mass: Bullet's (fillMultiBodyConstraint) sums its two sides' own and
+  // leaves out their cross term, which two links of one body have; the row's own is 1/A_ii, and
+  // its rhs the same velocity error times it.
+  for (int i = dense_coupling_; i < n; ++i) {
+    btMultiBodySolverConstraint& c = *rows_[i].c;
+    const double velocity_error = c.m_rhs / c.m_jacDiagABInv;
+    c.m_jacDiagABInv = 1 / A_[static_cast<size_t>(i) * n + i];
+    c.m_rhs = velocity_error * c.m_jacDiagABInv;
+  }
   // Impulses Bullet's setup applied to the robot already (none unless its articulated warm
   // start is on); the velocity change still to apply at the end is that of λ − start_.
   start_.resize(n);
@@ -225,6 +257,9 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
       rows_[dense_friction_ + p.torsional_row].c->m_appliedImpulse =
           rolling_warm_start_[records_[p.record].wheel];
   }
+  for (int i = dense_coupling_; i < n; ++i)  // a coupling from its impulse of the last step
+    rows_[i].c->m_appliedImpulse =
+        rows_[i].c->m_orgConstraint->getAppliedImpulse(rows_[i].c->m_orgDofIndex);
   for (int j = 0; j < n; ++j)
     if (rows_[j].c->m_appliedImpulse != 0) addImpulse(j, rows_[j].c->m_appliedImpulse);
   btScalar r2 = 0;
@@ -233,10 +268,11 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
     ++iteration;
     r2 = 0;
     auto residual = [&r2](btScalar r) { r2 = btMax(r2, r * r); };
+    for (int i = dense_coupling_; i < n; ++i) residual(solveRow(i));
     for (int i = 0; i < dense_friction_; ++i) residual(solveRow(i));
     // Bullet's friction rows other than the wheels' sliding pairs: rolling friction, chassis
     // contacts, bounded by μ times their normal row's impulse.
-    for (int i = dense_friction_; i < n; ++i) {
+    for (int i = dense_friction_; i < dense_coupling_; ++i) {
       btMultiBodySolverConstraint& c = *rows_[i].c;
       if (is_wheel_row_[i - dense_friction_]) continue;
       const btScalar normal =

@@ -20,6 +20,9 @@
 // the same Gauss-Seidel arithmetic as Bullet's row loop at a tenth of its cost (measured with
 // callgrind: the iterations were 46 % of a step).
 //
+// Joint couplings (btMultiBodyGearConstraint rows between two links of the robot) are rows of the
+// same iteration, solved first as Bullet does its non-contact rows.
+//
 // It also records, per wheel contact, the impulses the solver found (normal, the two friction
 // rows and rolling friction about the axle), which Bullet does not keep for rolling friction.
 #pragma once
@@ -114,6 +117,13 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   std::vector<double> A_, u_, start_, dv_;
   std::vector<double> rolling_warm_start_;  // per wheel: the last rolling-friction impulse [N·m·s]
   long iterations_ = 0, solves_ = 0;
+
+  // Joint couplings between two links of the robot (a per-side drive's chain, a
+  // btMultiBodyGearConstraint: bullet_robot.h), rows_ from dense_coupling_ on. Bullet files each
+  // row's two sides apart; here a row is their sum: its Jacobian, then its M⁻¹Jᵀ, per row.
+  DenseRow couplingRow(btMultiBodySolverConstraint& c, size_t slot);
+  int dense_coupling_ = 0;
+  std::vector<btScalar> coupling_;
 };
 
 }  // namespace amr

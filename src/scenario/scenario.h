@@ -1,7 +1,9 @@
 // A scenario file (worlds/*.yaml) resolved into everything a run needs. Format, one section each:
 //   name,
 //   robot {urdf, motor, viscous_N_s_per_m, wheel_joints: [names] (default: found by their round
-//     collisions), package_paths {NAME: DIR} (package://NAME/..., DIR relative to the scenario)},
+//     collisions), package_paths {NAME: DIR} (package://NAME/..., DIR relative to the scenario),
+//     drive: per_wheel|per_side (default per_wheel: a motor a wheel; per_side: one motor a side
+//     drives both of its wheels through a chain, model/drive_topology.h)},
 //   floor {lateral_friction, rolling_friction_m, grade_percent (slope, 0-50 %), grade_heading_deg
 //     (the uphill direction about +z from +x)},
 //   route {strategy: sharp|smooth, one of waypoints_m | vda5050_order (a VDA 5050 2.x order, JSON)

@@ -57,7 +57,7 @@ auto referenced(const std::string& path, const InputLocation& from, Read read) {
 void deriveAbsentGains(Scenario& sc, bool kp_given, bool ki_given) {
   if (kp_given && ki_given) return;
   RunConfig& run = sc.run;
-  const double J = wheelLoopInertia_kgm2(run.analytic);
+  const double J = motorLoopInertia_kgm2(run.analytic, run.drive);
   const InputLocation where{sc.motor_path, 0, "controller gains derived from this motor"};
   if (!kp_given) {
     run.gains.Kp_V_per_rad_s = requireInRange(derivedGains(run.motor, J).Kp_V_per_rad_s, where,
@@ -107,6 +107,9 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   sc.motor_path = resolveRelative(f.name, robot.text("motor"));
   const double viscous = robot.number("viscous_N_s_per_m", 0.0, limits::kViscous_N_s_per_m);
   const UrdfOptions urdf_options = urdfOptions(robot, f.name);
+  run.drive = robot.choice("drive", {"per_wheel", "per_side"}, "per_wheel") == "per_side"
+                  ? DriveTopology::PerSide
+                  : DriveTopology::PerWheel;
   robot.finish();
 
   const YamlMap floor = y.map("floor");

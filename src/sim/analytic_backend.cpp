@@ -36,8 +36,11 @@ BackendResult runAnalytic(const RunConfig& cfg) {
   RunAccumulator acc(cfg, std::string("analytic:") + variantName(cfg.analytic.variant));
   const StateCheck check(cfg, acc.result().backend, false);
   // The plant ties a side's front and rear wheels to one speed, so their controllers and motors
-  // see identical inputs and hold identical states: each side is computed once, for both wheels.
+  // see identical inputs and hold identical states: each side is computed once, for both wheels,
+  // its motor filed under the front wheel; the side's torque is that of its motors (one or two,
+  // model/drive_topology.h).
   constexpr int kSideWheel[2] = {kFrontLeft, kFrontRight};
+  const double motors_per_side = motorsPerSide(cfg.drive);
   std::array<WheelSpeedController, 2> controllers;
   std::array<double, 2> current{};
   std::array<WheelStep, kWheels> wheels;
@@ -57,8 +60,8 @@ BackendResult runAnalytic(const RunConfig& cfg) {
     if (cfg.use_feedforward) {
       const InverseResult inv = inverseDynamics(ff, cmd.v_m_s, cmd.w_rad_s, cmd.dv_m_s2,
                                                 cmd.dw_rad_s2, cmd_pose.pose().theta_rad);
-      tau_ff[0] = 0.5 * inv.tau_left_Nm;  // two motors a side share the side torque
-      tau_ff[1] = 0.5 * inv.tau_right_Nm;
+      tau_ff[0] = inv.tau_left_Nm / motors_per_side;  // the side's motors share its torque
+      tau_ff[1] = inv.tau_right_Nm / motors_per_side;
     }
     double side_torque[2];
     for (int side = 0; side < 2; ++side) {
@@ -71,7 +74,7 @@ BackendResult runAnalytic(const RunConfig& cfg) {
           controllers[side].update(motor, driver, cfg.gains, w_target, w_wheel, tau_ff[side], dt);
       ws.motor = motor.step(current[side], ws.command.V, w_wheel);
       current[side] = ws.motor.i_end_A;
-      side_torque[side] = 2.0 * ws.motor.torque_Nm;
+      side_torque[side] = motors_per_side * ws.motor.torque_Nm;
     }
     wheels[kRearLeft] = wheels[kFrontLeft];
     wheels[kRearRight] = wheels[kFrontRight];

@@ -90,8 +90,11 @@ MotorSizing sizeMotors(const RunConfig& cfg) {
   const Supply supply{TorqueLaw(cfg.motor), cfg.motor, s.supply_V, s.current_limit_A};
   s.stall_torque_Nm = supply.torqueAt(0);
   s.no_load_speed_rad_s = supply.speedAt(0);
-  // Two motors a side share its torque (the lumped model's side totals).
-  const double motors_per_side = 2.0 / s.wheels_per_motor;
+  // The motors of a side share its torque (the lumped model's side totals): two, or per side one
+  // that gives it all.
+  s.motors = motorCount(cfg.drive);
+  s.wheels_per_motor = wheelsPerMotor(cfg.drive);
+  const double motors_per_side = motorsPerSide(cfg.drive);
 
   const AnalyticCoeffs c = coefficients(cfg.analyticAs(Variant::Extended));
   const Peaks k = peaksOf(cfg.profile, c.L_m);

@@ -2,7 +2,8 @@
 // load a skid-steer's drive, against what the motor gives at the supply voltage.
 //
 // Demand (the extended model's inverse dynamics (16)-(21) with its contact law's closed forms,
-// analytic/dynamics.h; side torques split over the motors of the side):
+// analytic/dynamics.h; side torques split over the motors of the side, model/drive_topology.h:
+// a per-side motor gives its side's whole torque at the wheels' speed):
 //   in-place turn: v = 0 at the profile's peak in-place yaw rate and yaw acceleration: the
 //                  sliding moment μs·m·g·a·√(a²+b²)/b (circle), Iz_eff·dω/dt, rolling and
 //                  viscous; wheel speed ω·b_eff/R;
@@ -43,7 +44,7 @@ struct SizingPoint {
 struct MotorSizing {
   double supply_V = 0;             // [V] the voltage the motors are sized at
   double current_limit_A = 0;      // [A] the driver's, if any (1e300: none)
-  int motors = 4;                  // how many motors drive the robot
+  int motors = 4;                  // how many motors drive the robot (robot.drive)
   int wheels_per_motor = 1;        // wheels one motor drives
   double stall_torque_Nm = 0;      // [N·m] at the supply, τ(0)
   double no_load_speed_rad_s = 0;  // [rad/s] at the supply, ω(0)

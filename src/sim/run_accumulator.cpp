@@ -24,6 +24,12 @@ LogSpacing logSpacing(const RunConfig& cfg) {
   return s;
 }
 
+double motorSpeed(DriveTopology drive, const std::array<WheelStep, kWheels>& wheels, int k) {
+  if (drive == DriveTopology::PerWheel) return wheels[k].w_rad_s;
+  const int rear = isLeft(k) ? kRearLeft : kRearRight;
+  return 0.5 * (wheels[k].w_rad_s + wheels[rear].w_rad_s);
+}
+
 RunAccumulator::RunAccumulator(const RunConfig& cfg, std::string backend)
     : cfg_(cfg),
       battery_(cfg.battery.model, cfg.driver.supply_V, cfg.dt_s),
@@ -125,10 +131,12 @@ void RunAccumulator::step(double t, const MissionClock& clock, const Pose2& cmd_
   // start is the previous step's end (the first starts at rest).
   double peak_A = r_.peak_motor_current_A;
   for (int k = 0; k < kWheels; ++k) {
+    if (!carriesMotor(cfg_.drive, k)) continue;  // the motors, each once
     const WheelStep& s = wheels[k];
+    const double w_motor = motorSpeed(cfg_.drive, wheels, k);
     const double P_el = s.command.V * s.motor.i_mean_A;
-    const double P_emf = m.Ke_V_s_per_rad * s.w_rad_s * s.motor.i_mean_A;
-    const double P_mech = s.motor.torque_Nm * s.w_rad_s;
+    const double P_emf = m.Ke_V_s_per_rad * w_motor * s.motor.i_mean_A;
+    const double P_mech = s.motor.torque_Nm * w_motor;
     bus_W += P_el;
     L.electrical_input_J += P_el * dt_;
     L.copper_loss_J += m.Ra_ohm * s.motor.i2_mean_A2 * dt_;

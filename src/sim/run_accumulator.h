@@ -14,12 +14,19 @@
 
 namespace amr {
 
+// Wheel k's step: its speed, and the motor that drives it (per side, the rear wheel's repeats the
+// motor filed under the side's front wheel: model/drive_topology.h).
 struct WheelStep {
   double w_rad_s = 0;  // wheel speed over the step
   double i0_A = 0;     // current at the step start
   MotorIntegrator::Step motor{};
   VoltageCommand command;  // the voltage applied, with its limit flags
 };
+
+// [rad/s] the output-shaft speed of the motor filed under wheel k (carriesMotor(drive, k)): the
+// wheel's, or per side the mean of the side's two wheels, which its chain drives (the motor's
+// torque splits over them, so its power is τ·(ω_front + ω_rear)/2).
+double motorSpeed(DriveTopology drive, const std::array<WheelStep, kWheels>& wheels, int k);
 
 // Steps between logged rows, and logged rows between the rows the run keeps in memory (1 unless
 // the log has more rows than cfg.max_kept_log_rows); with the number of logged rows.

@@ -13,7 +13,8 @@ void setRobot(RunConfig& cfg, RobotModel robot) {
   a.R_m = r.wheel_radius_m;
   a.L_m = r.track_m;
   a.a_m = r.halfWheelbase();
-  a.wheel_inertia_kgm2 = r.wheel_spin_inertia_kgm2 + cfg.motor.rotor_inertia_kgm2;
+  a.wheel_inertia_kgm2 =
+      r.wheel_spin_inertia_kgm2 + cfg.motor.rotor_inertia_kgm2 / wheelsPerMotor(cfg.drive);
   a.grade_rad = cfg.floor.grade_rad;
   a.grade_heading_rad = cfg.floor.grade_heading_rad;
   a.contact_law = cfg.physics.contact_law;

@@ -8,6 +8,7 @@
 #include "battery/battery.h"
 #include "control/pose_tracker.h"
 #include "control/wheel_controller.h"
+#include "model/drive_topology.h"
 #include "model/floor.h"
 #include "model/robot_model.h"
 #include "motor/dc_motor.h"
@@ -36,6 +37,7 @@ struct MissionOptions {
 struct RunConfig {
   std::string name;
   RobotModel robot;
+  DriveTopology drive = DriveTopology::PerWheel;  // robot.drive: per_wheel | per_side (set first)
   FloorParams floor;
   PhysicsSettings physics;
   AnalyticParams analytic;  // the plant of the analytic backend (its variant chosen here)
@@ -77,9 +79,10 @@ inline bool batteryAccounting(const RunConfig& cfg) {
 double plannedDuration(const RunConfig& cfg);
 long plannedMissions(const RunConfig& cfg);
 
-// Sets the robot and the analytic parameters lumped from it, the floor, the motor and the physics
-// settings (which must be set first): m, Iz, R, L, a, J, the contact law and, from Bullet's
-// friction combination rules, μs and μr.
+// Sets the robot and the analytic parameters lumped from it, the drive, the floor, the motor and
+// the physics settings (which must be set first): m, Iz, R, L, a, J, the contact law and, from
+// Bullet's friction combination rules, μs and μr. J per wheel holds the wheel's spin inertia and
+// its share of the rotor inertia: a whole rotor per wheel, or per side half of the side's one.
 void setRobot(RunConfig& cfg, RobotModel robot);
 
 // The wheel contact law for the physics backend and the extended variant that models it.

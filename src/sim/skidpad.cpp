@@ -105,9 +105,10 @@ CircleFigures modelCircle(const RunConfig& cfg, double v, double w) {
   const MotorParams& m = cfg.motor;
   for (const auto& [tau, u] :
        {std::pair{f.tau_left_Nm, f.u_left_m_s}, std::pair{f.tau_right_Nm, f.u_right_m_s}}) {
-    const double omega = u / R, i = currentForTorque(m, 0.5 * tau, omega);  // two motors a side
+    const double per_side = motorsPerSide(cfg.drive);  // the side's motors share its torque
+    const double omega = u / R, i = currentForTorque(m, tau / per_side, omega);
     f.wheel_power_W += tau * omega;
-    f.bus_power_W += 2 * (m.Ra_ohm * i + m.Ke_V_s_per_rad * omega) * i;
+    f.bus_power_W += per_side * (m.Ra_ohm * i + m.Ke_V_s_per_rad * omega) * i;
   }
   return derive(f, 0.5 * p.L_m, R);
 }

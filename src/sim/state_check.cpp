@@ -32,8 +32,9 @@ std::vector<StepLimit> timeStepLimits(const RunConfig& cfg, bool contact) {
   }
   const AnalyticParams& a = cfg.analytic;
   const MotorParams& mp = cfg.motor;
-  // The body's mass or yaw inertia as one wheel feels it, whichever is lighter, and its own spin.
-  const double J = wheelLoopInertia_kgm2(a);
+  // The body's mass or yaw inertia as a motor's wheels feel it, whichever is lighter, and their
+  // spin (control/derived_gains.h).
+  const double J = motorLoopInertia_kgm2(a, cfg.drive);
   const double tau =
       J * mp.Ra_ohm / (mp.Kt_Nm_per_A() * (mp.Ke_V_s_per_rad + cfg.gains.Kp_V_per_rad_s));
   out.push_back({tau / kStepsPerDriveTimeConstant,

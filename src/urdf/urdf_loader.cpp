@@ -16,6 +16,7 @@
 #include "model/plausibility.h"
 #include "model/robot_tree.h"
 #include "render/mesh_loader.h"
+#include "urdf/stand_in_box.h"
 #include "urdf/xacro_leftovers.h"
 
 namespace amr {
@@ -348,16 +349,18 @@ void readGazebo(const TiXmlElement* robot, const XmlChecker& check, RobotDescrip
                       "<contact> or the scenario");
 }
 
-// Every mesh that could not be used: visuals become warnings, the rest one refusal.
-void reportMeshIssues(const XmlChecker& check, RobotDescription& d) {
+std::string issueText(const MeshIssue& m) {
+  return "line " + std::to_string(m.line) + ": '" + m.file + "': " + m.why;
+}
+
+// Every collision mesh that could not be used, in one refusal (missing visuals are warnings, each
+// where its link is read: standInVisual).
+void reportMeshIssues(const XmlChecker& check) {
   std::string bad;
   int first_line = 0;
   for (const MeshIssue& m : check.issues) {
-    const std::string what = "line " + std::to_string(m.line) + ": '" + m.file + "': " + m.why;
-    if (m.visual) {
-      d.warnings.push_back("visual mesh not drawn, " + what);
-      continue;
-    }
+    const std::string what = issueText(m);
+    if (m.visual) continue;
     if (!first_line) first_line = m.line;
     bad += (bad.empty() ? "" : "; ") + what;
   }
@@ -399,7 +402,8 @@ RobotDescription loadUrdf(const std::string& raw_xml, const std::string& source,
   if (!robot || std::string(robot->Value()) != "robot")
     throw InputError({source, robot ? robot->Row() : 0, "<robot>"}, "a <robot> root element");
   check.checkTree(robot->FirstChildElement());
-  reportMeshIssues(check, d);
+  reportMeshIssues(check);
+  size_t next_issue = 0;  // the missing visuals, in file order as the links are read
 
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model)
@@ -420,13 +424,25 @@ RobotDescription loadUrdf(const std::string& raw_xml, const std::string& source,
       const auto& i = *l->inertial;
       ld.inertia_kgm2 << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
     }
+    std::vector<std::pair<Shape, const MeshIssue*>> missing;  // visuals whose mesh is missing
     for (const auto& v : l->visual_array) {
       Shape s;
-      if (!toShape(v->geometry, v->origin, check, s)) continue;  // warned
+      const bool found = toShape(v->geometry, v->origin, check, s);
       if (v->material)
         s.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
                   v->material->color.a};
-      ld.visuals.push_back(s);
+      if (found) {
+        ld.visuals.push_back(s);
+        continue;
+      }
+      const std::string file = std::static_pointer_cast<urdf::Mesh>(v->geometry)->filename;
+      const auto issue = std::find_if(
+          check.issues.begin() + static_cast<std::ptrdiff_t>(next_issue), check.issues.end(),
+          [&](const MeshIssue& m) { return m.visual && m.file == file; });
+      if (issue == check.issues.end())
+        throw std::logic_error("loadUrdf: a missing visual mesh the checker did not see");
+      next_issue = static_cast<size_t>(issue - check.issues.begin()) + 1;
+      missing.emplace_back(s, &*issue);
     }
     for (const auto& c : l->collision_array) {
       Shape s;
@@ -445,6 +461,19 @@ RobotDescription loadUrdf(const std::string& raw_xml, const std::string& source,
                           std::to_string(s.hull_points_m.size()) + " vertices");
       }
       ld.collisions.push_back(s);
+    }
+    // A missing visual mesh: drawn as a box, with a warning saying which (urdf/stand_in_box.h).
+    const std::optional<StandInBox> stand_in = missing.empty() ? std::nullopt : standInBox(ld);
+    for (const auto& [visual, issue] : missing) {
+      const std::string what = "visual mesh missing, " + issueText(*issue) + "; link '" + ld.name;
+      if (!stand_in) {
+        d.warnings.push_back(what + "' has no collision geometry and no mass: not drawn");
+        continue;
+      }
+      Shape box = stand_in->box;
+      box.rgba = visual.rgba;
+      ld.visuals.push_back(box);
+      d.warnings.push_back(what + "' drawn as " + stand_in->what);
     }
     if (const TiXmlElement* ce = le->FirstChildElement("contact")) {
       ld.contact = readContact(ce, check);

@@ -25,6 +25,11 @@ sed 's#</robot>#</robt>#' "$work/robot.urdf" >"$work/bad.urdf"
 sed 's#robot.urdf#bad.urdf#' "$work/good.yaml" >"$work/bad.yaml"
 expect_refusal malformed-urdf "bad.urdf:" "$work/out5" "$amrtwin" run "$work/bad.yaml" --out "$work/out5"
 
+# robot.drive (line 8, after robot.motor): per_wheel or per_side, nothing else.
+sed 's#  motor: motor.yaml#  motor: motor.yaml\n  drive: per_axle#' "$work/good.yaml" >"$work/drive.yaml"
+expect_refusal bad-drive "drive.yaml:8: 'robot.drive': expected one of per_wheel | per_side, got 'per_axle'" \
+  "$work/out7" "$amrtwin" run "$work/drive.yaml" --out "$work/out7"
+
 # One good scenario and one bad: the good one must not be written either.
 expect_refusal good-and-bad "unknown.yaml:16" "$work/out6" \
   "$amrtwin" run "$work/good.yaml" "$work/unknown.yaml" --out "$work/out6"

@@ -1,5 +1,5 @@
 // URDF mesh visuals: read with Assimp and drawn where a box of the same size would be; a missing
-// visual mesh is left out with a warning naming its line.
+// visual mesh is drawn as a box (its link's collision bounds, else its inertia's) with a warning.
 #include <catch2/catch.hpp>
 #include <sstream>
 
@@ -45,9 +45,38 @@ TEST_CASE("a mesh chassis is drawn where the box chassis is") {
     CHECK(std::abs(int(ia.at(int(x), int(y))[c]) - int(ib.at(int(x), int(y))[c])) <= 8);
 }
 
+namespace {
+// The chassis' box visual (0.36 x 0.20 x 0.10 m at z 0.03) and the default robot drawn with it.
+void checkDrawnAsTheBox(const RobotDescription& d) {
+  const LinkDesc& base = *d.link("base_link");
+  REQUIRE(base.visuals.size() == 1);
+  const Shape& v = base.visuals[0];
+  CHECK(v.type == ShapeType::Box);
+  CHECK(v.box_size_m.x() == Approx(0.36).epsilon(1e-5));  // the URDF's inertia to 6 digits
+  CHECK(v.box_size_m.y() == Approx(0.20).epsilon(1e-5));
+  CHECK(v.box_size_m.z() == Approx(0.10).epsilon(1e-5));
+  CHECK(v.origin.p.isApprox(Eigen::Vector3d(0, 0, 0.03)));
+  CHECK(std::abs(v.origin.q.angularDistance(Eigen::Quaterniond::Identity())) < 1e-9);
+  CHECK(v.rgba.isApprox(Eigen::Vector4d(0.55, 0.6, 0.68, 1)));  // the visual's own material
+  const RobotModel box = buildRobotModel(
+      loadUrdf(readText(AMRTWIN_SOURCE_DIR "/urdf/amr_skid4.urdf").text, "box.urdf"));
+  const RobotModel stand_in = buildRobotModel(d);
+  OffscreenRenderer r;
+  const Camera cam = topDownFraming({-0.5, -0.5}, {0.5, 0.5}, 200, 200, 0.0);
+  Scene a, b;
+  a.robot = &box;
+  b.robot = &stand_in;
+  a.robots = b.robots = {{0.0, 0.0, 0.0, {}}};
+  const Image ia = r.render(a, cam), ib = r.render(b, cam);
+  double x, y;
+  REQUIRE(cam.project({0.1, 0.05, 0.08}, x, y));  // on the chassis' top
+  for (int c = 0; c < 3; ++c) CHECK(ia.at(int(x), int(y))[c] == ib.at(int(x), int(y))[c]);
+}
+}  // namespace
+
 TEST_CASE(
-    "a missing visual mesh, or a package:// one without its package, is left out with "
-    "its line") {
+    "a missing visual mesh, or a package:// one without its package, is drawn as its link's "
+    "collision bounding box, with its line") {
   test::TempDir dir("mesh_missing");
   for (const std::string file : {"nope.stl", "package://amr/meshes/chassis.stl"}) {
     const std::string path = dir.write("robot.urdf", withChassisMesh(file));
@@ -55,6 +84,26 @@ TEST_CASE(
     REQUIRE(d.warnings.size() == 1);
     CHECK(d.warnings[0].find("line 24") != std::string::npos);  // the chassis <mesh> element
     CHECK(d.warnings[0].find(file) != std::string::npos);
-    CHECK(d.link("base_link")->visuals.empty());
+    CHECK(d.warnings[0].find("drawn as the bounding box of its collision geometry, 0.36 x 0.2 x "
+                             "0.1 m") != std::string::npos);
+    checkDrawnAsTheBox(d);
   }
+}
+
+TEST_CASE("a missing visual mesh on a link without collision is drawn as the box of its inertia") {
+  // base_link's inertia is the solid box 0.36 x 0.20 x 0.10 m of 6.4 kg: x² = 6·(Iyy + Izz − Ixx)/m
+  // = 6·(0.0744533 + 0.0904533 − 0.0266667)/6.4 = 0.1296 m², and so on.
+  test::TempDir dir("mesh_inertia");
+  const std::string path =
+      dir.write("robot.urdf",
+                test::replaced(withChassisMesh("nope.stl"),
+                               "    <collision>\n      <origin xyz=\"0 0 0.03\" rpy=\"0 0 0\"/>\n"
+                               "      <geometry><box size=\"0.36 0.20 0.10\"/></geometry>\n"
+                               "    </collision>\n",
+                               ""));
+  const RobotDescription d = loadUrdf(readText(path).text, path);
+  REQUIRE(d.warnings.size() == 1);
+  CHECK(d.warnings[0].find("drawn as the solid box of its mass and principal moments of inertia "
+                           "(no collision), 0.36 x 0.2 x 0.1 m") != std::string::npos);
+  checkDrawnAsTheBox(d);
 }

@@ -172,18 +172,29 @@ TEST_CASE("urdf: package:// visuals with and without the package") {
       "filename=\"package://otherpkg/meshes/x.stl\"/></geometry></visual></link>");
   const std::string path = dir.write("robot/robot.urdf", xml);
 
-  SECTION("without: every visual left out with a warning naming its line") {
+  SECTION("without: every visual a warning naming its line, drawn as a box where it can be") {
     const RobotDescription d = loadUrdf(xml, path);
     CHECK(d.warnings.size() == 3);
     CHECK(mentions(d.warnings, "line 8: 'package://otherpkg/meshes/x.stl'"));
     CHECK(mentions(d.warnings, "package 'testpkg' not found"));
-    CHECK(d.link("base_footprint")->visuals.empty());
+    // The empty base_link has nothing to draw; the chassis' two meshes are its collision box.
+    CHECK(
+        mentions(d.warnings, "link 'base_link' has no collision geometry and no mass: not drawn"));
+    CHECK(mentions(d.warnings,
+                   "link 'chassis_link' drawn as the bounding box of its collision "
+                   "geometry, 0.4 x 0.3 x 0.1 m"));
+    const std::vector<Shape>& v = d.link("base_footprint")->visuals;
+    REQUIRE(v.size() == 2);
+    for (const Shape& box : v) {
+      CHECK(box.type == ShapeType::Box);
+      CHECK(box.box_size_m.isApprox(Eigen::Vector3d(0.4, 0.3, 0.1)));
+    }
   }
   SECTION("given: the mesh found, the missing file still a warning") {
     UrdfOptions o;
     o.package_paths = {{"testpkg", dir.path("pkgs/testpkg")}};
     const RobotDescription d = loadUrdf(xml, path, o);
-    REQUIRE(d.link("base_footprint")->visuals.size() == 1);
+    REQUIRE(d.link("base_footprint")->visuals.size() == 2);  // the mesh, and lid.stl's box
     CHECK(d.link("base_footprint")->visuals[0].mesh_file ==
           std::filesystem::weakly_canonical(dir.path("pkgs/testpkg/meshes/cube.stl")).string());
     CHECK(d.warnings.size() == 2);
