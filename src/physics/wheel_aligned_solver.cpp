@@ -31,7 +31,7 @@ void WheelAlignedSolver::convertContacts(btPersistentManifold** manifolds, int c
       convertContact(m, info);
     }
   }
-  // The multibody constraints (none in amrtwin's worlds, but keep Bullet's behaviour).
+  // The multibody constraints' rows: a per-side drive's chains (bullet_robot.h).
   btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);
   is_wheel_row_.assign(m_multiBodyFrictionContactConstraints.size(), 0);
   for (const Pending& p : pending_)
@@ -268,7 +268,6 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
     ++iteration;
     r2 = 0;
     auto residual = [&r2](btScalar r) { r2 = btMax(r2, r * r); };
-    for (int i = dense_coupling_; i < n; ++i) residual(solveRow(i));
     for (int i = 0; i < dense_friction_; ++i) residual(solveRow(i));
     // Bullet's friction rows other than the wheels' sliding pairs: rolling friction, chassis
     // contacts, bounded by μ times their normal row's impulse.
@@ -283,6 +282,9 @@ btScalar WheelAlignedSolver::solveGroupCacheFriendlyIterations(
       residual(solveRow(i));
     }
     for (const Pending& p : pending_) residual(solveWheelFriction(p));
+    // The couplings last: unbounded, each leaves its own velocity error at zero, so at the exit
+    // a chain holds its wheels at one speed but for the other chain's last change.
+    for (int i = dense_coupling_; i < n; ++i) residual(solveRow(i));
     if (r2 <= info.m_leastSquaresResidualThreshold) break;
   }
   iterations_ += iteration;

@@ -21,7 +21,8 @@
 // callgrind: the iterations were 46 % of a step).
 //
 // Joint couplings (btMultiBodyGearConstraint rows between two links of the robot) are rows of the
-// same iteration, solved first as Bullet does its non-contact rows.
+// same iteration, solved last in each (Bullet solves its non-contact rows first; last, a chain
+// holds at the exit but for the other chain's last change, the contacts to the residual).
 //
 // It also records, per wheel contact, the impulses the solver found (normal, the two friction
 // rows and rolling friction about the axle), which Bullet does not keep for rolling friction.

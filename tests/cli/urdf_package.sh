@@ -42,11 +42,14 @@ scenario "$work/p.yaml" "  package_paths: {husky_description: $(realpath --relat
   >/dev/null 2>"$work/scenario.err"
 if grep -q "warning" "$work/scenario.err"; then exit 1; fi
 
-# Without it: every visual left out with a warning naming its line, and the run still done.
+# Without it: every visual a warning naming its line, and the run still done; the chassis and the
+# four wheels drawn as their collision geometry's bounding box, the four massless frames not drawn.
 "$amrtwin" run "$work/s.yaml" --backend analytic --no-pictures --out "$work/bare" \
   >/dev/null 2>"$work/bare.err"
-test "$(grep -c "warning: visual mesh not drawn, line [0-9]*: 'package://husky_description/" \
+test "$(grep -c "warning: visual mesh missing, line [0-9]*: 'package://husky_description/" \
   "$work/bare.err")" = 9
+test "$(grep -c "drawn as the bounding box of its collision geometry" "$work/bare.err")" = 5
+test "$(grep -c "has no collision geometry and no mass: not drawn" "$work/bare.err")" = 4
 test "$(field "$work/bare/summary.json" "len(j['robot_file']['warnings'])")" = 9
 
 # A --package-path that is not NAME=DIR, or names no folder: bad input.

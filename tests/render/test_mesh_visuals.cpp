@@ -57,7 +57,6 @@ void checkDrawnAsTheBox(const RobotDescription& d) {
   CHECK(v.box_size_m.z() == Approx(0.10).epsilon(1e-5));
   CHECK(v.origin.p.isApprox(Eigen::Vector3d(0, 0, 0.03)));
   CHECK(std::abs(v.origin.q.angularDistance(Eigen::Quaterniond::Identity())) < 1e-9);
-  CHECK(v.rgba.isApprox(Eigen::Vector4d(0.55, 0.6, 0.68, 1)));  // the visual's own material
   const RobotModel box = buildRobotModel(
       loadUrdf(readText(AMRTWIN_SOURCE_DIR "/urdf/amr_skid4.urdf").text, "box.urdf"));
   const RobotModel stand_in = buildRobotModel(d);

@@ -17,12 +17,14 @@ using namespace amr;
 namespace {
 
 const std::string kSquare = AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml";
+const std::string kRounded = AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml";
 const std::string kPololu = AMRTWIN_SOURCE_DIR "/urdf/motors/pololu_37d_12v_50to1.yaml";
 
 // The default square with the files named absolutely, `drive` set and the motor `motor_file`.
 std::string squareWith(const test::TempDir& dir, const std::string& name, const std::string& drive,
-                       const std::string& motor_file = kPololu) {
-  std::string y = readText(kSquare).text;
+                       const std::string& motor_file = kPololu,
+                       const std::string& world = kSquare) {
+  std::string y = readText(world).text;
   y = test::replaced(y, "../urdf/amr_skid4.urdf", AMRTWIN_SOURCE_DIR "/urdf/amr_skid4.urdf");
   y = test::replaced(y, "../urdf/motors/pololu_37d_12v_50to1.yaml", motor_file);
   y = test::replaced(y, "  viscous_N_s_per_m:", "  drive: " + drive + "\n  viscous_N_s_per_m:");
@@ -47,11 +49,14 @@ std::string pololuPair(const test::TempDir& dir) {
   return dir.write("pololu_pair.yaml", y);
 }
 
-// The chain is a velocity row of the solver, met to its stop criterion: no row's velocity changed
-// by more than √(1e-10 m²/s²) = 1e-5 in the last iteration, and the contact rows solved after the
-// chain in that iteration move each wheel by at most that much again (16 rows: 1.6e-4 rad/s). A
-// side's wheels held to 1e-3 rad/s is the chain; unchained they differ by 0.1-1 rad/s in a turn.
-constexpr double kChainSpeedTolerance_rad_s = 1e-3;
+// The chain is a velocity row the solver meets last in each iteration and without bound, so it
+// leaves its two wheels at one speed up to rounding (1e-16 of ~20 rad/s); its impulse is a torque
+// pair on two parallel joints, which moves neither the base nor so the other side's chain.
+// Measured: 0 exactly. 1e-9 rad/s bounds rounding with margin.
+constexpr double kChainSpeedTolerance_rad_s = 1e-9;
+// Unchained, the two wheels of a side at one voltage turn at different speeds on the rounded
+// square's arcs (measured 1.84 rad/s at most): 0.1 rad/s shows the chain is what holds them.
+constexpr double kUnchainedSpread_rad_s = 0.1;
 
 }  // namespace
 
@@ -112,10 +117,14 @@ TEST_CASE("drive: a per_side motor is sized for both wheels of its side, by hand
 }
 
 TEST_CASE("drive: in Bullet a per_side chain holds a side's wheels at one speed", "[physics]") {
+  // The rounded square's arcs load a side's front and rear wheels unequally (on the sharp
+  // square's in-place turns the robot is symmetric fore and aft and they turn alike unchained).
   const test::TempDir dir("drive-physics");
   double worst[2] = {0, 0};  // per_wheel, per_side: the largest |ω_front − ω_rear| [rad/s]
   for (const int chained : {0, 1}) {
-    const Scenario sc = loadScenario(squareWith(dir, "s.yaml", chained ? "per_side" : "per_wheel"));
+    const Scenario sc =
+        loadScenario(chained ? squareWith(dir, "side.yaml", "per_side", pololuPair(dir), kRounded)
+                             : squareWith(dir, "wheel.yaml", "per_wheel", kPololu, kRounded));
     runPhysics(sc.run, [&](const PhysicsSample& x) {
       const auto& w = x.wheel_speed_rad_s;
       worst[chained] = std::max({worst[chained], std::abs(w[kFrontLeft] - w[kRearLeft]),
@@ -124,5 +133,5 @@ TEST_CASE("drive: in Bullet a per_side chain holds a side's wheels at one speed"
   }
   INFO("per_wheel " << worst[0] << " rad/s, per_side " << worst[1] << " rad/s");
   CHECK(worst[1] < kChainSpeedTolerance_rad_s);
-  CHECK(worst[0] > 100 * kChainSpeedTolerance_rad_s);
+  CHECK(worst[0] > kUnchainedSpread_rad_s);
 }
