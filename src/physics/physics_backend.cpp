@@ -11,7 +11,7 @@ class BulletPlant final : public Plant {
  public:
   explicit BulletPlant(const RunConfig& cfg)
       : robot_(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, cfg.dt_s, cfg.start,
-               cfg.motor.rotor_inertia_kgm2),
+               cfg.motor.rotor_inertia_kgm2, cfg.drive),
         dt_(cfg.dt_s),
         // Viscous drag μv as bearing drag at each wheel, c·(R·ω) per unit rim speed with
         // c = μv/4: μv·v on a straight line and μv·b_eff²·ω in a turn, the extended variant's

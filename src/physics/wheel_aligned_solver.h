@@ -27,6 +27,10 @@
 // round wheels) and the Jacobian from the link's world transform. Chassis contacts keep Bullet's
 // own setup.
 //
+// Joint couplings (btMultiBodyGearConstraint rows between two links of the robot) are rows of the
+// same iteration, solved last in each (Bullet solves its non-contact rows first; last, a chain
+// holds at the exit but for the other chain's last change, the contacts to the residual).
+//
 // It also records, per wheel contact, the impulses the solver found (normal, the two friction
 // rows and rolling friction about the axle), which Bullet does not keep for rolling friction.
 #pragma once
@@ -132,6 +136,13 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   std::vector<int> nonzero_;  // scratch: the dofs of a row's non-zero Jacobian entries
   std::vector<double> rolling_warm_start_;  // per wheel: the last rolling-friction impulse [N·m·s]
   long iterations_ = 0, solves_ = 0;
+
+  // Joint couplings between two links of the robot (a per-side drive's chain, a
+  // btMultiBodyGearConstraint: bullet_robot.h), rows_ from dense_coupling_ on. Bullet files each
+  // row's two sides apart; here a row is their sum: its Jacobian, then its M⁻¹Jᵀ, per row.
+  DenseRow couplingRow(btMultiBodySolverConstraint& c, size_t slot);
+  int dense_coupling_ = 0;
+  std::vector<btScalar> coupling_;
 };
 
 }  // namespace amr

@@ -14,6 +14,10 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
   const double dt = cfg.dt_s;
   const AnalyticCoeffs ff = coefficients(setup.feedforward);
   const MotorIntegrator motor(cfg.motor, dt);
+  // The motors (model/drive_topology.h): one a wheel, or one a side whose torque its chain splits
+  // over the side's two wheels.
+  const double motors_per_side = motorsPerSide(cfg.drive),
+               wheels_per_motor = wheelsPerMotor(cfg.drive);
   RunAccumulator acc(cfg, setup.backend);
   const StateCheck check(cfg, acc.result().backend, setup.contact);
   // One speed controller a side, measuring the side's mean wheel speed and commanding both its
@@ -55,26 +59,31 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
       const int front = side == 0 ? kFrontLeft : kFrontRight,
                 rear = side == 0 ? kRearLeft : kRearRight;
       const double w_side = 0.5 * (plant.wheelSpeed(front) + plant.wheelSpeed(rear));
-      // Two motors a side share the side torque.
+      // The side's motors (one or two) share the side torque.
       side_command[side] = controllers[side].update(
           motor, driver, cfg.gains, side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
-          0.5 * (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm), dt);
+          (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm) / motors_per_side, dt);
     }
-    for (int k = 0; k < kWheels; ++k) {
+    for (int k = 0; k < kWheels; ++k) wheels[k].w_rad_s = plant.wheelSpeed(k);
+    for (int k = 0; k < kWheels; ++k) {  // a side's front wheel first: its motor, if shared
       WheelStep& ws = wheels[k];
-      ws.w_rad_s = plant.wheelSpeed(k);
-      ws.i0_A = current[k];
-      ws.command = side_command[isLeft(k) ? 0 : 1];
       const WheelStep& front = wheels[isLeft(k) ? kFrontLeft : kFrontRight];
-      // A rear motor with its front motor's speed and current (a plant that ties a side's wheels,
-      // as the analytic one does) gives its front motor's step: computed once.
-      if (k != kFrontLeft && k != kFrontRight && ws.w_rad_s == front.w_rad_s &&
-          ws.i0_A == front.i0_A)
+      if (!carriesMotor(cfg.drive, k)) {  // the side's one motor, filed under its front wheel
+        ws.i0_A = front.i0_A;
+        ws.command = front.command;
         ws.motor = front.motor;
-      else
-        ws.motor = motor.step(current[k], ws.command.V, ws.w_rad_s);
-      current[k] = ws.motor.i_end_A;
-      motor_torque[k] = ws.motor.torque_Nm;
+      } else {
+        ws.i0_A = current[k];
+        ws.command = side_command[isLeft(k) ? 0 : 1];
+        // A rear motor with its front motor's speed and current (a plant that ties a side's
+        // wheels, as the analytic one does) gives its front motor's step: computed once.
+        if (&ws != &front && ws.w_rad_s == front.w_rad_s && ws.i0_A == front.i0_A)
+          ws.motor = front.motor;
+        else
+          ws.motor = motor.step(current[k], ws.command.V, motorSpeed(cfg.drive, wheels, k));
+        current[k] = ws.motor.i_end_A;
+      }
+      motor_torque[k] = ws.motor.torque_Nm / wheels_per_motor;  // a chain splits it in two
     }
     plant.step(motor_torque);
   };
@@ -104,8 +113,8 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
       StepSample x{t + dt, tw, {}, {}, {}};
       for (int k = 0; k < kWheels; ++k) {
         x.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
-        x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm;
-        x.electrical_W[k] = wheels[k].command.V * wheels[k].motor.i_mean_A;
+        x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm / wheels_per_motor;
+        x.electrical_W[k] = wheels[k].command.V * wheels[k].motor.i_mean_A / wheels_per_motor;
       }
       observe(x);
     }
