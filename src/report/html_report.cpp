@@ -80,6 +80,38 @@ void verdictSection(std::ostringstream& h, const nlohmann::json& summary) {
 
 }  // namespace
 
+std::string ledgerTable(const std::vector<BackendResult>& results) {
+  std::ostringstream h;
+  h << "<table><tr><th>ledger [J]</th>";
+  for (const auto& r : results) h << "<th>" << esc(r.backend) << "</th>";
+  h << "</tr>\n";
+  auto row = [&](const std::string& label, double EnergyLedger::*field) {
+    h << "<tr><td>" << label << "</td>";
+    for (const auto& r : results) h << "<td>" << num(r.ledger.*field, "%.4f") << "</td>";
+    h << "</tr>\n";
+  };
+  bool battery = false;
+  for (const auto& r : results) battery = battery || r.battery.present;
+  if (battery) {  // the cells' energy, down to what reaches the motors
+    row("chemical energy from the cells", &EnergyLedger::battery_chemical_J);
+    for (const auto& sink : kBatterySinks) row(std::string("&minus; ") + sink.label, sink.field);
+    row("&minus; electrical input (below)", &EnergyLedger::electrical_input_J);
+    h << "<tr><td>= battery residual</td>";
+    for (const auto& r : results)
+      h << "<td>" << num(r.ledger.batteryResidual_J(), "%.4f") << "</td>";
+    h << "</tr>\n";
+  }
+  row("electrical input", &EnergyLedger::electrical_input_J);
+  for (const auto& sink : kLedgerSinks) row(std::string("&minus; ") + sink.label, sink.field);
+  h << "<tr><td>= residual</td>";
+  for (const auto& r : results) h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
+  h << "</tr>\n";
+  row("(wheel work at the axles)", &EnergyLedger::wheel_work_J);
+  row("(regenerated into the bus)", &EnergyLedger::regenerated_J);
+  h << "</table>\n";
+  return h.str();
+}
+
 std::string htmlReport(const std::string& title, const std::vector<ReportSection>& sections,
                        const std::vector<Figure>& comparison) {
   std::ostringstream h;
@@ -134,34 +166,7 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
       << sc.route.waypoints_m.size()
       << " waypoints; the paper's A&middot;s figure with its torque constant "
       << num(sc.run.paper_torque_constant_Nm_per_A, "%.3f") << " N&middot;m/A.</p>\n";
-    h << "<table><tr><th>ledger [J]</th>";
-    for (const auto& r : s.run->results) h << "<th>" << esc(r.backend) << "</th>";
-    h << "</tr>\n";
-    auto row = [&](const std::string& label, double EnergyLedger::*field) {
-      h << "<tr><td>" << label << "</td>";
-      for (const auto& r : s.run->results) h << "<td>" << num(r.ledger.*field, "%.4f") << "</td>";
-      h << "</tr>\n";
-    };
-    bool battery = false;
-    for (const auto& r : s.run->results) battery = battery || r.battery.present;
-    if (battery) {  // the cells' energy, down to what reaches the motors
-      row("chemical energy from the cells", &EnergyLedger::battery_chemical_J);
-      for (const auto& sink : kBatterySinks) row(std::string("&minus; ") + sink.label, sink.field);
-      row("&minus; electrical input (below)", &EnergyLedger::electrical_input_J);
-      h << "<tr><td>= battery residual</td>";
-      for (const auto& r : s.run->results)
-        h << "<td>" << num(r.ledger.batteryResidual_J(), "%.4f") << "</td>";
-      h << "</tr>\n";
-    }
-    row("electrical input", &EnergyLedger::electrical_input_J);
-    for (const auto& sink : kLedgerSinks) row(std::string("&minus; ") + sink.label, sink.field);
-    h << "<tr><td>= residual</td>";
-    for (const auto& r : s.run->results)
-      h << "<td>" << num(r.ledger.residual_J(), "%.4f") << "</td>";
-    h << "</tr>\n";
-    row("(wheel work at the axles)", &EnergyLedger::wheel_work_J);
-    row("(regenerated into the bus)", &EnergyLedger::regenerated_J);
-    h << "</table>\n";
+    h << ledgerTable(s.run->results);
     if (s.run->summary.contains("differences")) {
       h << "<table><tr><th>contact physics against</th><th>charge</th><th>energy</th><th>peak "
            "motor current [A]</th>"

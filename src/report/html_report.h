@@ -14,6 +14,11 @@ struct ReportSection {
   std::vector<Figure> charts, snapshots;  // paths relative to the report's folder
 };
 
+// The energy ledger of one scenario, a column per backend: the electrical input, every sink the
+// residual subtracts (kLedgerSinks) and the residual, so the rows shown add up to it; with a
+// battery, the cells' side above it (kBatterySinks) down to its own residual. One <table>.
+std::string ledgerTable(const std::vector<BackendResult>& results);
+
 std::string htmlReport(const std::string& title, const std::vector<ReportSection>& sections,
                        const std::vector<Figure>& comparison);
 
