@@ -1,0 +1,55 @@
+// Determinism, bit for bit: one standard run (worlds/square_sharp_corners.yaml on every backend)
+// hashed and compared with the hash it gave when this test was written.
+//
+// What is hashed: each backend's summary figures (summary.json's "backends": times, distances,
+// currents, charge, energy, the ledger, poses, verdicts, printed to round-trip precision) and the
+// bytes of timeseries.csv. Neither holds the run folder's path, the scenario file's path or the
+// wall time, so the hash does not depend on where the tree is checked out or when it runs.
+//
+// When this test fails, the numbers of a standard run changed. That is sometimes right (a model,
+// a default or the log format changed on purpose), but the commit must say what changed and why
+// the new numbers are the better ones; a change that was meant to leave the results alone has a
+// bug. To regenerate: run `build/amrtwin_tests "golden*"`, read the new hash from the failure
+// message and paste it into kGoldenHash below, in the same commit as the change and its reason.
+#include <catch2/catch.hpp>
+#include <cinttypes>
+#include <cstdio>
+#include <sstream>
+
+#include "io/run_writer.h"
+#include "io/timeseries_csv.h"
+#include "scenario/scenario.h"
+
+using namespace amr;
+
+namespace {
+// FNV-1a, 64 bit (Fowler, Noll, Vo): a fixed, portable byte hash; std::hash is neither.
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  char b[20];
+  std::snprintf(b, sizeof b, "%016" PRIx64, h);
+  return b;
+}
+
+// The hash of worlds/square_sharp_corners.yaml run by runScenario's default options, taken on
+// the commit that added this test (gcc, x86-64, Debian's Bullet 3.24).
+constexpr const char* kGoldenHash = "ad723f3299a30e07";
+}  // namespace
+
+TEST_CASE("golden run: the sharp-cornered square gives the same figures and log, bit for bit") {
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
+  const ScenarioRun run = runScenario(sc, RunOptions{});
+  REQUIRE(run.results.size() == 4);  // analytic:paper, analytic:extended, physics, tracked
+  std::ostringstream csv;
+  writeTimeseriesCsv(csv, run.results);
+  const std::uint64_t h = fnv1a(csv.str(), fnv1a(run.summary.at("backends").dump()));
+  INFO("figures and log hash " << hex(h) << "; see the comment at the top to regenerate");
+  CHECK(hex(h) == kGoldenHash);
+}
