@@ -5,6 +5,8 @@ include(Catch)
 add_executable(amrtwin_tests
   motor/test_dc_motor.cpp
   motor/test_datasheet.cpp
+  control/test_wheel_controller.cpp
+  control/test_pose_tracker.cpp
   analytic/test_dynamics.cpp
   trajectory/test_trapezoid.cpp
   trajectory/test_route.cpp
@@ -14,6 +16,7 @@ add_executable(amrtwin_tests
   sim/test_log_memory.cpp
   sim/test_motor_sizing.cpp
   sim/test_run_verdict.cpp
+  sim/test_golden_run.cpp
   io/test_bad_input.cpp
   io/test_robot_model.cpp
   urdf/test_urdf_trees.cpp
@@ -29,6 +32,7 @@ add_executable(amrtwin_tests
   render/test_mesh_visuals.cpp
   render/test_camera_framing.cpp
   sweep/test_sweep.cpp
+  report/test_ledger_table.cpp
   experiments/test_paper_experiments.cpp
   battery/test_battery.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_report Catch2::Catch2WithMain PkgConfig::BULLET)
