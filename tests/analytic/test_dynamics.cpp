@@ -10,6 +10,14 @@ using namespace amr;
 namespace {
 using test::easy;
 constexpr double kExact = 1e-12;
+// Hand values with a square root, written to 10 significant digits: 1e-9 is their last digit.
+constexpr double kTenDigits = 1e-9;
+// One forward step of dt = 1e-6 s differenced against the imposed accelerations: the implicit
+// viscous terms make it differ by O(dt) (relative: dt times damping over inertia, under 1e-6),
+// and the difference quotient loses ~1e-16/1e-6 = 1e-10 to rounding; the yaw's, on the smaller
+// inertia, is given ten times the room.
+constexpr double kEulerStepForward = 1e-5;
+constexpr double kEulerStepYaw = 1e-4;
 }  // namespace
 
 TEST_CASE("eqs (16)-(21) as written, by hand") {
@@ -57,8 +65,8 @@ TEST_CASE("extended variant on Coulomb's circle, by hand") {
   const AnalyticParams p = easy(Variant::Extended);
   const InverseResult r = inverseDynamics(p, 1.0, 2.0, 0.5, 1.0);
   CHECK(r.F_total_N == Approx(6.7).epsilon(kExact));
-  CHECK(r.tau_total_Nm == Approx(2.996589695).epsilon(1e-9));
-  CHECK(r.F_right_N == Approx(7.004377677).epsilon(1e-9));
+  CHECK(r.tau_total_Nm == Approx(2.996589695).epsilon(kTenDigits));
+  CHECK(r.F_right_N == Approx(7.004377677).epsilon(kTenDigits));
   // The sides turn about their centres of rotation b_eff from the centre line: (4),(5) with L_eff.
   const AnalyticCoeffs c = coefficients(p);
   const SideSpeeds s = wheelSpeedsFor(1.0, 2.0, c.R_m, c.L_m);
@@ -85,8 +93,8 @@ TEST_CASE("forward (14)-(15) under the inverse torques reproduces the imposed ac
     const InverseResult r = inverseDynamics(p, 1.0, 2.0, 0.5, 1.0);
     const BodyVelocity n =
         forwardStep(coefficients(p), {1.0, 2.0}, r.tau_left_Nm, r.tau_right_Nm, dt);
-    CHECK((n.v_m_s - 1.0) / dt == Approx(0.5).epsilon(1e-5));
-    CHECK((n.w_rad_s - 2.0) / dt == Approx(1.0).epsilon(1e-4));
+    CHECK((n.v_m_s - 1.0) / dt == Approx(0.5).epsilon(kEulerStepForward));
+    CHECK((n.w_rad_s - 2.0) / dt == Approx(1.0).epsilon(kEulerStepYaw));
   }
 }
 
@@ -117,15 +125,23 @@ TEST_CASE(
   const AnalyticParams p = easy(Variant::Extended);  // b_eff = 0.41 m
   // The regularisation over 1e-5 m/s against slips of ω·a = 0.4 m/s: a 1e-10 effect.
   constexpr double kRegularised = 1e-8;
+  // [m/s] In a turn in place the chassis has no lateral slip: zero to the regularisation's 1e-10.
+  constexpr double kNoLateral_m_s = 1e-9;
+  // A yaw acceleration of 1 rad/s² over ω = 2 rad/s moves the rims at least 0.1 % ahead of
+  // ω·b_eff (the friction moment Iz·dω/dt is 8 % of the sliding moment here).
+  constexpr double kYawRampAhead = 1.001;
+  // The arc's centripetal share, v·ω/(μs·g) = 4 %, moves the side speeds' difference by far more
+  // than 0.1 %.
+  constexpr double kArcMovesTrack = 1e-3;
   const SideSlip steady = sideSlip(p, 0.0, 2.0, 0.0, 0.0, {});
   CHECK(steady.u_right_m_s == Approx(2.0 * 0.41).epsilon(kRegularised));
   CHECK(steady.u_left_m_s == Approx(-2.0 * 0.41).epsilon(kRegularised));
-  CHECK(std::abs(steady.v_lateral_m_s) < 1e-9);
+  CHECK(std::abs(steady.v_lateral_m_s) < kNoLateral_m_s);
   // A yaw acceleration needs a friction moment Iz·dω/dt: the wheels spin faster than ω·b_eff.
-  CHECK(sideSlip(p, 0.0, 2.0, 0.0, 1.0, steady).u_right_m_s > 2.0 * 0.41 * 1.001);
+  CHECK(sideSlip(p, 0.0, 2.0, 0.0, 1.0, steady).u_right_m_s > 2.0 * 0.41 * kYawRampAhead);
   // On an arc the centripetal force m·v·ω takes friction from the turn: the chassis slips
   // outwards (to the right in a left turn) and the sides' centres of rotation move.
   const SideSlip arc = sideSlip(p, 0.02, 2.0, 0.0, 0.0, steady);  // v·ω = 4 % of μs·g
-  CHECK(arc.u_right_m_s - arc.u_left_m_s != Approx(2.0 * 0.82).epsilon(1e-3));
+  CHECK(arc.u_right_m_s - arc.u_left_m_s != Approx(2.0 * 0.82).epsilon(kArcMovesTrack));
   CHECK(arc.v_lateral_m_s < 0);
 }

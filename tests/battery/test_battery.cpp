@@ -22,6 +22,23 @@ constexpr double kDischargeTime = 5e-3;
 constexpr double kTimeConstant = 1e-4;
 // Energy across the battery, chemical = terminal + internal loss: the issue's bound.
 constexpr double kBatteryBalance = 1e-6;
+// The RC pair is integrated exactly per step: its voltage against the closed-form exponential is
+// rounding, accumulated over 300 000 steps.
+constexpr double kExactRc = 1e-9;
+// One 1 ms step into a 30 s time constant charges the pair by dt/τ = 3e-5 of I·R1: far below 1 %
+// of the instant R0 drop.
+constexpr double kFirstStepRcShare = 0.01;
+// [W] The current is solved from V_t·I = P in closed form: the power delivered is P to rounding.
+constexpr double kPowerRounding_W = 1e-9;
+// [s] Each mission's drive and dwell end on the 1 ms step grid: three within two steps of the sum.
+constexpr double kStepGrid_s = 2e-3;
+// Missions on a closed route that ends at rest in its start pose repeat the same drive; only the
+// wheel loops' integrators carry over from one to the next, a 0.1 % effect at most.
+constexpr double kRepeatedMission = 1e-3;
+// The standby energy summed step by step against P·t: rounding of the sum.
+constexpr double kSumRounding = 1e-9;
+// Empty: the cutoff voltage is reached within the last 1 % of the charge.
+constexpr double kEmptySoc = 0.01;
 
 BatteryParams flatCell() {
   BatteryParams p;
@@ -81,8 +98,8 @@ TEST_CASE("battery: a current step drops the terminal voltage by R0·I, then the
   b.stepCurrent(I);
   // After one step the pair has charged by I·R1·(1 − e^(−dt/τ)) only.
   const double rc_first_step = I * p.rc[0].R_ohm * (1 - std::exp(-kDt_s / p.rc[0].tau_s));
-  CHECK(V0 - b.terminalVoltage() == Approx(p.R0_ohm * I + rc_first_step).epsilon(1e-9));
-  CHECK(V0 - b.terminalVoltage() - p.R0_ohm * I < 0.01 * p.R0_ohm * I);
+  CHECK(V0 - b.terminalVoltage() == Approx(p.R0_ohm * I + rc_first_step).epsilon(kExactRc));
+  CHECK(V0 - b.terminalVoltage() - p.R0_ohm * I < kFirstStepRcShare * p.R0_ohm * I);
   // Hold the current ten time constants, then release: the overpotential decays as e^(−t/τ).
   for (int k = 0; k < 300000; ++k) b.stepCurrent(I);
   b.stepCurrent(0);
@@ -91,7 +108,7 @@ TEST_CASE("battery: a current step drops the terminal voltage by R0·I, then the
   const double v_start = b.ocv() - b.terminalVoltage();
   CHECK(v_start ==
         Approx(I * p.rc[0].R_ohm * (1 - std::exp(-charged_s / tau)) * std::exp(-kDt_s / tau))
-            .epsilon(1e-9));
+            .epsilon(kExactRc));
   long steps = 0;
   while (b.ocv() - b.terminalVoltage() > v_start * std::exp(-1.0)) {
     b.stepCurrent(0);
@@ -115,7 +132,7 @@ TEST_CASE(
     loss += s.heat_J + s.polarisation_J + s.charge_loss_J;
     input += std::abs(s.chemical_J);
   }
-  CHECK(worst_power_W < 1e-9);  // the terminals deliver the power asked, every step
+  CHECK(worst_power_W < kPowerRounding_W);  // the terminals deliver the power asked, every step
   CHECK(loss > 0);
   CHECK(std::abs(chemical - terminal - loss) <= kBatteryBalance * input);
 }
@@ -164,11 +181,11 @@ TEST_CASE("missions: repeat N counts N, until_soc stops at the first mission bel
     const BackendResult r = runAnalytic(sc.run);
     CHECK(r.battery.missions_completed == 3);
     REQUIRE(r.battery.missions.size() == 3);
-    CHECK(r.duration_s == Approx(3 * (sc.run.profile.duration() + 2)).margin(2e-3));
+    CHECK(r.duration_s == Approx(3 * (sc.run.profile.duration() + 2)).margin(kStepGrid_s));
     // The closed route ends in its start pose, so every mission draws the same energy.
     const auto& m = r.battery.missions;
-    CHECK(m[2].energy_Wh - m[1].energy_Wh == Approx(m[0].energy_Wh).epsilon(1e-3));
-    CHECK(r.ledger.standby_J == Approx(4 * r.duration_s).epsilon(1e-9));
+    CHECK(m[2].energy_Wh - m[1].energy_Wh == Approx(m[0].energy_Wh).epsilon(kRepeatedMission));
+    CHECK(r.ledger.standby_J == Approx(4 * r.duration_s).epsilon(kSumRounding));
   }
   {
     const Scenario sc = loadScenario(
@@ -199,6 +216,6 @@ TEST_CASE("missions: until_empty ends when the pack is empty, mid-mission") {
   const BackendResult r = runAnalytic(cfg);
   CHECK(r.battery.emptied);
   CHECK(r.battery.time_to_empty_s == Approx(r.duration_s));
-  CHECK(r.battery.soc_end < 0.01);
+  CHECK(r.battery.soc_end < kEmptySoc);
   CHECK(r.battery.missions_completed >= 1);
 }

@@ -38,13 +38,18 @@ grep -q "^warning: heavy_square: motor undersized" "$work/stderr" ||
   { echo "FAIL allowed: the sizing figures are not repeated as a warning"; fail=1; }
 python3 - "$work/o2/summary.json" <<'PY' || fail=1
 import json, sys
+# The commanded path length is the profile's closed form: rounding only. The robot that cannot
+# turn drives its four 2 m legs as one straight line: 8 m to within 1 cm (the speed loop's lag at
+# the ramps).
+CLOSED_FORM_M = 1e-9
+DRIVEN_M = 0.01
 j = json.load(open(sys.argv[1]))
 kinds = {w["kind"] for w in j["verdict"]["warnings"]}
 v = j["backends"]["analytic:extended"]["verdict"]
 ok = (not j["verdict"]["ok"] and {"undersized_motor", "goal_missed", "motor_saturation"} <= kinds
       and j["sizing"]["undersized"] and v["achieved"]["time_s"] is None
-      and abs(v["commanded"]["distance_m"] - 8.0) < 1e-9
-      and abs(v["achieved"]["distance_m"] - 8.0) < 0.01)
+      and abs(v["commanded"]["distance_m"] - 8.0) < CLOSED_FORM_M
+      and abs(v["achieved"]["distance_m"] - 8.0) < DRIVEN_M)
 if not ok:
     print("FAIL allowed: summary verdict", json.dumps(j["verdict"]), json.dumps(v))
     sys.exit(1)

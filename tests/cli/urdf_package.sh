@@ -34,7 +34,10 @@ grep -q "note: merged into the body 'base_footprint'" "$work/given.err"
 sum="$work/given/summary.json"
 test "$(field "$sum" "j['robot_file']['warnings']")" = "[]"
 test "$(field "$sum" "round(j['parameters']['robot']['m']['value'], 6)")" = "56.582"
-test "$(field "$sum" "j['backends']['physics']['final_pose_error_m'] < 0.01")" = "True"
+# [m] At the end of its 1 m straight, open loop on contact physics: only the ramps' slip and the
+# speed loop's lag separate it from the goal, millimetres.
+pose_m=0.01
+test "$(field "$sum" "j['backends']['physics']['final_pose_error_m'] < $pose_m")" = "True"
 
 # The scenario's robot.package_paths, relative to it, does the same.
 scenario "$work/p.yaml" "  package_paths: {husky_description: $(realpath --relative-to="$work" "$pkg")}"

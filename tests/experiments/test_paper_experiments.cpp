@@ -12,6 +12,7 @@ namespace {
 constexpr double kSmoothAtMostOfSharp = 0.9;
 // The smooth route lasts 66.1 s against the paper's 65.6 s: the route is amrtwin's, so only 2 %.
 constexpr double kSmoothRouteTimeToPaper = 0.02;
+constexpr double kPaperSmoothRouteDuration_s = 65.6;  // the paper's smooth-turning experiment
 // Pose tracking ends the tight-corner runs within its deadband (5 mm) plus the slip of the last
 // corner it is still correcting (measured 9.8 mm on the rounded square, 10.0 mm on the smooth
 // route, against 92 and 49 mm open loop).
@@ -52,7 +53,8 @@ TEST_CASE("on amrtwin's route the sharp strategy is faster, unlike the paper's (
   const ScenarioRun a = runOf("route_sharp_turns"), b = runOf("route_smooth_turns");
   CHECK(a.results[0].duration_s < b.results[0].duration_s);
   // The smooth route's duration lands near the paper's 65.6 s; the sharp one far below its 86.3 s.
-  CHECK(b.results[0].duration_s == Approx(65.6).epsilon(kSmoothRouteTimeToPaper));
+  CHECK(b.results[0].duration_s ==
+        Approx(kPaperSmoothRouteDuration_s).epsilon(kSmoothRouteTimeToPaper));
 }
 
 TEST_CASE("pose tracking brings the slipping robot back onto the tight smooth corners' path") {

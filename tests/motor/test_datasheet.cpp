@@ -5,16 +5,24 @@
 
 using namespace amr;
 
+namespace {
+// The hand values are written to the digits given (Ra 7, Ke and Kt 6, η 4 significant): each
+// tolerance is half a unit in the last digit or a little more.
+constexpr double kSevenDigits = 1e-6;
+constexpr double kSixDigits = 1e-5;
+constexpr double kFourDigits = 1e-3;
+}  // namespace
+
 TEST_CASE("the Pololu 37D derivation gives the design figures and flags the contradictions") {
   const MotorDatasheet d =
       loadMotorDatasheet(AMRTWIN_SOURCE_DIR "/urdf/motors/pololu_37d_12v_50to1.yaml");
   CHECK(d.stall_torque_Nm == Approx(21 * 0.0980665));
   const MotorDerivation m = deriveMotor(d);
   // By hand: Ra = 12/5.5; Ke = (12 − 0.2·2.1818)/20.944; Kt = 21·0.0980665/5.3.
-  CHECK(m.params.Ra_ohm == Approx(2.181818).epsilon(1e-6));
-  CHECK(m.params.Ke_V_s_per_rad == Approx(0.552118).epsilon(1e-5));
-  CHECK(m.params.Kt_Nm_per_A() == Approx(0.388566).epsilon(1e-5));
-  CHECK(m.params.efficiency == Approx(0.7038).epsilon(1e-3));
+  CHECK(m.params.Ra_ohm == Approx(2.181818).epsilon(kSevenDigits));
+  CHECK(m.params.Ke_V_s_per_rad == Approx(0.552118).epsilon(kSixDigits));
+  CHECK(m.params.Kt_Nm_per_A() == Approx(0.388566).epsilon(kSixDigits));
+  CHECK(m.params.efficiency == Approx(0.7038).epsilon(kFourDigits));
   CHECK(m.params.rotor_inertia_kgm2 == Approx(2500 * 3e-7));
   bool torque_flagged = false, speed_flagged = true, kt_flagged = false;
   for (const auto& c : m.checks) {

@@ -19,6 +19,15 @@ MotorParams pololu() {
 }
 // Machine precision on O(1) quantities, times a few operations.
 constexpr double kExact = 1e-12;
+// Twenty exact steps against the exponential evaluated at once: the steps' rounding accumulates
+// over 20 multiplications by exp(−dt·Ra/La), still below 1e-10.
+constexpr double kTwentySteps = 1e-10;
+// The reference is a 200000-point midpoint rule: its error, (dt/n)²-small, is far below this, but
+// its sum of 2e5 terms rounds to ~1e-11 relative.
+constexpr double kQuadrature = 1e-9;
+// The energy balance of one step is exact in closed form; the three terms' rounding is ~1e-15 of
+// their size, 1e-11 keeps room for i_mean and i²_mean computed separately.
+constexpr double kEnergyBalance = 1e-11;
 }  // namespace
 
 TEST_CASE("stall: 12 V at zero speed settles to V/Ra and, moving, gives the stall torque") {
@@ -50,7 +59,7 @@ TEST_CASE("step response equals the exact exponential at every step, whatever th
     double i = i0;
     for (int k = 1; k <= 20; ++k) {
       i = m.step(i, V, w).i_end_A;
-      CHECK(i == Approx(i_ss + (i0 - i_ss) * std::exp(-k * dt / tau_e)).epsilon(1e-10));
+      CHECK(i == Approx(i_ss + (i0 - i_ss) * std::exp(-k * dt / tau_e)).epsilon(kTwentySteps));
     }
   }
 }
@@ -67,14 +76,14 @@ TEST_CASE("mean and mean-square current over a step match quadrature of the expo
     mean += i / n;
     sq += i * i / n;
   }
-  CHECK(s.i_mean_A == Approx(mean).epsilon(1e-9));
-  CHECK(s.i2_mean_A2 == Approx(sq).epsilon(1e-9));
+  CHECK(s.i_mean_A == Approx(mean).epsilon(kQuadrature));
+  CHECK(s.i2_mean_A2 == Approx(sq).epsilon(kQuadrature));
   // (13) times i, integrated: V·∫i = Ra·∫i² + ½La(i1² − i0²) + Ke·ω·∫i, exactly.
   const double lhs = V * s.i_mean_A * dt;
   const double rhs = p.Ra_ohm * s.i2_mean_A2 * dt +
                      0.5 * p.La_H * (s.i_end_A * s.i_end_A - i0 * i0) +
                      p.Ke_V_s_per_rad * w * s.i_mean_A * dt;
-  CHECK(lhs == Approx(rhs).epsilon(1e-11));
+  CHECK(lhs == Approx(rhs).epsilon(kEnergyBalance));
 }
 
 TEST_CASE("the gearbox loses power in both directions") {

@@ -28,6 +28,12 @@ constexpr double kCoulombBoundRounding = 1e-9;
 // wheels' blocks solved after it in the same iteration turn that slip slightly (0.1 % in angle
 // after 20 iterations, measured).
 constexpr double kSlipAlignmentCos = 0.99;
+// [m/s] A contact counts as sliding above 1 cm/s: below it the slip direction is the solver's
+// residue, not a direction the friction can oppose (the spin-up here slides at ~0.1-1 m/s).
+constexpr double kSlidingSpeed_m_s = 1e-2;
+// The pyramid bounds each axis by μN, so its resultant reaches up to √2·μN on the diagonal; 10 %
+// over Coulomb's bound is far beyond rounding and shows that it is not the circle.
+constexpr double kPyramidBeyondCoulomb = 1.1;
 
 struct InPlace {
   double yaw_rad_s;                                    // measured
@@ -129,7 +135,7 @@ TEST_CASE(
         ratio = std::max(ratio, f / (mu * r.normal_impulse_N_s));
         const btVector3 v = robot.wheelPointVelocity(r.wheel, r.lever_arm);
         const double sl = v.dot(r.dir_rolling), sa = v.dot(r.dir_axle), slip = std::hypot(sl, sa);
-        if (slip > 1e-2 && f > 0)
+        if (slip > kSlidingSpeed_m_s && f > 0)
           min_cos = std::min(
               min_cos, -(r.rolling_impulse_N_s * sl + r.lateral_impulse_N_s * sa) / (f * slip));
       }
@@ -139,5 +145,5 @@ TEST_CASE(
   double cos_circle, cos_pyramid;
   CHECK(worst(ContactLaw::Circle, cos_circle) <= 1.0 + kCoulombBoundRounding);
   CHECK(cos_circle > kSlipAlignmentCos);
-  CHECK(worst(ContactLaw::Pyramid, cos_pyramid) > 1.1);  // up to √2: not Coulomb's law
+  CHECK(worst(ContactLaw::Pyramid, cos_pyramid) > kPyramidBeyondCoulomb);
 }

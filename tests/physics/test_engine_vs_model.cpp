@@ -31,6 +31,12 @@ constexpr double kArcTurningTorque = 0.04;
 constexpr double kArcYawRate = 0.02;
 // Squares: the extended model's charge against contact physics, the design target.
 constexpr double kSquareCharge = 0.05;
+// Steady speed and yaw rate against the command: the PI's integral removes the steady error, and
+// what is left over the averaging window is the contacts' settling, far below 0.1 %.
+constexpr double kSteadySpeed = 1e-3;
+// Contact physics measures every ledger term; 2 % of the energy drawn is the design bound on what
+// the ledger leaves unexplained, 1e-3 is what it achieves.
+constexpr double kLedgerResidualFraction = 0.02;
 
 double wheelTorque(const BackendResult& r, double t0, double t1, int k) {
   return mean(r, t0, t1, [k](const LogRow& x) { return x.torque_Nm[k]; });
@@ -45,7 +51,8 @@ TEST_CASE("straight line at constant speed: wheel torque = (μr·m·g + μv·v)�
   const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;  // 0.01856 N·m
   for (int k = 0; k < kWheels; ++k)
     CHECK(wheelTorque(r, 1.5, 4.0, k) == Approx(expected).epsilon(kStraightTorque));
-  CHECK(mean(r, 1.5, 4.0, [](const LogRow& x) { return x.v_m_s; }) == Approx(0.3).epsilon(1e-3));
+  CHECK(mean(r, 1.5, 4.0, [](const LogRow& x) { return x.v_m_s; }) ==
+        Approx(0.3).epsilon(kSteadySpeed));
 }
 
 TEST_CASE("acceleration ramp: wheel torque = (m_eff·a + μr·m·g + μv·v)·R/4, inertias included") {
@@ -72,7 +79,7 @@ TEST_CASE(
     const BackendResult r = runPhysics(c);
     INFO("heading " << heading);
     CHECK(mean(r, 1.0, 3.0, [](const LogRow& x) { return x.w_rad_s; }) ==
-          Approx(2.0).epsilon(1e-3));
+          Approx(2.0).epsilon(kSteadySpeed));
     for (int k = 0; k < kWheels; ++k)
       CHECK(std::abs(wheelTorque(r, 1.0, 3.0, k)) == Approx(expected).epsilon(kInPlaceTorque));
   }
@@ -115,8 +122,7 @@ TEST_CASE("the 1 m squares: extended charge within 5 % of physics, ledger measur
     const BackendResult &paper = run.results[0], &ext = run.results[1], &phys = run.results[2];
     INFO(file);
     CHECK(phys.charge_Ah == Approx(ext.charge_Ah).epsilon(kSquareCharge));
-    // Contact physics measures every term; 2 % is the design bound, 1e-3 is what it achieves.
-    CHECK(std::abs(phys.ledger.residualFraction()) < 0.02);
+    CHECK(std::abs(phys.ledger.residualFraction()) < kLedgerResidualFraction);
     CHECK(phys.ledger.sliding_friction_J > 0);
     CHECK(phys.ledger.rolling_resistance_J > 0);
     WARN(file << ": paper variant charge " << paper.charge_Ah << " Ah vs physics " << phys.charge_Ah

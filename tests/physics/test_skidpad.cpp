@@ -23,6 +23,9 @@ constexpr double kWideCircleTrack = 0.01;
 // tolerance for the wheel power, 4 %).
 constexpr double kModelTrack = 0.02;
 constexpr double kModelWheelPower = 0.04;
+// The tightest circle's centripetal load takes only 8 % of the friction budget: the sides still
+// slip most of the in-place excess over the geometric track, so at least half of it remains.
+constexpr double kTightCircleKeepsOfExcess = 0.5;
 }  // namespace
 
 TEST_CASE("skidpad, in place: the effective-track ratio is (a²+b²)/b² for the default robot") {
@@ -58,5 +61,5 @@ TEST_CASE(
   }
   // The tightest circle: the centripetal load (8 % of μs·g at 0.1 m) lowers the ratio below both.
   CHECK(r.circles[1].measured.track_ratio < r.circles[2].measured.track_ratio);
-  CHECK(r.circles[1].measured.track_ratio > 1.0 + 0.5 * (coulomb - 1.0));
+  CHECK(r.circles[1].measured.track_ratio > 1.0 + kTightCircleKeepsOfExcess * (coulomb - 1.0));
 }

@@ -8,13 +8,25 @@
 
 using namespace amr;
 
+namespace {
+// The bounding radius is taken from the URDF's visuals, written to 2-3 digits and read as
+// doubles: it is the hand value to rounding, far inside 1e-6.
+constexpr double kUrdfArithmetic = 1e-6;
+// The framing distance is a closed form inverted exactly: rounding only.
+constexpr double kClosedForm = 1e-12;
+// The overview is found by 40 halvings of the distance (to 1e-12 of it): the extreme point lands
+// on the margin far closer than 1e-6 in NDC, and outside it by no more than rounding.
+constexpr double kBisectionNdc = 1e-6;
+constexpr double kRoundingNdc = 1e-9;
+}  // namespace
+
 TEST_CASE("the default robot's bounding radius: its wheels' outer corners") {
   const Scenario sc = loadScenario(kDefaultScenario);
   // The wheel visual, a cylinder r = 0.06, length 0.04 turned onto y, at (±0.10, ±0.14, 0): its
   // bounding box corner (0.16, 0.16, 0.06) reaches farther than the chassis box (0.18, 0.10,
   // 0.08) and the sphere collisions (|(0.10, 0.14)| + 0.06 = 0.232).
   CHECK(robotBoundingRadius(sc.run.robot.description) ==
-        Approx(std::sqrt(0.16 * 0.16 + 0.16 * 0.16 + 0.06 * 0.06)).epsilon(1e-6));
+        Approx(std::sqrt(0.16 * 0.16 + 0.16 * 0.16 + 0.06 * 0.06)).epsilon(kUrdfArithmetic));
 }
 
 TEST_CASE("a sphere at its framing distance spans the asked fraction of the image") {
@@ -27,8 +39,8 @@ TEST_CASE("a sphere at its framing distance spans the asked fraction of the imag
     // tan(asin(r/d))/tan(half) of the half-side along the narrower field of view.
     const double half_y = 22.5 * M_PI / 180,
                  half = std::min(half_y, std::atan(std::tan(half_y) * aspect));
-    CHECK(std::tan(std::asin(r / d)) / std::tan(half) == Approx(fill).epsilon(1e-12));
-    CHECK((c.eye_m - c.target_m).norm() == Approx(d).epsilon(1e-12));
+    CHECK(std::tan(std::asin(r / d)) / std::tan(half) == Approx(fill).epsilon(kClosedForm));
+    CHECK((c.eye_m - c.target_m).norm() == Approx(d).epsilon(kClosedForm));
   }
 }
 
@@ -43,8 +55,8 @@ TEST_CASE("an overview holds every framed point, and closer it would not") {
     REQUIRE(c.project(p, x, y));
     worst = std::max({worst, std::abs(2 * x / 640 - 1), std::abs(2 * y / 480 - 1)});
   }
-  CHECK(worst <= 1 - margin + 1e-9);
-  CHECK(worst >= 1 - margin - 1e-6);  // tight: one point sits on the margin
+  CHECK(worst <= 1 - margin + kRoundingNdc);
+  CHECK(worst >= 1 - margin - kBisectionNdc);  // tight: one point sits on the margin
   // Every point in front of the camera, and inside its far plane.
   for (const auto& p : pts) CHECK((c.view() * p.homogeneous()).z() < -c.near_m);
   for (const auto& p : pts) CHECK((c.view() * p.homogeneous()).z() > -c.far_m);

@@ -14,6 +14,10 @@
 using namespace amr;
 
 namespace {
+// Per channel, of 255: the mesh and the box are the same top face under the same light, but the
+// mesh's triangulated normals and supersampled edges shade it a little differently.
+constexpr int kSameShade = 8;
+
 std::string withChassisMesh(const std::string& file) {
   std::string u = readText(AMRTWIN_SOURCE_DIR "/urdf/amr_skid4.urdf").text;
   return test::replaced(u, "<geometry><box size=\"0.36 0.20 0.10\"/></geometry>\n      <material",
@@ -39,10 +43,10 @@ TEST_CASE("a mesh chassis is drawn where the box chassis is") {
   double x, y;
   REQUIRE(cam.project({0.1, 0.05, 0.14}, x, y));
   for (int c = 0; c < 3; ++c)
-    CHECK(std::abs(int(ia.at(int(x), int(y))[c]) - int(ib.at(int(x), int(y))[c])) <= 8);
+    CHECK(std::abs(int(ia.at(int(x), int(y))[c]) - int(ib.at(int(x), int(y))[c])) <= kSameShade);
   REQUIRE(cam.project({0.0, 0.45, 0.0}, x, y));  // the floor beside the robot is floor in both
   for (int c = 0; c < 3; ++c)
-    CHECK(std::abs(int(ia.at(int(x), int(y))[c]) - int(ib.at(int(x), int(y))[c])) <= 8);
+    CHECK(std::abs(int(ia.at(int(x), int(y))[c]) - int(ib.at(int(x), int(y))[c])) <= kSameShade);
 }
 
 TEST_CASE(

@@ -27,6 +27,11 @@ int diff(const Image& a, const Image& b, int x, int y) {
 }
 // Supersampled edges blend a pixel or two; a pixel this far from any edge is one colour.
 constexpr int kSameColour = 6;
+// The robot against the floor it hides: a summed RGB difference above 60 of 765 is a different
+// surface, ten times what blending or lighting noise gives (kSameColour).
+constexpr int kOtherSurface = 60;
+// The chassis is blue-grey: its blue channel 15 above its red, which the grey floor is not.
+constexpr int kBlueOverRed = 15;
 }  // namespace
 
 TEST_CASE("the robot appears at the pixel its pose projects to, and only there") {
@@ -40,9 +45,9 @@ TEST_CASE("the robot appears at the pixel its pose projects to, and only there")
   double x, y;
   REQUIRE(cam.project({0.3, 0.6, 0.06 + 0.03 + 0.05}, x, y));
   const int px = static_cast<int>(x), py = static_cast<int>(y);
-  CHECK(diff(empty, with, px, py) > 60);
+  CHECK(diff(empty, with, px, py) > kOtherSurface);
   const uint8_t* c = with.at(px, py);  // the chassis' blue-grey, lit from above
-  CHECK(int(c[2]) > int(c[0]) + 15);
+  CHECK(int(c[2]) > int(c[0]) + kBlueOverRed);
   // Far from the robot the two images agree.
   double fx, fy;
   REQUIRE(cam.project({1.0, 0.1, 0.0}, fx, fy));
@@ -60,7 +65,7 @@ TEST_CASE("a snapshot at another pose differs where the robot moved, and nowhere
   for (const auto& p : {Eigen::Vector3d(0.2, 0.2, 0.12), Eigen::Vector3d(0.8, 0.7, 0.12)}) {
     double x, y;
     REQUIRE(cam.project(p, x, y));
-    CHECK(diff(a, b, static_cast<int>(x), static_cast<int>(y)) > 60);
+    CHECK(diff(a, b, static_cast<int>(x), static_cast<int>(y)) > kOtherSurface);
   }
   CHECK(diff(a, b, 5, 5) <= kSameColour);  // the far floor
 }

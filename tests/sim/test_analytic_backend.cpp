@@ -20,6 +20,20 @@ constexpr double kAnalyticLedgerClosure = 1e-3;
 constexpr double kModelMatchedTorque = 5e-3;
 // Tracking with a model-matched feed-forward: sub-millimetre at the end of a 4 m square.
 constexpr double kModelMatchedPose_m = 1e-3;
+// ... and so the distance driven is the commanded path length to 0.4 mm in 4 m.
+constexpr double kModelMatchedDistance = 1e-4;
+// [A] The squares accelerate at 0.5 m/s² and turn at 6 rad/s² within the motors' limits: no motor
+// current reaches the stall current V/Ra = 12 V / 2.18 Ω = 5.5 A.
+constexpr double kBelowStall_A = 5.5;
+// The skid moment ratio of the two variants is the geometric one; 1 % covers the extended
+// model's side slip, which shifts a little sliding into the yaw ramps.
+constexpr double kSkidMomentRatioMargin = 1.01;
+// [m] Wheels held at 20.9 of 26.7 rad/s on 1 m legs fall behind the commanded pose by
+// decimetres: 5 cm RMS is far above any tracking error of a profile the motors can follow.
+constexpr double kSaturatedPathDeviation_m = 0.05;
+// 5 kg on the 8 kg robot adds 62 % to every load-proportional loss (rolling, sliding, inertia);
+// the load-independent no-load current keeps the charge's rise lower, but above 20 %.
+constexpr double kFiveKgMoreCharge = 1.2;
 
 RunOptions analyticOnly() {
   RunOptions o;
@@ -46,9 +60,9 @@ TEST_CASE("both squares: ledger closes, tracking is tight, paper figure matches 
       CHECK(std::abs(r.ledger.residualFraction()) < kAnalyticLedgerClosure);
       CHECK(r.final_pose_error_m < kModelMatchedPose_m);
       CHECK(r.saturation.empty());
-      CHECK(r.distance_m == Approx(commandedDistance(sc)).epsilon(1e-4));
+      CHECK(r.distance_m == Approx(commandedDistance(sc)).epsilon(kModelMatchedDistance));
       CHECK(r.energy_Wh == Approx(r.charge_Ah * sc.run.driver.supply_V));
-      CHECK(r.peak_motor_current_A < 5.5);
+      CHECK(r.peak_motor_current_A < kBelowStall_A);
     }
     const double block = run.summary["paper_block"]["paper_integrated_torque_Nms"];
     CHECK(run.results[0].backend == "analytic:paper");
@@ -64,7 +78,7 @@ TEST_CASE("the extended variant costs less than the paper's on this robot, for k
   const ScenarioRun run = runScenario(sc, analyticOnly());
   CHECK(run.results[1].ledger.sliding_friction_J <
         run.results[0].ledger.sliding_friction_J * (0.10 * std::hypot(0.10, 0.14) / (0.14 * 0.14)) *
-            1.01);
+            kSkidMomentRatioMargin);
   CHECK(run.results[1].charge_Ah < run.results[0].charge_Ah);
 }
 
@@ -83,12 +97,12 @@ TEST_CASE("a profile faster than the motors can follow is flagged, not silently 
   const BackendResult r = runAnalytic(sc.run);
   REQUIRE_FALSE(r.saturation.empty());
   CHECK(r.saturation.front().kind == "voltage");
-  CHECK(r.path_deviation_rms_m > 0.05);
+  CHECK(r.path_deviation_rms_m > kSaturatedPathDeviation_m);
 }
 
 TEST_CASE("a heavier robot draws more charge over the same route") {
   Scenario sc = loadScenario(kRounded);
   const double base = runAnalytic(sc.run).charge_Ah;
   sc.run.analytic.m_kg += 5.0;
-  CHECK(runAnalytic(sc.run).charge_Ah > base * 1.2);
+  CHECK(runAnalytic(sc.run).charge_Ah > base * kFiveKgMoreCharge);
 }

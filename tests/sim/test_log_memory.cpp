@@ -13,6 +13,8 @@ using namespace amr;
 
 namespace {
 const std::string kSharp = AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml";
+// [bytes] The compared CSVs hold a whole log (thousands of rows), not two empty files.
+constexpr size_t kWholeLog_bytes = 100000;
 
 // The sharp square's route driven `laps` times over, logged every step.
 RunConfig lapsLoggedEveryStep(int laps) {
@@ -56,10 +58,10 @@ TEST_CASE("timeseries from the spool equals timeseries from memory, byte for byt
   cfg.max_kept_log_rows = 100;
   const BackendResult spooled = runAnalytic(cfg);
   REQUIRE(spooled.full_log);
-  CHECK(spooled.log.size() <= 100);
+  CHECK(spooled.log.size() <= static_cast<size_t>(cfg.max_kept_log_rows));
   CHECK(spooled.full_log->size() == static_cast<long>(in_memory.log.size()));
   const std::string a = csvOf(in_memory), b = csvOf(spooled);
-  CHECK(a.size() > 100000);
+  CHECK(a.size() > kWholeLog_bytes);
   CHECK(a == b);
   CHECK(csvOf(spooled) == b);  // the spool reads again from its start
 }

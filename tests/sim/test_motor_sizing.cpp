@@ -12,6 +12,18 @@
 using namespace amr;
 
 namespace {
+// The sizing is closed-form arithmetic on the same numbers as the hand values: rounding only.
+constexpr double kSameArithmetic = 1e-9;
+// The hand values take the URDF's inertias as printed, to 6 significant digits, where the loader
+// sums the links' own tensors: the gain (one inertia) agrees to 1e-5, the turning torque (Iz and
+// the wheels' parallel-axis terms added up, then scaled by b_eff²) to 1e-4.
+constexpr double kUrdfDigits = 1e-4;
+constexpr double kUrdfDigitsGains = 1e-5;
+// The bundled motor is far too small for the 44 kg robot's turn (7.1 N·m against a 2.06 N·m
+// stall torque) and the 24 V motor far enough (43 N·m): the checks ask for a factor 3 and 5, so
+// neither verdict hangs on a detail of the model.
+constexpr double kFarUndersized = 3.0;
+constexpr double kFarAdequate = 5.0;
 
 const std::string kHeavy = AMRTWIN_SOURCE_DIR "/tests/sizing/heavy_square.yaml";
 
@@ -55,8 +67,8 @@ TEST_CASE("sizing: the 44 kg robot with the bundled motor is undersized turning 
   const Pololu p;
   const Heavy h;
   CHECK(s.supply_V == 12);  // no driver.supply_V: the datasheet's nominal voltage
-  CHECK(s.stall_torque_Nm == Approx(p.tau_stall).epsilon(1e-9));
-  CHECK(s.no_load_speed_rad_s == Approx(p.w0).epsilon(1e-9));
+  CHECK(s.stall_torque_Nm == Approx(p.tau_stall).epsilon(kSameArithmetic));
+  CHECK(s.no_load_speed_rad_s == Approx(p.w0).epsilon(kSameArithmetic));
 
   // In place at the profile's 1 rad/s and 2 rad/s², Coulomb's circle: sliding moment
   // μ·m·g·a·√(a²+b²)/b, rolling μr·m·g·b_eff, Iz_eff·α; side torque R·M/L_eff, two motors a side.
@@ -70,14 +82,14 @@ TEST_CASE("sizing: the 44 kg robot with the bundled motor is undersized turning 
   const double w_wheel = 1.0 * b_eff / h.R;
   CHECK(turn.w_rad_s == 1.0);
   CHECK(turn.dw_rad_s2 == 2.0);
-  CHECK(turn.torque_needed_Nm == Approx(tau).epsilon(1e-4));  // URDF values to 6 digits
-  CHECK(turn.speed_needed_rad_s == Approx(w_wheel).epsilon(1e-9));
+  CHECK(turn.torque_needed_Nm == Approx(tau).epsilon(kUrdfDigits));
+  CHECK(turn.speed_needed_rad_s == Approx(w_wheel).epsilon(kSameArithmetic));
   // The motor at 12 V and that speed: η·Ke·(V − Ke·ω)/Ra − τf.
   CHECK(turn.torque_available_Nm ==
-        Approx(p.eta * p.Ke * (p.V - p.Ke * w_wheel) / p.Ra - p.tau_f).epsilon(1e-9));
+        Approx(p.eta * p.Ke * (p.V - p.Ke * w_wheel) / p.Ra - p.tau_f).epsilon(kSameArithmetic));
   CHECK(!turn.ok);
-  CHECK(turn.torque_needed_Nm > 3 * s.stall_torque_Nm);  // 7.1 N·m against 2.06
-  CHECK(turn.speed_available_rad_s == 0);                // beyond the stall torque
+  CHECK(turn.torque_needed_Nm > kFarUndersized * s.stall_torque_Nm);
+  CHECK(turn.speed_available_rad_s == 0);  // beyond the stall torque
 
   const std::string report = sizingReport(s, sc.run.name, sc.motor_path);
   CHECK(report.find("in-place turn") != std::string::npos);
@@ -87,8 +99,9 @@ TEST_CASE("sizing: the 44 kg robot with the bundled motor is undersized turning 
   // Straight at 0.5 m/s and 0.5 m/s²: (m + 4J/R²)·a + μr·m·g over four motors, easy.
   const SizingPoint& acc = sizingCase(s, SizingCase::Acceleration);
   CHECK(acc.torque_needed_Nm ==
-        Approx(((h.m + 4 * J / (h.R * h.R)) * 0.5 + h.mu_r * h.m * h.g) * h.R / 4).epsilon(1e-9));
-  CHECK(acc.speed_needed_rad_s == Approx(0.5 / h.R).epsilon(1e-12));
+        Approx(((h.m + 4 * J / (h.R * h.R)) * 0.5 + h.mu_r * h.m * h.g) * h.R / 4)
+            .epsilon(kSameArithmetic));
+  CHECK(acc.speed_needed_rad_s == Approx(0.5 / h.R).epsilon(kSameArithmetic));
   CHECK(acc.ok);
 }
 
@@ -100,7 +113,7 @@ TEST_CASE("sizing: an adequate motor is accepted, at its own rated voltage", "[s
   CHECK_FALSE(s.undersized());
   CHECK(sizingReport(s, sc.run.name, sc.motor_path).empty());
   const SizingPoint& turn = sizingCase(s, SizingCase::InPlaceTurn);
-  CHECK(turn.torque_available_Nm > 5 * turn.torque_needed_Nm);  // 43 N·m against 7.1
+  CHECK(turn.torque_available_Nm > kFarAdequate * turn.torque_needed_Nm);
 }
 
 TEST_CASE("sizing: the shipped worlds' motors suffice", "[sizing]") {
@@ -124,8 +137,8 @@ TEST_CASE("sizing: wheel PI gains derived from the motor and the wheel's inertia
   const double J = std::min(h.m * h.R * h.R / 4, h.Iz * h.R * h.R / (4 * h.b * h.b)) + h.J_wheel +
                    100e-7 * 30 * 30;
   const double tau_m = J * Ra / (Kt * Ke);
-  CHECK(sc.run.gains.Kp_V_per_rad_s == Approx(4 * Ke).epsilon(1e-9));
-  CHECK(sc.run.gains.Ki_V_per_rad == Approx(4 * Ke / tau_m).epsilon(1e-5));  // Iz to 6 digits
+  CHECK(sc.run.gains.Kp_V_per_rad_s == Approx(4 * Ke).epsilon(kSameArithmetic));
+  CHECK(sc.run.gains.Ki_V_per_rad == Approx(4 * Ke / tau_m).epsilon(kUrdfDigitsGains));
   CHECK(sc.run.driver.supply_V == 24);
   CHECK(sc.derived_defaults.size() == 3);
   // A given Kp keeps the rule's Ki = Kp/τm.
@@ -133,5 +146,5 @@ TEST_CASE("sizing: wheel PI gains derived from the motor and the wheel's inertia
       "kp.yaml", test::replaced(readText(dir.path("heavy_big.yaml")).text,
                                 "limits:", "controller:\n  Kp_V_per_rad_s: 5.0\nlimits:")));
   CHECK(given.run.gains.Kp_V_per_rad_s == 5.0);
-  CHECK(given.run.gains.Ki_V_per_rad == Approx(5.0 / tau_m).epsilon(1e-5));
+  CHECK(given.run.gains.Ki_V_per_rad == Approx(5.0 / tau_m).epsilon(kUrdfDigitsGains));
 }

@@ -11,6 +11,11 @@ using namespace amr;
 
 namespace {
 const std::string kSharp = AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml";
+// The commanded path length is the profile's pieces summed in closed form: rounding only.
+constexpr double kClosedForm = 1e-12;
+// The distance driven by the extended model against the commanded 4 m: the speed loop's lag at
+// each of the eight ramps and the corners' side slip, millimetres in all.
+constexpr double kDrivenDistance = 1e-3;
 
 bool has(const BackendResult& r, const std::string& kind) {
   for (const auto& w : r.warnings)
@@ -60,8 +65,8 @@ TEST_CASE("verdict: the sharp square arrives, time and distance beside the comma
   const BackendResult r = runAnalytic(cfg);
   CHECK(r.warnings.empty());
   CHECK(r.commanded_duration_s == cfg.profile.duration());
-  CHECK(r.commanded_distance_m == Approx(4.0).epsilon(1e-12));  // four 1 m legs
-  CHECK(r.distance_m == Approx(4.0).epsilon(1e-3));
+  CHECK(r.commanded_distance_m == Approx(4.0).epsilon(kClosedForm));  // four 1 m legs
+  CHECK(r.distance_m == Approx(4.0).epsilon(kDrivenDistance));
   REQUIRE(r.arrived);
   // The last leg ends at the goal on its heading: the robot enters 0.14 m of it 0.05 m before
   // braking at 0.3 m/s (0.1667 s), then brakes from 0.3 m/s at 0.5 m/s² (0.6 s, 0.09 m).

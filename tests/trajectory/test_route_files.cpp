@@ -22,6 +22,8 @@ constexpr double kClosure_m = 1e-6;
 // The same integration's heading: the midpoint rule errs by up to α·dt²/8 (5e-9 rad at 4 rad/s²,
 // 0.1 ms) at each piece boundary inside a step; about 20 boundaries.
 constexpr double kHeadingClosure_rad = 1e-7;
+// Speeds and times of a profile built from closed forms (d/v + v/a, √(a·d)): rounding only.
+constexpr double kClosedForm = 1e-12;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -73,7 +75,7 @@ Route line3(Strategy s) {
 double peakSpeed(const Profile& p, double t0, double t1) {
   double v = 0;
   for (const ProfilePiece& q : p.pieces())
-    if (q.t0_s >= t0 - 1e-12 && q.t0_s + q.duration_s <= t1 + 1e-12)
+    if (q.t0_s >= t0 - kClosedForm && q.t0_s + q.duration_s <= t1 + kClosedForm)
       v = std::max({v, q.v0_m_s, q.v0_m_s + q.a_m_s2 * q.duration_s});
   return v;
 }
@@ -118,14 +120,14 @@ TEST_CASE("an edge's maxSpeed caps its leg: the trapezoid under min(v_max, maxSp
   // Leg 0: 2 m at 0.4 m/s, a = 0.3: T = d/v + v/a (it cruises: d > v²/a). Leg 1 uncapped: a
   // triangle to sqrt(a·d) = 0.775 m/s < 0.8, T = 2·sqrt(d/a).
   const double t_leg0 = 2 / 0.4 + 0.4 / 0.3;
-  CHECK(peakSpeed(p, 0, t_leg0) == Approx(0.4).epsilon(1e-12));
+  CHECK(peakSpeed(p, 0, t_leg0) == Approx(0.4).epsilon(kClosedForm));
   const double t_turn = p.events()[1].t_s;  // "corner 1"
-  CHECK(t_turn == Approx(t_leg0).epsilon(1e-12));
-  CHECK(peakSpeed(p, t_turn, p.duration()) == Approx(std::sqrt(0.3 * 2)).epsilon(1e-12));
+  CHECK(t_turn == Approx(t_leg0).epsilon(kClosedForm));
+  CHECK(peakSpeed(p, t_turn, p.duration()) == Approx(std::sqrt(0.3 * 2)).epsilon(kClosedForm));
   // The rest (the turn and leg 1) is the uncapped route's, whose leg 0 is the triangle.
   const Profile uncapped = buildProfile(line3(Strategy::Sharp), lim);
   CHECK(p.duration() - t_leg0 ==
-        Approx(uncapped.duration() - 2 * std::sqrt(2 / 0.3)).epsilon(1e-12));
+        Approx(uncapped.duration() - 2 * std::sqrt(2 / 0.3)).epsilon(kClosedForm));
 }
 
 TEST_CASE("smooth corners pass at the speed both legs allow, and the path still closes") {
@@ -135,9 +137,9 @@ TEST_CASE("smooth corners pass at the speed both legs allow, and the path still 
   r.legs[1].v_max_m_s = 0.1;
   const Profile p = buildProfile(r, lim);
   const double t_corner = p.events()[1].t_s;
-  CHECK(p.sample(t_corner + 1e-6).v_m_s == Approx(0.1).epsilon(1e-12));
-  CHECK(peakSpeed(p, 0, t_corner) == Approx(0.3).epsilon(1e-12));
-  CHECK(peakSpeed(p, t_corner, p.duration()) == Approx(0.1).epsilon(1e-12));
+  CHECK(p.sample(t_corner + 1e-6).v_m_s == Approx(0.1).epsilon(kClosedForm));
+  CHECK(peakSpeed(p, 0, t_corner) == Approx(0.3).epsilon(kClosedForm));
+  CHECK(peakSpeed(p, t_corner, p.duration()) == Approx(0.1).epsilon(kClosedForm));
   const Pose2 end = integrateCommand(p, {0, 0, 0}, 1e-4);
   CHECK(std::hypot(end.x_m - 2, end.y_m - 2) < kClosure_m);
   // An edge's maxRotationSpeed caps the corner's yaw rate.
@@ -146,7 +148,7 @@ TEST_CASE("smooth corners pass at the speed both legs allow, and the path still 
   const Profile q = buildProfile(r, lim);
   double w = 0;
   for (const ProfilePiece& piece : q.pieces()) w = std::max(w, std::abs(piece.w0_rad_s));
-  CHECK(w == Approx(1.0).epsilon(1e-12));
+  CHECK(w == Approx(1.0).epsilon(kClosedForm));
   // No rotation allowed on a leg a smooth corner turns on: refused, naming the leg's waypoint.
   r.legs[0] = LegLimits{};
   r.legs[0].rotation_allowed = false;

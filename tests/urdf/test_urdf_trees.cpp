@@ -45,6 +45,8 @@ InputError refusal(const test::TempDir& dir, const std::string& xml, const UrdfO
 
 // Lumped figures are sums of a few products of the file's decimals: 1e-6 relative is rounding.
 constexpr double kHandArithmetic = 1e-6;
+// [m] A value that is zero by symmetry, summed from terms of order 0.1 m: rounding only.
+constexpr double kSymmetricZero_m = 1e-12;
 
 }  // namespace
 
@@ -95,7 +97,7 @@ TEST_CASE("urdf: wheels under fixed chains in rotated frames (axle -> hub -> tyr
   // CoM: x = (0.5 * 0.1 + 0.1 * 0.1) / 14.6, y = 0 by symmetry.
   const double xc = 0.06 / 14.6;
   CHECK(m.com_B_m.x() == Approx(xc).epsilon(kHandArithmetic));
-  CHECK(m.com_B_m.y() == Approx(0).margin(1e-12));
+  CHECK(m.com_B_m.y() == Approx(0).margin(kSymmetricZero_m));
   // Iz about the origin: body 0.2; lidar 0.0005 + 0.5 * 0.1^2; rotor 0.0001 + 0.1 * 0.1^2; each
   // corner: axle 0.0002 + 0.2 (0.15^2 + 0.25^2), hub 0.0004 + 0.3 (0.15^2 + 0.26^2), tyre
   // 0.0017333 + 1.0 (0.15^2 + 0.27^2) (their izz is about the mount's z = the body's z); then
@@ -147,12 +149,18 @@ TEST_CASE("urdf: an off-diagonal chassis inertia loads and stays level in Bullet
   CHECK(std::abs(b.R_WB[2][1]) < kLevel_rad);
   CHECK(std::abs(b.R_WB[0][1]) < kLevel_rad);
   // The CoM where the description puts it, 0.1 m above the axle at wheel radius.
-  CHECK(b.com_W.z() == Approx(0.2).margin(1e-3));  // 1 mm: static deflection m g / 4k = 0.6 mm
+  // [m] 1 mm: the contact springs' static deflection m·g/4k is 0.6 mm.
+  constexpr double kRestHeight_m = 1e-3;
+  CHECK(b.com_W.z() == Approx(0.2).margin(kRestHeight_m));
   // Equal torques drive it straight: ixz couples pitch with roll, not with yaw.
   for (int s = 0; s < 1000; ++s) robot.step({0.5, 0.5, 0.5, 0.5});
-  CHECK(robot.forwardSpeed() > 0.1);
-  CHECK(std::abs(robot.pose().theta_rad) < 1e-6);
-  CHECK(std::abs(robot.pose().y_m) < 1e-6);
+  // [m/s] 0.5 N·m a wheel for 1 s: well past 0.1 m/s, so the straightness below means something.
+  constexpr double kMoving_m_s = 0.1;
+  // [rad, m] A yaw coupling from ixz would turn it by degrees; the symmetric solve leaves rounding.
+  constexpr double kStraight = 1e-6;
+  CHECK(robot.forwardSpeed() > kMoving_m_s);
+  CHECK(std::abs(robot.pose().theta_rad) < kStraight);
+  CHECK(std::abs(robot.pose().y_m) < kStraight);
 }
 
 TEST_CASE("urdf: package:// visuals with and without the package") {
@@ -246,7 +254,10 @@ TEST_CASE("urdf: a mesh collision on the body becomes its convex hull") {
   BulletRobot robot(m, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0}, 0.0);
   for (int s = 0; s < 300; ++s) robot.step({0, 0, 0, 0});
   // On its wheels, the hull 0.1 + 0.05 - 0.05 = 0.1 m clear of the floor: at rest.
-  CHECK(robot.base().v_W.length() < 1e-4);
+  // [m/s] Settled on its springs after 0.3 s; a hull through the floor would be thrown up at
+  // metres per second.
+  constexpr double kAtRest_m_s = 1e-4;
+  CHECK(robot.base().v_W.length() < kAtRest_m_s);
 }
 
 TEST_CASE("urdf: xacro leftovers resolved as xacro would, the rest refused with its line") {
@@ -356,7 +367,9 @@ TEST_CASE(
   const std::string xml =
       test::replaced(text("massless_root.urdf"), "</robot>", extra + "</robot>");
   const RobotModel m = model(xml, dir.write("robot.urdf", xml));
-  CHECK(m.Iz_kgm2 > 11);
+  // [kg·m²] 11 links of 1 kg·m² on top of the robot's 0.636: more than 11 whatever the rest.
+  constexpr double kElevenPlaceholders_kgm2 = 11.0;
+  CHECK(m.Iz_kgm2 > kElevenPlaceholders_kgm2);
   CHECK(mentions(m.description.warnings, "link 'sensor_0': ixx = iyy = izz = 1 kg*m^2 on 0.1 kg"));
   CHECK(mentions(m.description.warnings, "link 'sensor_10'"));
   CHECK(mentions(m.warnings, "yaw inertia Iz"));  // 15x the plate of the footprint
