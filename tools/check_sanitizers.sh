@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (every UB report fatal), in
 # build-asan/, built with warnings as errors. Leak checking stays off: Mesa's llvmpipe keeps its JIT state until exit.
-# cli.run_default (the four experiments twice, ~4 min under ASan) is left to the plain build: its
+# cli.run_default (the four experiments and one again, minutes under ASan) is left to the plain build: its
 # code paths are the other tests' paths.
 # Usage: tools/check_sanitizers.sh      (after tools/setup.sh)
 set -euo pipefail
