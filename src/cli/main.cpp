@@ -229,9 +229,12 @@ int main(int argc, char** argv) {
   sweep
       ->add_option("--param", sw.param,
                    "cruise_speed [m/s], corner_radius [m], payload [kg], floor_friction, "
-                   "battery_capacity [Ah], battery_preset (index) or standby [W]")
+                   "battery_capacity [Ah], battery_preset (names) or standby [W]")
       ->required();
-  sweep->add_option("--values", sw.values, "FROM:TO:COUNT or a,b,c (SI units)")->required();
+  sweep
+      ->add_option("--values", sw.values,
+                   "FROM:TO:COUNT or a,b,c (SI units; preset names for battery_preset)")
+      ->required();
   sweep->add_option("--param2", sw.param2, "a second parameter (grid)");
   sweep->add_option("--values2", sw.values2, "its values");
   sweep->add_option("--backend", sw.backend, "analytic, physics or both")

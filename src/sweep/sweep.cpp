@@ -90,6 +90,48 @@ std::vector<double> parseValues(const std::string& spec) {
   return v;
 }
 
+namespace {
+std::string presetList() {
+  std::string s;
+  for (const auto& n : batteryPresetNames()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+}  // namespace
+
+double batteryPresetIndex(const std::string& name) {
+  const auto names = batteryPresetNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw std::invalid_argument("'" + name + "' is not a built-in battery preset (" + presetList() +
+                                ")");
+  return static_cast<double>(it - names.begin());
+}
+
+std::string axisValueText(SweepParam p, double x) {
+  const auto names =
+      p == SweepParam::BatteryPreset ? batteryPresetNames() : std::vector<std::string>{};
+  const bool index = x >= 0 && x < static_cast<double>(names.size()) && x == std::floor(x);
+  return index ? names[static_cast<size_t>(x)] : showNumber(x);
+}
+
+std::vector<double> parseAxisValues(SweepParam p, const std::string& spec) {
+  if (p != SweepParam::BatteryPreset) return parseValues(spec);
+  std::vector<double> v;
+  std::string name;
+  std::istringstream in(spec);
+  while (std::getline(in, name, ',')) {
+    try {
+      v.push_back(batteryPresetIndex(name));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("sweep values '" + spec + "': " + e.what());
+    }
+  }
+  if (spec.empty() || spec.back() == ',')  // "a," has an empty last item
+    throw std::invalid_argument("sweep values '" + spec + "': an empty item (expected " +
+                                presetList() + ")");
+  return v;
+}
+
 std::vector<SweepCase> sweepCases(const std::vector<SweepAxis>& axes) {
   std::vector<SweepCase> out{{0, {}}};
   for (const auto& ax : axes) {
@@ -122,7 +164,7 @@ Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, con
   std::string values;  // "cruise_speed_m_s = 2, payload_kg = 5": where a refusal points
   for (size_t i = 0; i < axes.size(); ++i)
     values += (i ? ", " : "") + std::string(sweepParamName(axes[i].param)) + " = " +
-              showNumber(c.values[i]);
+              axisValueText(axes[i].param, c.values[i]);
   const InputLocation swept{"--values", 0, "case " + std::to_string(c.index) + " (" + values + ")"};
   // Each value through the range its scenario key has.
   Scenario sc = base;
@@ -273,7 +315,8 @@ std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<Sweep
   for (const auto& row : rows) {
     std::string line;
     appendNumber(line, row.c.index);
-    for (double v : row.c.values) appendNumber(line, v);
+    for (size_t a = 0; a < axes.size(); ++a)
+      line += "," + axisValueText(axes[a].param, row.c.values[a]);
     appendNumber(line, row.path_length_m);
     for (const auto& r : row.results) {
       // Over several missions the energy is per metre driven, not per metre of one mission.

@@ -19,7 +19,7 @@ enum class SweepParam {
   Payload,
   FloorFriction,
   BatteryCapacity,  // [Ah], the scenario's battery model with its resistances kept
-  BatteryPreset,    // the index of a built-in preset, in batteryPresetNames() order
+  BatteryPreset,    // a built-in preset by name; held as its index in batteryPresetNames()
   StandbyPower      // [W], a mission's electronics
 };
 
@@ -30,6 +30,14 @@ struct SweepAxis {
 const char* sweepParamName(SweepParam p);         // "cruise_speed_m_s", ...
 SweepParam sweepParamFrom(const std::string& s);  // throws std::invalid_argument naming the choices
 std::vector<double> parseValues(const std::string& spec);  // "a:b:n" (n values) or "a,b,c"
+// An axis's --values: numbers as parseValues reads them, or for battery_preset preset names
+// ("lifepo4_4s2p_a123,agm_12v5ah_np"), each held as its index; throws std::invalid_argument
+// naming the known presets for any other name.
+std::vector<double> parseAxisValues(SweepParam p, const std::string& spec);
+// A value as the sweep's CSV shows it: the preset's name for battery_preset, else the number.
+std::string axisValueText(SweepParam p, double x);
+// A built-in preset's index in batteryPresetNames(); throws std::invalid_argument naming them all.
+double batteryPresetIndex(const std::string& name);
 
 struct SweepCase {
   int index = 0;

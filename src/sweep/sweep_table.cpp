@@ -16,6 +16,7 @@ namespace amr {
 namespace {
 const std::string kSuffix = ".Wh_per_m";
 const std::string kManifestFormat = "amrtwin sweep shard 1";
+const std::string kPresetColumn = sweepParamName(SweepParam::BatteryPreset);
 
 std::string fnv1a64(const std::string& text) {
   uint64_t h = 14695981039346656037ull;
@@ -79,6 +80,14 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& source) {
                        std::to_string(cells.size()));
     std::vector<double> row;
     for (size_t c = 0; c < cells.size(); ++c) {
+      if (t.columns[c] == kPresetColumn) {  // a preset's name, held as its index
+        try {
+          row.push_back(batteryPresetIndex(cells[c]));
+        } catch (const std::invalid_argument& e) {
+          throw InputError({source, n, t.columns[c]}, "a built-in battery preset", e.what());
+        }
+        continue;
+      }
       char* end = nullptr;
       const double x = std::strtod(cells[c].c_str(), &end);
       if (cells[c].empty() || *end != '\0' || !std::isfinite(x))
@@ -117,7 +126,11 @@ std::string sweepTableCsv(const SweepTable& t) {
   s += "\n";
   for (const auto& r : t.rows) {
     std::string line;
-    for (double x : r) appendNumber(line, x);
+    for (size_t c = 0; c < r.size(); ++c)
+      if (t.columns[c] == kPresetColumn)
+        line += "," + axisValueText(SweepParam::BatteryPreset, r[c]);
+      else
+        appendNumber(line, r[c]);
     s += line + "\n";
   }
   return s;
@@ -211,11 +224,15 @@ void checkShards(const std::vector<std::pair<std::string, SweepTable>>& csvs,
         const double want = values.at(rest % values.size());
         rest /= values.size();
         const double got = t.rows[row].at(1 + a);
+        const auto text = [&](double x) {
+          return t.columns.at(1 + a) == kPresetColumn ? axisValueText(SweepParam::BatteryPreset, x)
+                                                      : showNumber(x);
+        };
         if (std::abs(got - want) > 1e-9 * std::max(1e-300, std::abs(want)))  // 10 digits in CSV
           throw InputError({file, static_cast<int>(row) + 2, t.columns.at(1 + a)},
                            "case " + std::to_string(cases[row]) + "'s value in '" + m.source +
-                               "' (" + showNumber(want) + ")",
-                           showNumber(got));
+                               "' (" + text(want) + ")",
+                           text(got));
       }
     }
     for (int c : cases)

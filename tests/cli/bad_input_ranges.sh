@@ -100,6 +100,12 @@ expect_refusal same-param-twice "--param2 'cruise_speed': a parameter other than
   "$amrtwin" sweep "$work/good.yaml" --param cruise_speed --values 0.2 --param2 cruise_speed \
   --values2 0.3 --out "$work/out-sweep"
 
+expect_refusal preset-unknown "sweep values 'lifepo4_4s2p_a123,lifepo4': 'lifepo4' is not a built-in battery preset (agm_12v5ah_np, lifepo4_4s2p_a123, nmc_3s2p_samsung25r)" \
+  "$work/out-sweep" "$amrtwin" sweep "$work/good.yaml" --param battery_preset \
+  --values lifepo4_4s2p_a123,lifepo4 --out "$work/out-sweep"
+expect_refusal preset-index "'0' is not a built-in battery preset" "$work/out-sweep" \
+  "$amrtwin" sweep "$work/good.yaml" --param battery_preset --values 0,1 --out "$work/out-sweep"
+
 expect_refusal jobs-zero "--jobs: Value 0 not in range 1 to 1024" "$work/out-sweep" \
   "$amrtwin" sweep "$work/good.yaml" --param payload --values 1,2 --jobs 0 --out "$work/out-sweep"
 

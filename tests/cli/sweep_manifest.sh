@@ -63,4 +63,17 @@ shard 2/3 s2
 diff -r s1 s1.before && diff -r s3 s3.before
 "$amrtwin" merge-sweeps s{1,2,3}/sweep.csv --out merged >/dev/null
 cmp whole/sweep.csv merged/sweep.csv
+
+# Battery presets by name: the CSV and sweep.json show the names; shards of such a sweep merge
+# back to the whole one, and a shard whose preset was relabelled is refused with both names.
+presets=("$work/worlds/square_rounded_corners.yaml" --param battery_preset
+         --values nmc_3s2p_samsung25r,agm_12v5ah_np --backend analytic)
+"$amrtwin" sweep "${presets[@]}" --jobs 1 --out presets >/dev/null 2>&1
+awk -F, 'NR > 1 { print $2 }' presets/sweep.csv | paste -sd, | grep -qx nmc_3s2p_samsung25r,agm_12v5ah_np
+grep -q '"battery_preset": "' presets/sweep.json
+for k in 1 2; do shard "$k/2" "p$k" "${presets[@]}"; done
+"$amrtwin" merge-sweeps p{1,2}/sweep.csv --out pmerged >/dev/null
+cmp presets/sweep.csv pmerged/sweep.csv
+cp -r p2 prelabelled && sed -i 's/agm_12v5ah_np/lifepo4_4s2p_a123/' prelabelled/sweep.csv
+refused "prelabelled/sweep.csv:2: 'battery_preset': expected case 1's value in 'prelabelled/shard.json' (agm_12v5ah_np), got lifepo4_4s2p_a123" p1 prelabelled
 echo ok

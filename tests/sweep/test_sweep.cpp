@@ -25,6 +25,24 @@ TEST_CASE("value lists and grids") {
   CHECK(s4[0].index == 3);
 }
 
+TEST_CASE("battery presets are swept by name, and the CSV shows the names") {
+  const auto v = parseAxisValues(SweepParam::BatteryPreset, "nmc_3s2p_samsung25r,agm_12v5ah_np");
+  CHECK(v == std::vector<double>{2, 0});  // indices in batteryPresetNames() (alphabetical) order
+  CHECK(axisValueText(SweepParam::BatteryPreset, 1) == "lifepo4_4s2p_a123");
+  CHECK(axisValueText(SweepParam::Payload, 1) == "1");
+  for (const char* bad :
+       {"1", "lifepo4", "agm_12v5ah_np,", "", "agm_12v5ah_np,,nmc_3s2p_samsung25r"})
+    CHECK_THROWS_WITH(parseAxisValues(SweepParam::BatteryPreset, bad),
+                      Catch::Contains("agm_12v5ah_np, lifepo4_4s2p_a123, nmc_3s2p_samsung25r"));
+  const std::string csv =
+      "case,battery_preset,path_length_m,x.Wh_per_m\n0,nmc_3s2p_samsung25r,4,1\n";
+  const SweepTable t = parseSweepCsv(csv, "t");
+  CHECK(t.rows.at(0).at(1) == 2);
+  CHECK(sweepTableCsv(t) == csv);
+  CHECK_THROWS_WITH(parseSweepCsv("case,battery_preset,path_length_m\n0,2,4\n", "t"),
+                    Catch::Contains("t:2: 'battery_preset': expected a built-in battery preset"));
+}
+
 TEST_CASE("a sweep obeys physics: more payload, more charge, on every backend") {
   const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
   const std::vector<SweepAxis> axes{{SweepParam::Payload, {0, 4, 8}}};
