@@ -78,6 +78,7 @@ add_library(amrtwin_core STATIC
   src/sim/analytic_backend.cpp
   src/sim/run_accumulator.cpp
   src/sim/run_config.cpp
+  src/sim/run_config_check.cpp
   src/sim/state_check.cpp
   src/sim/inverse_run.cpp
   src/sim/log_spool.cpp
@@ -99,10 +100,19 @@ target_link_libraries(amrtwin_physics PUBLIC amrtwin_core PRIVATE PkgConfig::BUL
 add_library(amrtwin_skidpad STATIC src/sim/skidpad.cpp)
 target_link_libraries(amrtwin_skidpad PUBLIC amrtwin_physics)
 
+# Pictures (snapshots, charts, the HTML report) and mesh files. OFF builds and tests the simulator
+# without OSMesa, PLplot and Assimp: runs write their data only, a mesh collision is refused.
+option(AMRTWIN_PICTURES "snapshots (OSMesa), charts (PLplot) and mesh files (Assimp)" ON)
+
 # Triangle meshes through Assimp: visuals for the renderer, convex hulls of mesh collisions.
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
-add_library(amrtwin_mesh STATIC src/render/mesh_loader.cpp)
-target_link_libraries(amrtwin_mesh PUBLIC amrtwin_core PRIVATE PkgConfig::ASSIMP)
+if(AMRTWIN_PICTURES)
+  pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+  add_library(amrtwin_mesh STATIC src/urdf/mesh_loader.cpp)
+  target_link_libraries(amrtwin_mesh PUBLIC amrtwin_core PRIVATE PkgConfig::ASSIMP)
+else()
+  add_library(amrtwin_mesh STATIC src/urdf/mesh_files_absent.cpp)
+  target_link_libraries(amrtwin_mesh PUBLIC amrtwin_core)
+endif()
 
 add_library(amrtwin_urdf STATIC src/urdf/urdf_loader.cpp src/urdf/package_paths.cpp
                                 src/urdf/xacro_leftovers.cpp)
@@ -110,24 +120,26 @@ target_link_libraries(amrtwin_urdf PUBLIC amrtwin_core PRIVATE amrtwin_mesh urdf
 
 # Pictures: OSMesa for snapshots (link OSMesa, not libGL: both together make glGetString NULL),
 # libpng for encoding, Assimp for mesh visuals.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(PNG REQUIRED)
-add_library(amrtwin_render STATIC
-  src/render/camera.cpp
-  src/render/offscreen_renderer.cpp
-  src/render/png_writer.cpp)
-target_link_libraries(amrtwin_render PUBLIC amrtwin_core amrtwin_mesh PRIVATE PkgConfig::OSMESA PNG::PNG)
+if(AMRTWIN_PICTURES)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  find_package(PNG REQUIRED)
+  add_library(amrtwin_render STATIC
+    src/render/camera.cpp
+    src/render/offscreen_renderer.cpp
+    src/render/png_writer.cpp)
+  target_link_libraries(amrtwin_render PUBLIC amrtwin_core amrtwin_mesh PRIVATE PkgConfig::OSMESA PNG::PNG)
+endif()
 
 add_library(amrtwin_io STATIC
   src/scenario/scenario_loader.cpp
   src/scenario/run_checks.cpp
   src/scenario/scenario_inputs.cpp
-  src/scenario/yaml_reader.cpp
-  src/trajectory/json_document.cpp
-  src/trajectory/vda5050_order.cpp
-  src/trajectory/waypoint_csv.cpp
-  src/motor/datasheet_loader.cpp
-  src/battery/battery_loader.cpp
+  src/io/yaml_reader.cpp
+  src/io/json_document.cpp
+  src/io/vda5050_order.cpp
+  src/io/waypoint_csv.cpp
+  src/io/datasheet_loader.cpp
+  src/io/battery_loader.cpp
   src/io/embedded.cpp
   src/io/output_dir.cpp
   src/io/output_file.cpp
@@ -151,15 +163,23 @@ target_link_libraries(amrtwin_sweep PUBLIC amrtwin_io Threads::Threads)
 target_compile_definitions(amrtwin_sweep PRIVATE AMRTWIN_VERSION="${PROJECT_VERSION}")
 
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
-add_library(amrtwin_report STATIC
-  src/report/plot.cpp
-  src/report/figures.cpp
-  src/report/html_report.cpp
-  src/report/run_folder.cpp
-  src/report/sweep_chart.cpp
-  src/report/skidpad_chart.cpp)
-target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render amrtwin_skidpad PRIVATE PkgConfig::PLPLOT)
+# Without pictures only the run folder's data (report/picture_support.h says which build this is).
+if(AMRTWIN_PICTURES)
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+  add_library(amrtwin_report STATIC
+    src/report/plot.cpp
+    src/report/figures.cpp
+    src/report/html_report.cpp
+    src/report/run_folder.cpp
+    src/report/sweep_chart.cpp
+    src/report/skidpad_chart.cpp)
+  target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render amrtwin_skidpad
+                        PRIVATE PkgConfig::PLPLOT)
+else()
+  add_library(amrtwin_report STATIC src/report/run_folder.cpp)
+  target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_skidpad)
+endif()
+target_compile_definitions(amrtwin_report PUBLIC AMRTWIN_PICTURES=$<BOOL:${AMRTWIN_PICTURES}>)
 
 add_executable(amrtwin src/cli/main.cpp src/cli/sweep_commands.cpp src/cli/characterize_command.cpp
                src/cli/run_verdicts.cpp)
@@ -167,8 +187,10 @@ target_link_libraries(amrtwin PRIVATE amrtwin_report CLI11::CLI11)
 
 add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)
 target_link_libraries(amrtwin_bench PRIVATE amrtwin_io)
-add_executable(amrtwin_bench_render tests/bench/bench_render.cpp)
-target_link_libraries(amrtwin_bench_render PRIVATE amrtwin_io amrtwin_render)
+if(AMRTWIN_PICTURES)
+  add_executable(amrtwin_bench_render tests/bench/bench_render.cpp)
+  target_link_libraries(amrtwin_bench_render PRIVATE amrtwin_io amrtwin_render)
+endif()
 add_executable(amrtwin_bench_physics tests/bench/bench_physics.cpp)
 target_link_libraries(amrtwin_bench_physics PRIVATE amrtwin_io PkgConfig::BULLET)
 

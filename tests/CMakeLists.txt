@@ -14,6 +14,7 @@ add_executable(amrtwin_tests
   sim/test_log_memory.cpp
   sim/test_motor_sizing.cpp
   sim/test_run_verdict.cpp
+  sim/test_run_config_check.cpp
   io/test_bad_input.cpp
   io/test_robot_model.cpp
   urdf/test_urdf_trees.cpp
@@ -25,15 +26,18 @@ add_executable(amrtwin_tests
   physics/test_skidpad.cpp
   physics/test_slope.cpp
   physics/test_physics_accuracy.cpp
-  render/test_renderer.cpp
-  render/test_mesh_visuals.cpp
-  render/test_camera_framing.cpp
   sweep/test_sweep.cpp
   experiments/test_paper_experiments.cpp
   battery/test_battery.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_report Catch2::Catch2WithMain PkgConfig::BULLET)
 target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-catch_discover_tests(amrtwin_tests)
+if(AMRTWIN_PICTURES)
+  target_sources(amrtwin_tests PRIVATE render/test_renderer.cpp render/test_mesh_visuals.cpp
+                                       render/test_camera_framing.cpp)
+  catch_discover_tests(amrtwin_tests)
+else()  # cases tagged [assimp] read mesh files
+  catch_discover_tests(amrtwin_tests TEST_SPEC "~[assimp]")
+endif()
 
 # The command line as a user meets it: exit codes, messages, no half-written output.
 find_program(BASH bash REQUIRED)
@@ -45,14 +49,19 @@ add_test(NAME cli.bad_input_ranges COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/c
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.work_bounds COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/work_bounds.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
-add_test(NAME cli.run_default COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_default.sh
-         $<TARGET_FILE:amrtwin>)
-add_test(NAME cli.sweep_shards COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_shards.sh
-         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+if(AMRTWIN_PICTURES)  # these check the pictures too
+  add_test(NAME cli.run_default COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_default.sh
+           $<TARGET_FILE:amrtwin>)
+  add_test(NAME cli.sweep_shards COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_shards.sh
+           $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+  add_test(NAME cli.characterize COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/characterize.sh
+           $<TARGET_FILE:amrtwin>)
+else()  # what the build without pictures says and refuses (tools/check_no_pictures.sh)
+  add_test(NAME cli.no_pictures COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_pictures.sh
+           $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+endif()
 add_test(NAME cli.sizing_strict COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sizing_strict.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
-add_test(NAME cli.characterize COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/characterize.sh
-         $<TARGET_FILE:amrtwin>)
 add_test(NAME cli.urdf_package COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/urdf_package.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 # An independent implementation of eqs (16)-(21), in Python, against `amrtwin inverse`.

@@ -7,6 +7,7 @@
 #include "common/input_limits.h"
 #include "io/csv_format.h"
 #include "io/output_dir.h"
+#include "report/picture_support.h"
 #include "report/skidpad_chart.h"
 #include "scenario/scenario.h"
 
@@ -147,13 +148,16 @@ int characterizeCommand(const CharacterizeArgs& a, const std::string& command) {
                 resultJson(r, sc.source, o.speed_m_s).dump(2) + "\n");
   writeTextFile(out.path("characterize.csv"), resultCsv(r));
   writeTextFile(out.path("diff_drive_controller.yaml"), yaml);
-  writeSkidpadCharts(r, out);
+  if constexpr (kPicturesBuilt)
+    writeSkidpadCharts(r, out);
+  else
+    std::fprintf(stderr, "amrtwin: note: %s: no charts\n", kPicturesNotBuilt);
   out.commit();
   printTable(r);
   std::printf(
-      "\n%s\nwrote %s/ (characterize.json, characterize.csv, diff_drive_controller.yaml, "
-      "resistance_moment.png, power.png, track_ratio.png)\n",
-      yaml.c_str(), a.out.c_str());
+      "\n%s\nwrote %s/ (characterize.json, characterize.csv, diff_drive_controller.yaml%s)\n",
+      yaml.c_str(), a.out.c_str(),
+      kPicturesBuilt ? ", resistance_moment.png, power.png, track_ratio.png" : "");
   return 0;
 }
 

@@ -11,13 +11,14 @@
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "common/interrupt.h"
+#include "io/datasheet_loader.h"
 #include "io/embedded.h"
 #include "io/output_file.h"
 #include "io/output_target.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
 #include "io/summary_json.h"
-#include "motor/datasheet_loader.h"
+#include "report/picture_support.h"
 #include "report/run_folder.h"
 #include "scenario/scenario.h"
 #include "sim/inverse_run.h"
@@ -100,6 +101,20 @@ void checkPictureFlags(const amr::PictureOverrides& p) {
   namespace lim = amr::limits;
   const auto at = [](const char* flag) { return amr::InputLocation{"command line", 0, flag}; };
   using amr::requireInRange;
+  if constexpr (!amr::kPicturesBuilt) {
+    const std::pair<const char*, bool> given[] = {
+        {"--image-width", p.width_px.has_value()},
+        {"--image-height", p.height_px.has_value()},
+        {"--snapshot-times", !p.extra_times_s.empty()},
+        {"--camera-distance", p.chase_distance_m.has_value()},
+        {"--camera-elevation", p.elevation_deg.has_value()},
+        {"--camera-azimuth", p.azimuth_deg.has_value()},
+        {"--fov", p.fov_y_deg.has_value()}};
+    for (const auto& [flag, set] : given)
+      if (set)
+        throw amr::InputError(at(flag), std::string("no picture flags: ") + amr::kPicturesNotBuilt,
+                              "it");
+  }
   if (p.width_px) amr::requireIntegerInRange(*p.width_px, at("--image-width"), lim::kImageSide_px);
   if (p.height_px)
     amr::requireIntegerInRange(*p.height_px, at("--image-height"), lim::kImageSide_px);

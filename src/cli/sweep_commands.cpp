@@ -8,6 +8,7 @@
 
 #include "io/embedded.h"
 #include "io/output_dir.h"
+#include "report/picture_support.h"
 #include "report/sweep_chart.h"
 #include "sweep/sweep.h"
 
@@ -36,10 +37,14 @@ void writeOutputs(const SweepTable& t, const OutputTarget& target,
     j["optimum"][b] = o;
   }
   writeTextFile(out.path("sweep.json"), j.dump(2) + "\n");
-  writeSweepChart(out.path("sweep.png"), t);
+  if constexpr (kPicturesBuilt)
+    writeSweepChart(out.path("sweep.png"), t);
+  else
+    std::fprintf(stderr, "amrtwin: note: %s: no sweep.png\n", kPicturesNotBuilt);
   out.commit();
-  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json, sweep.png%s)\n", j["optimum"].dump(2).c_str(),
-              target.path.c_str(), manifest.empty() ? "" : ", shard.json");
+  std::printf("%s\nwrote %s/ (sweep.csv, sweep.json%s%s)\n", j["optimum"].dump(2).c_str(),
+              target.path.c_str(), kPicturesBuilt ? ", sweep.png" : "",
+              manifest.empty() ? "" : ", shard.json");
 }
 
 // The shard.json beside a shard's sweep.csv.

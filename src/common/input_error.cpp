@@ -53,7 +53,7 @@ double requireNonNegative(double x, const InputLocation& where, const std::strin
   return x;
 }
 
-static std::string describe(const Range& r) {
+std::string describe(const Range& r) {
   std::ostringstream s;
   s << (r.min_excluded ? "(" : "[") << r.min << ", " << r.max << "]";
   if (*r.unit) s << " " << r.unit;
@@ -71,7 +71,7 @@ double requireInRange(double x, const InputLocation& where, const Range& r) {
 int requireIntegerInRange(double x, const InputLocation& where, const Range& r) {
   const bool above_min = r.min_excluded ? x > r.min : x >= r.min;
   if (!std::isfinite(x) || x != std::floor(x) || !above_min || !(x <= r.max))
-    throw InputError(where, "a whole number in " + describe(r), showNumber(x));
+    throw InputError(where, "an integer in " + describe(r), showNumber(x));
   return static_cast<int>(x);
 }
 

@@ -44,9 +44,11 @@ struct Range {
   bool min_excluded = false;  // (min, max]: e.g. a mass must be > 0
 };
 
+// "[min, max] unit (reason)", as the range checks' messages give it.
+std::string describe(const Range& r);
 // The one range check every loader uses: x finite and inside r, else InputError naming r.
 double requireInRange(double x, const InputLocation& where, const Range& r);
-// ... and a whole number: 0.5 or 1e10 for an iteration count is refused, never truncated.
+// ... and an integer: 0.5 or 1e10 for an iteration count is refused, never truncated.
 int requireIntegerInRange(double x, const InputLocation& where, const Range& r);
 
 }  // namespace amr

@@ -17,7 +17,7 @@ struct OperatingPoint {
 };
 
 struct MotorDatasheet {
-  std::string name;
+  std::string name = "motor";
   double nominal_voltage_V = 12;
   double no_load_speed_rad_s = 0;
   double no_load_current_A = 0;

@@ -5,11 +5,13 @@
 #include "common/interrupt.h"
 #include "physics/bullet_robot.h"
 #include "sim/run_accumulator.h"
+#include "sim/run_config_check.h"
 #include "sim/state_check.h"
 
 namespace amr {
 
 BackendResult runPhysics(const RunConfig& cfg, const PhysicsObserver& observe) {
+  validate(cfg);
   const double dt = cfg.dt_s;
   const AnalyticParams ff_params = cfg.analyticAs(cfg.feedforward);
   const AnalyticCoeffs ff = coefficients(ff_params);

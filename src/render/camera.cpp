@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/mesh_loader.h"
+#include "urdf/mesh_loader.h"
 
 namespace amr {
 

@@ -9,7 +9,7 @@
 #include <map>
 #include <vector>
 
-#include "render/mesh_loader.h"
+#include "urdf/mesh_loader.h"
 
 namespace amr {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "io/run_writer.h"
-#include "report/picture_options.h"
+#include "scenario/picture_options.h"
 
 namespace amr {
 

@@ -6,6 +6,7 @@
 #include "io/output_dir.h"
 #include "report/figures.h"
 #include "report/html_report.h"
+#include "report/picture_support.h"
 
 namespace amr {
 
@@ -13,7 +14,10 @@ void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& ou
                     const PictureOverrides& pic, std::FILE* progress) {
   OutputDir out(out_dir);
   writeRunData(runs, out);
-  if (pic.enabled) {
+  if constexpr (!kPicturesBuilt) {
+    if (pic.enabled && progress)
+      std::fprintf(progress, "amrtwin: note: %s: data only\n", kPicturesNotBuilt);
+  } else if (pic.enabled) {
     std::vector<ReportSection> sections;
     for (const auto& r : runs) {
       const std::string dir = scenarioFolder(runs, r);

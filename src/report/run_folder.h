@@ -7,7 +7,7 @@
 
 #include "io/output_target.h"
 #include "io/run_writer.h"
-#include "report/picture_options.h"
+#include "scenario/picture_options.h"
 
 namespace amr {
 

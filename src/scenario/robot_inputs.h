@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "scenario/yaml_reader.h"
+#include "io/yaml_reader.h"
 #include "sim/run_config.h"
 #include "urdf/urdf_loader.h"
 

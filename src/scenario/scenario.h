@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "motor/datasheet.h"
-#include "report/picture_options.h"
+#include "scenario/picture_options.h"
 #include "sim/run_config.h"
 #include "trajectory/route.h"
 

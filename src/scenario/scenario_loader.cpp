@@ -2,26 +2,27 @@
 #include <cctype>
 #include <cmath>
 
-#include "battery/battery_loader.h"
 #include "common/input_limits.h"
 #include "control/derived_gains.h"
+#include "io/battery_loader.h"
+#include "io/datasheet_loader.h"
 #include "io/embedded.h"
-#include "motor/datasheet_loader.h"
+#include "io/vda5050_order.h"
+#include "io/waypoint_csv.h"
+#include "io/yaml_reader.h"
 #include "scenario/robot_inputs.h"
 #include "scenario/run_checks.h"
 #include "scenario/scenario.h"
-#include "scenario/yaml_reader.h"
 #include "trajectory/mission_profile.h"
-#include "trajectory/vda5050_order.h"
-#include "trajectory/waypoint_csv.h"
 #include "urdf/urdf_loader.h"
 
 namespace amr {
 
 namespace {
 
-Variant variantFrom(const std::string& s) {
-  return s == "paper" ? Variant::Paper : Variant::Extended;
+// The feed-forward setting's name: a variant's, or "none".
+std::string feedforwardName(const RunConfig& run) {
+  return run.use_feedforward ? variantName(run.feedforward) : "none";
 }
 
 // The name becomes a folder under --out: no separators, no "..", nothing hidden, nothing empty.
@@ -73,7 +74,7 @@ void deriveAbsentGains(Scenario& sc, bool kp_given, bool ki_given) {
 }
 
 // The route's waypoints: in the scenario (waypoints_m), or from a file beside it (a VDA 5050
-// order, a waypoint CSV; src/trajectory/vda5050_order.h, waypoint_csv.h).
+// order, a waypoint CSV; src/io/vda5050_order.h, waypoint_csv.h).
 RouteFile routeGeometry(const YamlMap& route, const std::string& scenario_file) {
   const char* keys[] = {"waypoints_m", "vda5050_order", "waypoints_csv"};
   const int given = route.has(keys[0]) + route.has(keys[1]) + route.has(keys[2]);
@@ -105,26 +106,31 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   const YamlMap robot = y.map("robot");
   sc.urdf_path = resolveRelative(f.name, robot.text("urdf"));
   sc.motor_path = resolveRelative(f.name, robot.text("motor"));
-  const double viscous = robot.number("viscous_N_s_per_m", 0.0, limits::kViscous_N_s_per_m);
+  run.analytic.mu_v =
+      robot.number("viscous_N_s_per_m", run.analytic.mu_v, limits::kViscous_N_s_per_m);
   const UrdfOptions urdf_options = urdfOptions(robot, f.name);
   robot.finish();
 
   const YamlMap floor = y.map("floor");
-  run.floor.lateral_friction = floor.number("lateral_friction", 1.0, limits::kFloorFriction);
-  run.floor.rolling_friction_m = floor.number("rolling_friction_m", 0.0, limits::kFrictionLength_m);
-  run.floor.grade_rad =
-      std::atan(0.01 * floor.number("grade_percent", 0.0, limits::kGrade_percent));
-  run.floor.grade_heading_rad =
-      floor.number("grade_heading_deg", 0.0, limits::kHeading_deg) * M_PI / 180;
+  run.floor.lateral_friction =
+      floor.number("lateral_friction", run.floor.lateral_friction, limits::kFloorFriction);
+  run.floor.rolling_friction_m =
+      floor.number("rolling_friction_m", run.floor.rolling_friction_m, limits::kFrictionLength_m);
+  if (floor.has("grade_percent"))  // in the file's units; absent, FloorParams' own
+    run.floor.grade_rad = std::atan(0.01 * floor.number("grade_percent", limits::kGrade_percent));
+  if (floor.has("grade_heading_deg"))
+    run.floor.grade_heading_rad =
+        floor.number("grade_heading_deg", limits::kHeading_deg) * M_PI / 180;
   floor.finish();
 
   const YamlMap route = y.map("route");
   const RouteFile route_file = routeGeometry(route, f.name);
   sc.route = route_file.route;
-  sc.route.strategy = route.choice("strategy", {"sharp", "smooth"}, "sharp") == "sharp"
-                          ? Strategy::Sharp
-                          : Strategy::Smooth;
-  sc.route.corner_radius_m = route.number("corner_radius_m", 0.1, limits::kCornerRadius_m);
+  const std::string strategy = route.choice(
+      "strategy", {"sharp", "smooth"}, sc.route.strategy == Strategy::Sharp ? "sharp" : "smooth");
+  sc.route.strategy = strategy == "sharp" ? Strategy::Sharp : Strategy::Smooth;
+  sc.route.corner_radius_m =
+      route.number("corner_radius_m", sc.route.corner_radius_m, limits::kCornerRadius_m);
   route.finish();
 
   const YamlMap lim = y.map("limits");
@@ -159,9 +165,10 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
     run.gains.Kp_V_per_rad_s = ctl.number("Kp_V_per_rad_s", limits::kSpeedGain_V_per_rad_s);
   if (ki_given)
     run.gains.Ki_V_per_rad = ctl.number("Ki_V_per_rad", limits::kIntegralGain_V_per_rad);
-  const std::string ff = ctl.choice("feedforward", {"paper", "extended", "none"}, "extended");
+  const std::string ff =
+      ctl.choice("feedforward", {"paper", "extended", "none"}, feedforwardName(run));
   run.use_feedforward = ff != "none";
-  run.feedforward = variantFrom(ff == "none" ? "extended" : ff);
+  if (run.use_feedforward) run.feedforward = ff == "paper" ? Variant::Paper : Variant::Extended;
   const YamlMap trk = ctl.map("pose_tracking");
   run.tracking.k_x_per_s = trk.number("k_x_per_s", run.tracking.k_x_per_s, limits::kTrackingGain);
   run.tracking.k_y_per_m2 =
@@ -175,7 +182,8 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   ctl.finish();
 
   const YamlMap phy = y.map("physics");
-  const std::string law = phy.choice("contact_law", {"circle", "ellipse", "pyramid"}, "circle");
+  const std::string law = phy.choice("contact_law", {"circle", "ellipse", "pyramid"},
+                                     contactLawName(run.physics.contact_law));
   run.physics.contact_law = law == "circle"    ? ContactLaw::Circle
                             : law == "ellipse" ? ContactLaw::Ellipse
                                                : ContactLaw::Pyramid;
@@ -201,8 +209,8 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   sc.pictures.width_px = pic.integer("width_px", sc.pictures.width_px, limits::kImageSide_px);
   sc.pictures.height_px = pic.integer("height_px", sc.pictures.height_px, limits::kImageSide_px);
   sc.pictures.extra_times_s = pic.numbers("times_s", limits::kTime_s);
-  if (const double d = pic.number("camera_distance_m", 0.0, limits::kCameraDistance_m); d > 0)
-    sc.pictures.chase_distance_m = d;  // absent (0): from the robot's size
+  if (pic.has("camera_distance_m"))  // absent: from the robot's size
+    sc.pictures.chase_distance_m = pic.number("camera_distance_m", limits::kCameraDistance_m);
   sc.pictures.elevation_deg =
       pic.number("camera_elevation_deg", sc.pictures.elevation_deg, limits::kCameraElevation_deg);
   sc.pictures.azimuth_deg =
@@ -211,9 +219,9 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   pic.finish();
 
   const YamlMap sim = y.map("sim");
-  run.dt_s = sim.number("dt_s", 1e-3, limits::kTimeStep_s);
-  run.log_interval_s = sim.number("log_interval_s", 0.01, limits::kLogInterval_s);
-  run.analytic.g_m_s2 = sim.number("gravity_m_s2", 9.81, limits::kGravity_m_s2);
+  run.dt_s = sim.number("dt_s", run.dt_s, limits::kTimeStep_s);
+  run.log_interval_s = sim.number("log_interval_s", run.log_interval_s, limits::kLogInterval_s);
+  run.analytic.g_m_s2 = sim.number("gravity_m_s2", run.analytic.g_m_s2, limits::kGravity_m_s2);
   if (run.log_interval_s < run.dt_s)
     throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
   sim.finish();
@@ -238,7 +246,6 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   else
     run.paper_torque_constant_Nm_per_A = run.motor.Kt_Nm_per_A();
 
-  run.analytic.mu_v = viscous;
   const RobotDescription robot_description = loadUrdf(urdf.text, urdf.name, urdf_options);
   try {
     RobotModel model = buildRobotModel(robot_description);

@@ -5,6 +5,7 @@
 
 #include "common/interrupt.h"
 #include "sim/run_accumulator.h"
+#include "sim/run_config_check.h"
 #include "sim/state_check.h"
 
 namespace amr {
@@ -28,6 +29,7 @@ Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt) {
 }
 
 BackendResult runAnalytic(const RunConfig& cfg) {
+  validate(cfg);
   const AnalyticCoeffs plant = coefficients(cfg.analytic);
   // Model-matched feed-forward: each variant's controller inverts that variant (16)-(21).
   const AnalyticCoeffs& ff = plant;

@@ -4,9 +4,8 @@
 
 namespace amr {
 
-void setRobot(RunConfig& cfg, RobotModel robot) {
-  cfg.robot = std::move(robot);
-  AnalyticParams& a = cfg.analytic;
+AnalyticParams lumpedAnalytic(const RunConfig& cfg) {
+  AnalyticParams a = cfg.analytic;
   const RobotModel& r = cfg.robot;
   a.m_kg = r.mass_kg;
   a.Iz_kgm2 = r.Iz_kgm2;
@@ -25,6 +24,12 @@ void setRobot(RunConfig& cfg, RobotModel robot) {
   a.mu_r = (w.rolling_friction_m * cfg.floor.lateral_friction +
             cfg.floor.rolling_friction_m * w.lateral_friction) /
            r.wheel_radius_m;
+  return a;
+}
+
+void setRobot(RunConfig& cfg, RobotModel robot) {
+  cfg.robot = std::move(robot);
+  cfg.analytic = lumpedAnalytic(cfg);
 }
 
 double plannedDuration(const RunConfig& cfg) {

@@ -11,7 +11,7 @@
 #include "model/floor.h"
 #include "model/robot_model.h"
 #include "motor/dc_motor.h"
-#include "sim/physics_settings.h"
+#include "physics/physics_settings.h"
 #include "trajectory/profile.h"
 
 namespace amr {
@@ -77,9 +77,14 @@ inline bool batteryAccounting(const RunConfig& cfg) {
 double plannedDuration(const RunConfig& cfg);
 long plannedMissions(const RunConfig& cfg);
 
-// Sets the robot and the analytic parameters lumped from it, the floor, the motor and the physics
-// settings (which must be set first): m, Iz, R, L, a, J, the contact law and, from Bullet's
-// friction combination rules, μs and μr.
+// The analytic parameters lumped from cfg's robot, floor, motor and physics settings: m, Iz, R, L,
+// a, J, the slope, the contact law and, from Bullet's friction combination rules, μs and μr; the
+// rest of cfg.analytic (variant, μv, g) as it is. The one place they are derived: setRobot stores
+// them and validate (sim/run_config_check.h) refuses a config whose cfg.analytic differs.
+AnalyticParams lumpedAnalytic(const RunConfig& cfg);
+
+// Sets the robot and the analytic parameters lumped from it (lumpedAnalytic): the floor, the motor
+// and the physics settings must be set first, and each later change of them followed by setRobot.
 void setRobot(RunConfig& cfg, RobotModel robot);
 
 // The wheel contact law for the physics backend and the extended variant that models it.

@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "battery/battery_limits.h"
-#include "battery/battery_loader.h"
 #include "common/input_error.h"
 #include "common/input_limits.h"
+#include "io/battery_loader.h"
 #include "io/csv_format.h"
 #include "physics/physics_backend.h"
 #include "scenario/run_checks.h"

@@ -15,7 +15,7 @@
 #include "common/input_limits.h"
 #include "model/plausibility.h"
 #include "model/robot_tree.h"
-#include "render/mesh_loader.h"
+#include "urdf/mesh_loader.h"
 #include "urdf/xacro_leftovers.h"
 
 namespace amr {

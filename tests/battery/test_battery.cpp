@@ -4,7 +4,7 @@
 
 #include "../io/temp_dir.h"
 #include "battery/battery.h"
-#include "battery/battery_loader.h"
+#include "io/battery_loader.h"
 #include "io/run_writer.h"
 #include "io/summary_json.h"
 #include "physics/physics_backend.h"

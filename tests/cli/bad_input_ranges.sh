@@ -16,7 +16,7 @@ scenario() {  # sed expression -> a scenario file, run: expect_refusal name want
 scenario 's/dt_s: 0.001/dt_s: 0.5/' dt-range "s1.yaml:29: 'sim.dt_s': expected a value in [1e-06, 0.1] s"
 scenario 's/dt_s: 0.001/dt_s: 0.005/' dt-contact "s2.yaml:29: 'sim.dt_s': expected a time step <= 0.001256637061 s, set by the contact stiffness"
 scenario 's/dt_s: 0.001/dt_s: 1e-9/' dt-tiny "s3.yaml:29: 'sim.dt_s'"
-scenario 's/^sim:/physics:\n  solver_iterations: 0.5\nsim:/' iterations-half "s4.yaml:29: 'physics.solver_iterations': expected a whole number in [1, 1000]"
+scenario 's/^sim:/physics:\n  solver_iterations: 0.5\nsim:/' iterations-half "s4.yaml:29: 'physics.solver_iterations': expected an integer in [1, 1000]"
 scenario 's/^sim:/physics:\n  solver_iterations: 1e10\nsim:/' iterations-huge "s5.yaml:29: 'physics.solver_iterations'"
 scenario 's/^sim:/physics:\n  settle_s: 1e6\nsim:/' settle-huge "s6.yaml:29: 'physics.settle_s': expected a value in [0, 10] s"
 scenario 's/w_max_rad_s: 2.7/w_max_rad_s: 1e6/' yaw-rate "s7.yaml:18: 'limits.w_max_rad_s'"

@@ -181,7 +181,11 @@ TEST_CASE("integer keys are read as integers") {
   TempDir dir("integer");
   const std::string half = edited(dir, "sim:\n", "physics:\n  solver_iterations: 0.5\nsim:\n");
   CHECK(mentions(refusal(half, "scenario.yaml", 29, "physics.solver_iterations"),
-                 "a whole number in [1, 1000]"));
+                 "an integer in [1, 1000]"));
+  const std::string real = edited(dir, "sim:\n", "physics:\n  solver_iterations: 20.0\nsim:\n");
+  CHECK(mentions(refusal(real, "scenario.yaml", 29, "physics.solver_iterations"), "got '20.0'"));
+  const std::string repeat = edited(dir, "sim:\n", "mission:\n  repeat: 2.5\nsim:\n");
+  CHECK(mentions(refusal(repeat, "scenario.yaml", 29, "mission.repeat"), "an integer in [1, "));
   const std::string huge = edited(dir, "sim:\n", "physics:\n  solver_iterations: 1e10\nsim:\n");
   refusal(huge, "scenario.yaml", 29, "physics.solver_iterations");
   const std::string wide = edited(dir, "sim:\n", "pictures:\n  width_px: 1e10\nsim:\n");

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "io/datasheet_loader.h"
 #include "motor/datasheet.h"
-#include "motor/datasheet_loader.h"
 
 using namespace amr;
 

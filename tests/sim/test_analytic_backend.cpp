@@ -89,6 +89,6 @@ TEST_CASE("a profile faster than the motors can follow is flagged, not silently 
 TEST_CASE("a heavier robot draws more charge over the same route") {
   Scenario sc = loadScenario(kRounded);
   const double base = runAnalytic(sc.run).charge_Ah;
-  sc.run.analytic.m_kg += 5.0;
+  addPayload(sc.run, 5.0);  // the robot heavier, its lumped parameters with it
   CHECK(runAnalytic(sc.run).charge_Ah > base * 1.2);
 }

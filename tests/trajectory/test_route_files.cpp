@@ -7,10 +7,10 @@
 
 #include "../io/temp_dir.h"
 #include "common/input_error.h"
+#include "io/vda5050_order.h"
+#include "io/waypoint_csv.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
-#include "trajectory/vda5050_order.h"
-#include "trajectory/waypoint_csv.h"
 
 using namespace amr;
 

@@ -223,7 +223,7 @@ TEST_CASE("urdf: package:// visuals with and without the package") {
   }
 }
 
-TEST_CASE("urdf: a mesh collision on the body becomes its convex hull") {
+TEST_CASE("urdf: a mesh collision on the body becomes its convex hull", "[assimp]") {
   test::TempDir dir("urdf_hull");
   dir.write("cube.stl", test::unitCubeStl());
   const std::string xml =

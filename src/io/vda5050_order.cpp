@@ -1,4 +1,4 @@
-#include "trajectory/vda5050_order.h"
+#include "io/vda5050_order.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <set>
 
 #include "common/input_limits.h"
-#include "trajectory/json_document.h"
+#include "io/json_document.h"
 
 namespace amr {
 namespace {

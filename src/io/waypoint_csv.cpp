@@ -1,4 +1,4 @@
-#include "trajectory/waypoint_csv.h"
+#include "io/waypoint_csv.h"
 
 #include <cstdlib>
 #include <sstream>

@@ -28,7 +28,7 @@ class YamlMap {
   double number(const std::string& key, double fallback) const;
   double number(const std::string& key, const Range& range) const;  // required
   double number(const std::string& key, double fallback, const Range& range) const;
-  int integer(const std::string& key, int fallback, const Range& range) const;
+  int integer(const std::string& key, int fallback, const Range& range) const;  // 2.5, 20.0 refused
   std::string text(const std::string& key) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   std::string choice(const std::string& key, const std::vector<std::string>& options,

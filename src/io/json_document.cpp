@@ -1,4 +1,4 @@
-#include "trajectory/json_document.h"
+#include "io/json_document.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,11 +1,10 @@
-#include "render/mesh_loader.h"
+#include "urdf/mesh_loader.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
-
-#include "render/offscreen_renderer.h"
 
 namespace amr {
 
@@ -13,7 +12,7 @@ TriangleMesh loadMesh(const std::string& path) {
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
-  if (!scene) throw RenderError("cannot read mesh '" + path + "': " + importer.GetErrorString());
+  if (!scene) throw MeshError("cannot read mesh '" + path + "': " + importer.GetErrorString());
   TriangleMesh out;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
@@ -35,7 +34,7 @@ TriangleMesh loadMesh(const std::string& path) {
       }
     }
   }
-  if (out.positions.empty()) throw RenderError("mesh '" + path + "' holds no triangles");
+  if (out.positions.empty()) throw MeshError("mesh '" + path + "' holds no triangles");
   return out;
 }
 

@@ -1,11 +1,11 @@
-#include "battery/battery_loader.h"
+#include "io/battery_loader.h"
 
 #include <algorithm>
 
 #include "battery/battery_limits.h"
 #include "common/input_limits.h"
 #include "io/embedded.h"
-#include "scenario/yaml_reader.h"
+#include "io/yaml_reader.h"
 
 namespace amr {
 
@@ -50,7 +50,7 @@ BatteryParams loadBatteryFile(const std::string& path) {
   p.name = y.text("name");
   y.text("chemistry", "");
   y.text("source", "");
-  const double s = y.integer("cells_in_series", 1, limits::kCellCount);
+  const double s = y.integer("cells_in_series", 1, limits::kCellCount);  // absent: one cell
   const double n = y.integer("cells_in_parallel", 1, limits::kCellCount);
   const YamlMap c = y.map("cell");
   const double cap = c.number("capacity_Ah", limits::kCapacity_Ah);
@@ -70,8 +70,9 @@ BatteryParams loadBatteryFile(const std::string& path) {
   }
   if (p.ocv_soc.size() < 2 || p.ocv_soc.front() != 0 || p.ocv_soc.back() != 1)
     throw InputError(c.at("ocv"), "an OCV table of [soc, V] rows from soc 0 to soc 1");
-  p.peukert_exponent = c.number("peukert_exponent", 1.0, limits::kPeukertExponent);
-  p.charge_efficiency = c.number("charge_efficiency", 1.0, limits::kChargeEfficiency);
+  p.peukert_exponent = c.number("peukert_exponent", p.peukert_exponent, limits::kPeukertExponent);
+  p.charge_efficiency =
+      c.number("charge_efficiency", p.charge_efficiency, limits::kChargeEfficiency);
   if (p.cutoff_V >= p.ocv(1.0))
     throw InputError(c.at("cutoff_V"), "a cutoff below the full cell's open-circuit voltage");
   c.finish();
@@ -105,7 +106,8 @@ std::string readBatterySection(const YamlMap& y, const std::string& scenario_fil
     return path;
   }
   const YamlMap b = y.map("battery");
-  run.battery.accepts_regeneration = b.flag("accepts_regeneration", true);
+  run.battery.accepts_regeneration =
+      b.flag("accepts_regeneration", run.battery.accepts_regeneration);
   if (b.has("preset") && b.has("file"))
     throw InputError(b.at("file"), "one of battery.preset or battery.file");
   if (b.has("preset")) path = preset(b.text("preset"), b.at("preset"));
@@ -140,10 +142,10 @@ void readMissionSection(const YamlMap& y, RunConfig& run) {
       m.text("repeat", "") == "until_empty" || (m.has("until_soc") && !m.has("repeat"));
   if (m.has("until_soc") && m.has("repeat") && !until)
     throw InputError(m.at("until_soc"), "repeat: until_empty (or no repeat) with until_soc");
-  o.repeat = until ? 0 : m.integer("repeat", 1, limits::kMissionRepeat);
-  o.until_soc = m.number("until_soc", 0.0, limits::kStateOfCharge);
-  o.dwell_s = m.number("dwell_s", 0.0, limits::kDwell_s);
-  o.standby_W = m.number("standby_W", 0.0, limits::kStandby_W);
+  o.repeat = until ? 0 : m.integer("repeat", o.repeat, limits::kMissionRepeat);
+  o.until_soc = m.number("until_soc", o.until_soc, limits::kStateOfCharge);
+  o.dwell_s = m.number("dwell_s", o.dwell_s, limits::kDwell_s);
+  o.standby_W = m.number("standby_W", o.standby_W, limits::kStandby_W);
   o.max_duration_s = m.number("max_duration_s", o.max_duration_s, limits::kShift_s);
   if (until && run.battery.model.ideal)
     throw InputError(m.at(m.has("repeat") ? "repeat" : "until_soc"),

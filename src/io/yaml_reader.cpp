@@ -1,4 +1,4 @@
-#include "scenario/yaml_reader.h"
+#include "io/yaml_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,6 +10,9 @@
 
 namespace amr {
 namespace {
+// An integer key's digits at most: every range an integer key has fits, and int cannot overflow.
+constexpr size_t kMaxIntegerDigits = 9;
+
 int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
 // What a scenario's tree may hold, checked in one walk: collections nested at most
@@ -129,9 +132,21 @@ double YamlMap::number(const std::string& key, double fallback, const Range& ran
   used_.insert(key);
   return has(key) ? requireInRange(number(key), at(key), range) : fallback;
 }
+// An integer key's value is written as one: digits with an optional sign. 2.5 is refused, never
+// truncated; 1e1 and 20.0 too (a count written as a real number is a misreading).
 int YamlMap::integer(const std::string& key, int fallback, const Range& range) const {
   used_.insert(key);
-  return has(key) ? requireIntegerInRange(number(key), at(key), range) : fallback;
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  const std::string t = n.IsScalar() ? n.Scalar() : "";
+  const size_t digits_from = !t.empty() && (t[0] == '+' || t[0] == '-') ? 1 : 0;
+  const bool integer = t.size() > digits_from && t.size() - digits_from <= kMaxIntegerDigits &&
+                       std::all_of(t.begin() + static_cast<long>(digits_from), t.end(),
+                                   [](unsigned char c) { return std::isdigit(c); });
+  if (!integer)
+    throw InputError(at(key), "an integer in " + describe(range),
+                     n.IsScalar() ? "'" + t + "'" : "a list or a mapping");
+  return requireIntegerInRange(std::stod(t), at(key), range);
 }
 
 std::string YamlMap::text(const std::string& key) const {

@@ -1,0 +1,24 @@
+// The invariants every backend relies on, checked at its entry: a RunConfig built by hand or
+// changed after loading (a sweep case, a test) is refused with the field instead of running into
+// NaN, a division by zero or parameters that no longer describe the robot.
+#pragma once
+
+#include <stdexcept>
+
+#include "sim/run_config.h"
+
+namespace amr {
+
+// The message names the run, the field, its value and what was expected.
+struct InvalidRunConfig : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Finite values; positive masses, inertias, wheel radius, track, gravity, time step, motor
+// constants, supply voltage, contact stiffness and damping; a log interval >= dt; a profile of
+// positive duration; fractions within [0, 1]; and cfg.analytic's lumped parameters equal to
+// lumpedAnalytic(cfg), so that they cannot drift from the robot, the floor and the motor.
+// Throws InvalidRunConfig at the first that fails.
+void validate(const RunConfig& cfg);
+
+}  // namespace amr

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Lists every #include in src/ that runs from a lower layer to a higher one; exit 1 if any.
+# Layers, lowest first: core (common, model, motor, analytic, battery, control, trajectory, urdf),
+# adapters (physics, render), run (sim), files (scenario, io), sweep, report, cli. A folder may
+# include its own layer and those below.
+# Usage: tools/check_layers.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+declare -A layer=([common]=0 [model]=0 [motor]=0 [analytic]=0 [battery]=0 [control]=0
+  [trajectory]=0 [urdf]=0 [physics]=1 [render]=1 [sim]=2 [scenario]=3 [io]=3 [sweep]=4
+  [report]=5 [cli]=6)
+bad=0
+while IFS=: read -r file line text; do
+  from=${file#src/}
+  from=${from%%/*}
+  to=${text#*\"}
+  to=${to%%/*}
+  [[ -v layer[$from] && -v layer[$to] ]] || { echo "$file:$line: folder not in a layer"; bad=1; continue; }
+  if ((layer[$to] > layer[$from])); then
+    echo "$file:$line: $from (layer ${layer[$from]}) includes $to (layer ${layer[$to]})"
+    bad=1
+  fi
+done < <(grep -rn '#include "' src)
+exit $bad
