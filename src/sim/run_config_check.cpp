@@ -42,18 +42,18 @@ void checkLumped(const RunConfig& cfg, const Checker& c) {
   const struct {
     const char* field;
     double AnalyticParams::*member;
-  } lumped[] = {{"analytic.m_kg", &AnalyticParams::m_kg},
-                {"analytic.Iz_kgm2", &AnalyticParams::Iz_kgm2},
-                {"analytic.R_m", &AnalyticParams::R_m},
-                {"analytic.L_m", &AnalyticParams::L_m},
-                {"analytic.a_m", &AnalyticParams::a_m},
-                {"analytic.wheel_inertia_kgm2", &AnalyticParams::wheel_inertia_kgm2},
-                {"analytic.mu_s", &AnalyticParams::mu_s},
-                {"analytic.mu_r", &AnalyticParams::mu_r},
-                {"analytic.grade_rad", &AnalyticParams::grade_rad},
-                {"analytic.grade_heading_rad", &AnalyticParams::grade_heading_rad},
-                {"analytic.longitudinal_friction_ratio",
-                 &AnalyticParams::longitudinal_friction_ratio}};
+  } lumped[] = {
+      {"analytic.m_kg", &AnalyticParams::m_kg},
+      {"analytic.Iz_kgm2", &AnalyticParams::Iz_kgm2},
+      {"analytic.R_m", &AnalyticParams::R_m},
+      {"analytic.L_m", &AnalyticParams::L_m},
+      {"analytic.a_m", &AnalyticParams::a_m},
+      {"analytic.wheel_inertia_kgm2", &AnalyticParams::wheel_inertia_kgm2},
+      {"analytic.mu_s", &AnalyticParams::mu_s},
+      {"analytic.mu_r", &AnalyticParams::mu_r},
+      {"analytic.grade_rad", &AnalyticParams::grade_rad},
+      {"analytic.grade_heading_rad", &AnalyticParams::grade_heading_rad},
+      {"analytic.longitudinal_friction_ratio", &AnalyticParams::longitudinal_friction_ratio}};
   for (const auto& l : lumped)
     if (!(cfg.analytic.*l.member == derived.*l.member))
       c.fail(l.field, cfg.analytic.*l.member,
@@ -71,8 +71,7 @@ void checkLumped(const RunConfig& cfg, const Checker& c) {
 void validate(const RunConfig& cfg) {
   const Checker c(cfg);
   c.positive("dt_s", cfg.dt_s);
-  c.finite("log_interval_s", cfg.log_interval_s);
-  if (!(cfg.log_interval_s >= cfg.dt_s)) c.fail("log_interval_s", cfg.log_interval_s, ">= dt_s");
+  c.positive("log_interval_s", cfg.log_interval_s);  // below dt_s: every step is logged
   if (cfg.profile.pieces().empty() || !(cfg.profile.duration() > 0))
     c.fail("profile duration_s", cfg.profile.duration(), "a profile of positive duration");
   if (cfg.max_kept_log_rows <= 0)

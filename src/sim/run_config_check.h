@@ -14,8 +14,8 @@ struct InvalidRunConfig : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-// Finite values; positive masses, inertias, wheel radius, track, gravity, time step, motor
-// constants, supply voltage, contact stiffness and damping; a log interval >= dt; a profile of
+// Finite values; positive masses, inertias, wheel radius, track, gravity, time step, log
+// interval, motor constants, supply voltage, contact stiffness and damping; a profile of
 // positive duration; fractions within [0, 1]; and cfg.analytic's lumped parameters equal to
 // lumpedAnalytic(cfg), so that they cannot drift from the robot, the floor and the motor.
 // Throws InvalidRunConfig at the first that fails.

@@ -57,7 +57,7 @@ TEST_CASE("validate: values a backend cannot run with are refused with the run a
   c.dt_s = nan;
   CHECK_THROWS_WITH(runPhysics(c), Contains("dt_s = nan"));
   c = base;
-  c.log_interval_s = base.dt_s / 2;
+  c.log_interval_s = 0;
   CHECK_THROWS_WITH(validate(c), Contains("log_interval_s"));
   c = base;
   c.profile = Profile();
