@@ -101,6 +101,18 @@ void checkPictureFlags(const amr::PictureOverrides& p) {
   namespace lim = amr::limits;
   const auto at = [](const char* flag) { return amr::InputLocation{"command line", 0, flag}; };
   using amr::requireInRange;
+  if (p.width_px) amr::requireIntegerInRange(*p.width_px, at("--image-width"), lim::kImageSide_px);
+  if (p.height_px)
+    amr::requireIntegerInRange(*p.height_px, at("--image-height"), lim::kImageSide_px);
+  if (p.chase_distance_m)
+    requireInRange(*p.chase_distance_m, at("--camera-distance"), lim::kCameraDistance_m);
+  if (p.elevation_deg)
+    requireInRange(*p.elevation_deg, at("--camera-elevation"), lim::kCameraElevation_deg);
+  if (p.azimuth_deg)
+    requireInRange(*p.azimuth_deg, at("--camera-azimuth"), lim::kCameraAzimuth_deg);
+  if (p.fov_y_deg) requireInRange(*p.fov_y_deg, at("--fov"), lim::kFieldOfView_deg);
+  for (double t : p.extra_times_s) requireInRange(t, at("--snapshot-times"), lim::kTime_s);
+  // In range, but this build draws no pictures:
   if constexpr (!amr::kPicturesBuilt) {
     const std::pair<const char*, bool> given[] = {
         {"--image-width", p.width_px.has_value()},
@@ -115,17 +127,6 @@ void checkPictureFlags(const amr::PictureOverrides& p) {
         throw amr::InputError(at(flag), std::string("no picture flags: ") + amr::kPicturesNotBuilt,
                               "it");
   }
-  if (p.width_px) amr::requireIntegerInRange(*p.width_px, at("--image-width"), lim::kImageSide_px);
-  if (p.height_px)
-    amr::requireIntegerInRange(*p.height_px, at("--image-height"), lim::kImageSide_px);
-  if (p.chase_distance_m)
-    requireInRange(*p.chase_distance_m, at("--camera-distance"), lim::kCameraDistance_m);
-  if (p.elevation_deg)
-    requireInRange(*p.elevation_deg, at("--camera-elevation"), lim::kCameraElevation_deg);
-  if (p.azimuth_deg)
-    requireInRange(*p.azimuth_deg, at("--camera-azimuth"), lim::kCameraAzimuth_deg);
-  if (p.fov_y_deg) requireInRange(*p.fov_y_deg, at("--fov"), lim::kFieldOfView_deg);
-  for (double t : p.extra_times_s) requireInRange(t, at("--snapshot-times"), lim::kTime_s);
 }
 
 int cmdInverse(const std::string& profile_path, const std::string& scenario, const std::string& out,
