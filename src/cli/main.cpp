@@ -11,13 +11,14 @@
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "common/interrupt.h"
+#include "io/datasheet_loader.h"
 #include "io/embedded.h"
 #include "io/output_file.h"
 #include "io/output_target.h"
 #include "io/profile_csv.h"
 #include "io/run_writer.h"
 #include "io/summary_json.h"
-#include "motor/datasheet_loader.h"
+#include "report/picture_support.h"
 #include "report/run_folder.h"
 #include "run/run_scenario.h"
 #include "scenario/scenario.h"
@@ -110,6 +111,21 @@ void checkPictureFlags(const amr::PictureOverrides& p) {
     requireInRange(*p.azimuth_deg, at("--camera-azimuth"), lim::kCameraAzimuth_deg);
   if (p.fov_y_deg) requireInRange(*p.fov_y_deg, at("--fov"), lim::kFieldOfView_deg);
   for (double t : p.extra_times_s) requireInRange(t, at("--snapshot-times"), lim::kTime_s);
+  // In range, but this build draws no pictures:
+  if constexpr (!amr::kPicturesBuilt) {
+    const std::pair<const char*, bool> given[] = {
+        {"--image-width", p.width_px.has_value()},
+        {"--image-height", p.height_px.has_value()},
+        {"--snapshot-times", !p.extra_times_s.empty()},
+        {"--camera-distance", p.chase_distance_m.has_value()},
+        {"--camera-elevation", p.elevation_deg.has_value()},
+        {"--camera-azimuth", p.azimuth_deg.has_value()},
+        {"--fov", p.fov_y_deg.has_value()}};
+    for (const auto& [flag, set] : given)
+      if (set)
+        throw amr::InputError(at(flag), std::string("no picture flags: ") + amr::kPicturesNotBuilt,
+                              "it");
+  }
 }
 
 int cmdInverse(const std::string& profile_path, const std::string& scenario, const std::string& out,

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "report/picture_options.h"
 #include "run/scenario_run.h"
+#include "scenario/picture_options.h"
 
 namespace amr {
 

@@ -5,12 +5,14 @@
 #include "common/interrupt.h"
 #include "sim/mission_clock.h"
 #include "sim/run_accumulator.h"
+#include "sim/run_config_check.h"
 #include "sim/state_check.h"
 
 namespace amr {
 
 BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup& setup,
                             const StepObserver& observe) {
+  validate(cfg);  // what every plant and the loop rely on
   const double dt = cfg.dt_s;
   const AnalyticCoeffs ff = coefficients(setup.feedforward);
   const MotorIntegrator motor(cfg.motor, dt);
