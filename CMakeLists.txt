@@ -153,10 +153,7 @@ add_library(amrtwin_io STATIC
   src/io/result_marker.cpp
   src/io/staging_names.cpp
   src/io/profile_csv.cpp
-  src/io/summary_json.cpp
   src/io/timeseries_csv.cpp
-  src/io/params_json.cpp
-  src/io/run_writer.cpp
   ${EMBED_CPP})
 target_compile_definitions(amrtwin_io PRIVATE AMRTWIN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(amrtwin_io PUBLIC amrtwin_core amrtwin_urdf nlohmann_json::nlohmann_json
@@ -170,9 +167,10 @@ target_compile_definitions(amrtwin_sweep PRIVATE AMRTWIN_VERSION="${PROJECT_VERS
 
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
 # Without pictures only the run folder's data (report/picture_support.h says which build this is).
+set(AMRTWIN_RUN_DATA src/report/summary_json.cpp src/report/params_json.cpp src/report/run_writer.cpp)
 if(AMRTWIN_PICTURES)
   pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
-  add_library(amrtwin_report STATIC
+  add_library(amrtwin_report STATIC ${AMRTWIN_RUN_DATA}
     src/report/plot.cpp
     src/report/figures.cpp
     src/report/html_report.cpp
@@ -182,7 +180,7 @@ if(AMRTWIN_PICTURES)
   target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render amrtwin_skidpad
                         PRIVATE PkgConfig::PLPLOT)
 else()
-  add_library(amrtwin_report STATIC src/report/run_folder.cpp)
+  add_library(amrtwin_report STATIC ${AMRTWIN_RUN_DATA} src/report/run_folder.cpp)
   target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_skidpad)
 endif()
 target_compile_definitions(amrtwin_report PUBLIC AMRTWIN_PICTURES=$<BOOL:${AMRTWIN_PICTURES}>)

@@ -32,8 +32,8 @@
 #include "model/drive_topology.h"
 #include "model/floor.h"
 #include "model/robot_model.h"
-#include "physics/physics_settings.h"
 #include "physics/wheel_aligned_solver.h"
+#include "sim/physics_settings.h"
 
 namespace amr {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "io/summary_json.h"
+#include "report/summary_json.h"
 
 namespace amr {
 namespace {

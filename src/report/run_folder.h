@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "io/output_target.h"
-#include "io/run_writer.h"
+#include "report/run_writer.h"
 #include "scenario/picture_options.h"
 
 namespace amr {

@@ -12,7 +12,7 @@
 #include "model/floor.h"
 #include "model/robot_model.h"
 #include "motor/dc_motor.h"
-#include "physics/physics_settings.h"
+#include "sim/physics_settings.h"
 #include "trajectory/profile.h"
 
 namespace amr {

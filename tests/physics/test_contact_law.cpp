@@ -8,10 +8,10 @@
 #include <cmath>
 
 #include "io/embedded.h"
-#include "io/summary_json.h"
 #include "maneuvers.h"
 #include "physics/bullet_robot.h"
 #include "physics/physics_backend.h"
+#include "report/summary_json.h"
 #include "urdf/urdf_loader.h"
 
 using namespace amr;

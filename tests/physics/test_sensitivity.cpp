@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "io/summary_json.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
+#include "report/summary_json.h"
 
 using namespace amr;
 using test::mean;

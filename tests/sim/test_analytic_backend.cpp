@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "io/summary_json.h"
+#include "report/summary_json.h"
 #include "run/run_scenario.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"

@@ -16,8 +16,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "io/summary_json.h"
 #include "io/timeseries_csv.h"
+#include "report/summary_json.h"
 #include "run/run_scenario.h"
 #include "scenario/scenario.h"
 

@@ -1,4 +1,4 @@
-#include "io/summary_json.h"
+#include "report/summary_json.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "io/run_writer.h"
+#include "report/run_writer.h"
 
 #include <cstdio>
 
 #include "io/output_dir.h"
-#include "io/summary_json.h"
 #include "io/timeseries_csv.h"
+#include "report/summary_json.h"
 
 namespace amr {
 

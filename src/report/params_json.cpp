@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "io/summary_json.h"
+#include "report/summary_json.h"
 
 namespace amr {
 namespace {
