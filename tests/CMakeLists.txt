@@ -32,14 +32,14 @@ add_executable(amrtwin_tests
   physics/test_physics_accuracy.cpp
   physics/test_multibody_mobility.cpp
   sweep/test_sweep.cpp
-  report/test_ledger_table.cpp
   experiments/test_paper_experiments.cpp
   battery/test_battery.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_report Catch2::Catch2WithMain PkgConfig::BULLET)
 target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(AMRTWIN_PICTURES)
+  # The HTML report (its ledger table included) is built with the pictures.
   target_sources(amrtwin_tests PRIVATE render/test_renderer.cpp render/test_mesh_visuals.cpp
-                                       render/test_camera_framing.cpp)
+                                       render/test_camera_framing.cpp report/test_ledger_table.cpp)
   catch_discover_tests(amrtwin_tests)
 else()  # cases tagged [assimp] read mesh files
   catch_discover_tests(amrtwin_tests TEST_SPEC "~[assimp]")
