@@ -2,7 +2,7 @@
 // subtracted from the input, give the residual it prints under them, and that residual is the
 // ledger's balance with every term.
 #include <catch2/catch.hpp>
-#include <regex>
+#include <string>
 #include <utility>
 
 #include "report/html_report.h"
@@ -15,14 +15,29 @@ namespace {
 
 using Row = std::pair<std::string, std::vector<double>>;  // label, one value per backend
 
+// The text between each `open` and the next `close` in s, in order. (Not std::regex: gcc 12 warns
+// inside <regex> under the sanitizers, and the checked build treats warnings as errors.)
+std::vector<std::string> between(const std::string& s, const std::string& open,
+                                 const std::string& close) {
+  std::vector<std::string> out;
+  for (size_t a = s.find(open); a != std::string::npos; a = s.find(open, a)) {
+    a += open.size();
+    const size_t b = s.find(close, a);
+    if (b == std::string::npos) break;
+    out.push_back(s.substr(a, b - a));
+    a = b + close.size();
+  }
+  return out;
+}
+
+// The table's body rows (<td> cells; the header's <th> row has none): label, then the values.
 std::vector<Row> rowsOf(const std::string& table) {
   std::vector<Row> rows;
-  const std::regex tr("<tr><td>([^<]*)</td>((?:<td>[^<]*</td>)*)</tr>"), td("<td>([^<]*)</td>");
-  for (std::sregex_iterator it(table.begin(), table.end(), tr), end; it != end; ++it) {
-    const std::string cells = (*it)[2];
-    rows.push_back({(*it)[1], {}});
-    for (std::sregex_iterator c(cells.begin(), cells.end(), td); c != end; ++c)
-      rows.back().second.push_back(std::stod((*c)[1]));
+  for (const std::string& tr : between(table, "<tr>", "</tr>")) {
+    const std::vector<std::string> cells = between(tr, "<td>", "</td>");
+    if (cells.empty()) continue;
+    rows.push_back({cells[0], {}});
+    for (size_t c = 1; c < cells.size(); ++c) rows.back().second.push_back(std::stod(cells[c]));
   }
   return rows;
 }
