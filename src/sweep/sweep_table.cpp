@@ -224,9 +224,10 @@ void checkShards(const std::vector<std::pair<std::string, SweepTable>>& csvs,
         const double want = values.at(rest % values.size());
         rest /= values.size();
         const double got = t.rows[row].at(1 + a);
-        const auto text = [&](double x) {
-          return t.columns.at(1 + a) == kPresetColumn ? axisValueText(SweepParam::BatteryPreset, x)
-                                                      : showNumber(x);
+        // Not a capture of t: C++17 lambdas cannot capture a structured binding.
+        const bool preset = t.columns.at(1 + a) == kPresetColumn;
+        const auto text = [preset](double x) {
+          return preset ? axisValueText(SweepParam::BatteryPreset, x) : showNumber(x);
         };
         if (std::abs(got - want) > 1e-9 * std::max(1e-300, std::abs(want)))  // 10 digits in CSV
           throw InputError({file, static_cast<int>(row) + 2, t.columns.at(1 + a)},
