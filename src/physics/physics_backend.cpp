@@ -81,10 +81,6 @@ class BulletPlant final : public Plant {
 
 }  // namespace
 
-std::unique_ptr<Plant> makeBulletPlant(const RunConfig& cfg) {
-  return std::make_unique<BulletPlant>(cfg);
-}
-
 BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe) {
   BulletPlant plant(cfg);
   LoopSetup setup;

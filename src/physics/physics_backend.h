@@ -4,17 +4,11 @@
 // No Bullet type crosses this header.
 #pragma once
 
-#include <memory>
-
 #include "sim/closed_loop.h"
-#include "sim/plant.h"
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
 namespace amr {
-
-// The robot of `cfg` in Bullet, at rest on its wheels at cfg.start, as a plant of cfg.dt_s steps.
-std::unique_ptr<Plant> makeBulletPlant(const RunConfig& cfg);
 
 BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe = nullptr);
 

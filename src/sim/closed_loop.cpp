@@ -56,17 +56,17 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
     if (cfg.use_feedforward)
       inv = inverseDynamics(ff, ref.v_m_s, ref.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, ref_heading);
     const DriverLimits driver = acc.driver();
+    for (int k = 0; k < kWheels; ++k) wheels[k].w_rad_s = plant.wheelSpeed(k);
     VoltageCommand side_command[2];
     for (int side = 0; side < 2; ++side) {
       const int front = side == 0 ? kFrontLeft : kFrontRight,
                 rear = side == 0 ? kRearLeft : kRearRight;
-      const double w_side = 0.5 * (plant.wheelSpeed(front) + plant.wheelSpeed(rear));
+      const double w_side = 0.5 * (wheels[front].w_rad_s + wheels[rear].w_rad_s);
       // The side's motors (one or two) share the side torque.
       side_command[side] = controllers[side].update(
           motor, driver, cfg.gains, side == 0 ? target.left_rad_s : target.right_rad_s, w_side,
           (side == 0 ? inv.tau_left_Nm : inv.tau_right_Nm) / motors_per_side, dt);
     }
-    for (int k = 0; k < kWheels; ++k) wheels[k].w_rad_s = plant.wheelSpeed(k);
     for (int k = 0; k < kWheels; ++k) {  // a side's front wheel first: its motor, if shared
       WheelStep& ws = wheels[k];
       const WheelStep& front = wheels[isLeft(k) ? kFrontLeft : kFrontRight];

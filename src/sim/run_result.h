@@ -141,9 +141,6 @@ struct BackendId {
   bool physics() const { return engine == Engine::Physics; }
   // "analytic:paper", "analytic:extended", "physics", with ":tracked" when tracked.
   std::string name() const;
-  bool operator==(const BackendId& o) const {
-    return engine == o.engine && (physics() || variant == o.variant) && tracked == o.tracked;
-  }
 };
 
 inline std::string BackendId::name() const {
