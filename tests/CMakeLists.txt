@@ -27,6 +27,7 @@ add_executable(amrtwin_tests
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
   physics/test_contact_law.cpp
+  physics/test_floor_contact.cpp
   physics/test_skidpad.cpp
   physics/test_slope.cpp
   physics/test_physics_accuracy.cpp

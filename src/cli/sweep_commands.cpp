@@ -105,7 +105,7 @@ int runSweepCommand(const SweepArgs& a, const std::string& command) {
                      done == total ? "\n" : "   ");
         std::fflush(stderr);
       });
-  const SweepTable t = parseSweepCsv(sweepCsv(axes, rows), "<sweep>");
+  const SweepTable t = sweepTable(axes, rows);
   writeOutputs(
       t, target,
       a.shard.empty() ? "" : manifestJson(shardManifest(base, axes, k, n, t)).dump(2) + "\n");

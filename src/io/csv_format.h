@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,14 @@ inline void appendNumber(std::string& line, double x) {
   std::snprintf(buf, sizeof buf, "%.10g", x);
   if (!line.empty() && line.back() != '\n') line += ',';
   line += buf;
+}
+
+// x as a CSV holds it: the double its 10 digits read back as. A table kept in memory with its
+// values rounded so is the table its CSV gives back, bit for bit (and writes the same bytes).
+inline double csvRounded(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return std::strtod(buf, nullptr);
 }
 
 // The cells of one CSV line (no quoting: amrtwin's CSVs hold numbers and plain names), with

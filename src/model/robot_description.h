@@ -30,10 +30,10 @@ struct Shape {
   Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};  // visuals only
 };
 
-// Bullet's URDF <contact> convention. Coefficients combine with the floor's in the physics backend.
+// The URDF <contact> convention (pybullet's). Each pairs with the floor's (model/floor_contact.h).
 struct ContactParams {
   double lateral_friction = 0.5;     // [-] Coulomb coefficient
-  double rolling_friction_m = 0.0;   // [m] Bullet rolling friction is a length (torque = c·N)
+  double rolling_friction_m = 0.0;   // [m] rolling friction is a length (torque = c·N)
   double spinning_friction_m = 0.0;  // [m] likewise for spin about the contact normal
   double stiffness_N_per_m = 0.0;    // [N/m] <contact><stiffness>; 0: not given (the scenario's)
   double damping_N_s_per_m = 0.0;    // [N·s/m] <contact><damping>; 0: not given

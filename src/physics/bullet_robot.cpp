@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "common/input_error.h"
+#include "model/floor_contact.h"
 
 namespace amr {
 namespace {
@@ -180,16 +181,20 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
     shapes_.push_back(std::move(compound));
     return shapes_.back().get();
   };
-  auto addCollider = [&](int link, btCollisionShape* shape, const ContactParams* contact) {
+  // Each link's collider carries its pair with the floor (model/floor_contact.h) and the floor a
+  // neutral μ 1 and no rolling or spinning friction: Bullet's own combination (btManifoldResult:
+  // μ₀·μ₁, rf₀·μ₁ + rf₁·μ₀, sf₀·μ₁ + sf₁·μ₀, each clamped at 10) then gives every contact point
+  // the pair's values. A link without <contact> pairs as ContactParams' defaults, Bullet's own.
+  auto addCollider = [&](int link, btCollisionShape* shape, const LinkDesc& l, bool soft) {
     auto col = std::make_unique<btMultiBodyLinkCollider>(body_.get(), link);
     col->setCollisionShape(shape);
     col->setContactProcessingThreshold(0);
-    if (contact) {
-      col->setFriction(contact->lateral_friction);
-      col->setRollingFriction(contact->rolling_friction_m);
-      col->setSpinningFriction(contact->spinning_friction_m);
+    const FloorContact pair = floorContact(l.contact, floor);
+    col->setFriction(pair.friction);
+    col->setRollingFriction(pair.rolling_friction_m);
+    col->setSpinningFriction(pair.spinning_friction_m);
+    if (soft)
       col->setContactStiffnessAndDamping(s.contact_stiffness_N_per_m, s.contact_damping_N_s_per_m);
-    }
     world_->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
                                btBroadphaseProxy::AllFilter);
     if (link < 0)
@@ -198,13 +203,12 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
       body_->getLink(link).m_collider = col.get();
     objects_.push_back(std::move(col));
   };
-  addCollider(-1, makeShape(base, base_com_offset_L_, q_LC_.inverse()),
-              base.has_contact ? &base.contact : nullptr);
+  addCollider(-1, makeShape(base, base_com_offset_L_, q_LC_.inverse()), base, base.has_contact);
   std::vector<const btMultiBodyLinkCollider*> wheel_colliders;
   for (size_t i = 0; i < joints.size(); ++i) {
     const LinkDesc& l = *d.link(joints[i]->child);
     addCollider(static_cast<int>(i),
-                makeShape(l, bt(l.inertial_origin.p), btQuaternion::getIdentity()), &l.contact);
+                makeShape(l, bt(l.inertial_origin.p), btQuaternion::getIdentity()), l, true);
     if (static_cast<int>(i) < kWheels)
       wheel_colliders.push_back(static_cast<const btMultiBodyLinkCollider*>(objects_.back().get()));
   }
@@ -233,8 +237,9 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
   auto plane = std::make_unique<btStaticPlaneShape>(R_WF_.getColumn(2), 0);
   auto ground = std::make_unique<btCollisionObject>();
   ground->setCollisionShape(plane.get());
-  ground->setFriction(floor.lateral_friction);
-  ground->setRollingFriction(floor.rolling_friction_m);
+  ground->setFriction(1);  // neutral: the colliders carry their pairs (above)
+  ground->setRollingFriction(0);
+  ground->setSpinningFriction(0);
   ground->setContactProcessingThreshold(0);
   world_->addCollisionObject(ground.get(), btBroadphaseProxy::StaticFilter,
                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);

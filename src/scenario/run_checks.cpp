@@ -4,11 +4,27 @@
 #include <string>
 
 #include "common/input_limits.h"
+#include "model/floor_contact.h"
 #include "sim/state_check.h"
 
 namespace amr {
 
 namespace {
+
+// Every link's friction pair with the floor (model/floor_contact.h) within what a coefficient can
+// be: each side alone is checked where it is read, but two within range can multiply past it (and
+// Bullet would clamp the pair at 10 where the analytic model would not).
+void checkFloorPairs(const RunConfig& run, const RunCheckSites& at) {
+  for (const LinkDesc& l : run.robot.description.links) {
+    const double mu = floorContact(l.contact, run.floor).friction;
+    if (mu > limits::kFrictionCoefficient.max)
+      throw InputError(
+          at.floor_friction,
+          "a friction pair mu_link*mu_floor in " + describe(limits::kFrictionCoefficient),
+          "link '" + l.name + "' lateral_friction " + showNumber(l.contact.lateral_friction) +
+              " x floor " + showNumber(run.floor.lateral_friction) + " = " + showNumber(mu));
+  }
+}
 
 // The soft contact against the robot's weight: deflection and damping ratio.
 void checkContact(const RunConfig& run, const RunCheckSites& at) {
@@ -93,6 +109,7 @@ void checkWork(const RunConfig& run, const RunCheckSites& at, bool allow_large) 
 }  // namespace
 
 void checkRun(const RunConfig& run, const RunCheckSites& at, bool allow_large) {
+  checkFloorPairs(run, at);
   checkContact(run, at);
   checkStepLimits(run, at.dt);
   checkMotions(run, at);

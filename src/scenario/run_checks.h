@@ -1,8 +1,8 @@
-// The checks a resolved run must pass before any work is done: the soft wheel contact able to carry
-// the robot, the time step against the run's fastest dynamics, every motion long enough for the
-// steps to sample it, and the work against the stated bounds. The scenario loader runs them with
-// the YAML lines as the sites; a sweep runs them again for each case, whose values change the
-// profile and the robot.
+// The checks a resolved run must pass before any work is done: every link's friction pair with the
+// floor, the soft wheel contact able to carry the robot, the time step against the run's fastest
+// dynamics, every motion long enough for the steps to sample it, and the work against the stated
+// bounds. The scenario loader runs them with the YAML lines as the sites; a sweep runs them again
+// for each case, whose values change the profile and the robot.
 #pragma once
 
 #include "common/input_error.h"
@@ -22,7 +22,8 @@ constexpr double kMaxContactDampingRatio = 20;
 
 // Where each checked quantity was set: YAML lines for a scenario, the swept value for a case.
 struct RunCheckSites {
-  InputLocation dt, log_interval, leg_limits, turn_limits, contact_stiffness, contact_damping;
+  InputLocation dt, log_interval, leg_limits, turn_limits, contact_stiffness, contact_damping,
+      floor_friction;
 };
 
 // Throws InputError at the site of the first value that fails. `allow_large`: the work bounds are

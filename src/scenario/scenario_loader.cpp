@@ -272,7 +272,8 @@ Scenario loadScenario(const std::string& path, const LoadOptions& options) {
   run.start = {sc.route.waypoints_m[0].x(), sc.route.waypoints_m[0].y(), startHeading(sc.route)};
   checkRun(run,
            {sim.at("dt_s"), sim.at("log_interval_s"), lim.at("v_max_m_s"), lim.at("w_max_rad_s"),
-            phy.at("contact_stiffness_N_per_m"), phy.at("contact_damping_N_s_per_m")},
+            phy.at("contact_stiffness_N_per_m"), phy.at("contact_damping_N_s_per_m"),
+            floor.at("lateral_friction")},
            options.allow_large);
   return sc;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "model/floor_contact.h"
+
 namespace amr {
 
 AnalyticParams lumpedAnalytic(const RunConfig& cfg) {
@@ -18,13 +20,11 @@ AnalyticParams lumpedAnalytic(const RunConfig& cfg) {
   a.grade_heading_rad = cfg.floor.grade_heading_rad;
   a.contact_law = cfg.physics.contact_law;
   a.longitudinal_friction_ratio = cfg.physics.longitudinal_friction_ratio;
-  // Bullet combines friction as the product μ_wheel·μ_floor and rolling friction as
-  // rf_w·μ_f + rf_f·μ_w [m]; a rolling-friction length c resists with a torque c·N, a force c·N/R.
-  const ContactParams& w = r.wheel_contact;
-  a.mu_s = w.lateral_friction * cfg.floor.lateral_friction;
-  a.mu_r = (w.rolling_friction_m * cfg.floor.lateral_friction +
-            cfg.floor.rolling_friction_m * w.lateral_friction) /
-           r.wheel_radius_m;
+  // The wheel-floor pair (model/floor_contact.h); a rolling-friction length c resists with a
+  // torque c·N, a force c·N/R.
+  const FloorContact pair = floorContact(r.wheel_contact, cfg.floor);
+  a.mu_s = pair.friction;
+  a.mu_r = pair.rolling_friction_m / r.wheel_radius_m;
   return a;
 }
 

@@ -81,9 +81,9 @@ double plannedDuration(const RunConfig& cfg);
 long plannedMissions(const RunConfig& cfg);
 
 // The analytic parameters lumped from cfg's robot, floor, motor and physics settings: m, Iz, R, L,
-// a, J, the slope, the contact law and, from Bullet's friction combination rules, μs and μr; the
-// rest of cfg.analytic (variant, μv, g) as it is. The one place they are derived: setRobot stores
-// them and validate (sim/run_config_check.h) refuses a config whose cfg.analytic differs.
+// a, J, the slope, the contact law and, from the wheel-floor pair (model/floor_contact.h), μs and
+// μr; the rest of cfg.analytic (variant, μv, g) as it is. The one place they are derived: setRobot
+// stores them and validate (sim/run_config_check.h) refuses a config whose cfg.analytic differs.
 AnalyticParams lumpedAnalytic(const RunConfig& cfg);
 
 // Sets the robot and the analytic parameters lumped from it (lumpedAnalytic): the drive, the

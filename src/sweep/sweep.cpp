@@ -13,7 +13,6 @@
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "io/battery_loader.h"
-#include "io/csv_format.h"
 #include "run/run_scenario.h"
 #include "scenario/run_checks.h"
 #include "trajectory/mission_profile.h"
@@ -216,7 +215,7 @@ Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, con
     throw InputError(swept, "a route the swept limits can drive", e.what());
   }
   // The case's profile and robot differ from the scenario's: the load-time checks again.
-  checkRun(sc.run, {swept, swept, swept, swept, swept, swept}, base.options.allow_large);
+  checkRun(sc.run, {swept, swept, swept, swept, swept, swept, swept}, base.options.allow_large);
   sc.run.name = base.run.name + "#" + std::to_string(c.index);
   return sc;
 }
@@ -284,52 +283,6 @@ std::vector<SweepRow> runSweep(const Scenario& base, const std::vector<SweepAxis
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   return rows;
-}
-
-namespace {
-bool goalMissed(const BackendResult& r) {
-  return std::any_of(r.warnings.begin(), r.warnings.end(),
-                     [](const RunWarning& w) { return w.kind == "goal_missed"; });
-}
-}  // namespace
-
-std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<SweepRow>& rows) {
-  std::string s = "case";
-  for (const auto& a : axes) s += std::string(",") + sweepParamName(a.param);
-  s += ",path_length_m";
-  const bool battery = !rows.empty() && !rows.front().results.empty() &&
-                       rows.front().results.front().battery.present;
-  if (!rows.empty())
-    for (const auto& r : rows.front().results) {
-      for (const char* col : {"duration_s", "distance_m", "charge_Ah", "energy_Wh", "Wh_per_m",
-                              "peak_motor_current_A", "saturated", "goal_missed"})
-        s += "," + r.backend + "." + col;
-      if (battery)
-        for (const char* col : {"missions", "soc_end", "min_voltage_V", "emptied"})
-          s += "," + r.backend + "." + col;
-    }
-  s += "\n";
-  for (const auto& row : rows) {
-    std::string line;
-    appendNumber(line, row.c.index);
-    for (size_t a = 0; a < axes.size(); ++a)
-      line += "," + axisValueText(axes[a].param, row.c.values[a]);
-    appendNumber(line, row.path_length_m);
-    for (const auto& r : row.results) {
-      // Over several missions the energy is per metre driven, not per metre of one mission.
-      const double metres = battery ? r.distance_m : row.path_length_m;
-      for (double x :
-           {r.duration_s, r.distance_m, r.charge_Ah, r.energy_Wh, r.energy_Wh / metres,
-            r.peak_motor_current_A, r.saturation.empty() ? 0.0 : 1.0, goalMissed(r) ? 1.0 : 0.0})
-        appendNumber(line, x);
-      if (battery)
-        for (double x : {static_cast<double>(r.battery.missions_completed), r.battery.soc_end,
-                         r.battery.min_voltage_V, r.battery.emptied ? 1.0 : 0.0})
-          appendNumber(line, x);
-    }
-    s += line + "\n";
-  }
-  return s;
 }
 
 }  // namespace amr

@@ -69,10 +69,4 @@ std::vector<SweepRow> runSweep(
     const SweepBackends& backends, int jobs,
     const std::function<void(int done, int total, const SweepRow&)>& progress);
 
-// CSV: case, the axis values, then per backend duration_s, distance_m, charge_Ah, energy_Wh,
-// Wh_per_m, peak_motor_current_A, saturated (a motor hit a limit: 1), goal_missed (the end pose
-// beyond the goal tolerance, sim/run_verdict.h: 1); with a battery or missions also missions,
-// soc_end, min_voltage_V, emptied.
-std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<SweepRow>& rows);
-
 }  // namespace amr

@@ -26,6 +26,11 @@ std::string fnv1a64(const std::string& text) {
   return hex;
 }
 
+bool goalMissed(const BackendResult& r) {
+  return std::any_of(r.warnings.begin(), r.warnings.end(),
+                     [](const RunWarning& w) { return w.kind == "goal_missed"; });
+}
+
 std::string caseList(const std::vector<int>& cases) {
   std::string s;
   for (size_t i = 0; i < cases.size() && i < 10; ++i)
@@ -53,6 +58,44 @@ std::vector<std::string> SweepTable::axes() const {
   for (size_t i = 1; i < columns.size() && columns[i] != "path_length_m"; ++i)
     out.push_back(columns[i]);
   return out;
+}
+
+SweepTable sweepTable(const std::vector<SweepAxis>& axes, const std::vector<SweepRow>& rows) {
+  SweepTable t;
+  t.columns = {"case"};
+  for (const auto& a : axes) t.columns.push_back(sweepParamName(a.param));
+  t.columns.push_back("path_length_m");
+  const bool battery = !rows.empty() && !rows.front().results.empty() &&
+                       rows.front().results.front().battery.present;
+  if (!rows.empty())
+    for (const auto& r : rows.front().results) {
+      for (const char* col : {"duration_s", "distance_m", "charge_Ah", "energy_Wh", "Wh_per_m",
+                              "peak_motor_current_A", "saturated", "goal_missed"})
+        t.columns.push_back(r.backend + "." + col);
+      if (battery)
+        for (const char* col : {"missions", "soc_end", "min_voltage_V", "emptied"})
+          t.columns.push_back(r.backend + "." + col);
+    }
+  for (const auto& row : rows) {
+    std::vector<double> cells{static_cast<double>(row.c.index)};
+    cells.insert(cells.end(), row.c.values.begin(), row.c.values.end());
+    cells.push_back(row.path_length_m);
+    for (const auto& r : row.results) {
+      // Over several missions the energy is per metre driven, not per metre of one mission.
+      const double metres = battery ? r.distance_m : row.path_length_m;
+      cells.insert(cells.end(), {r.duration_s, r.distance_m, r.charge_Ah, r.energy_Wh,
+                                 r.energy_Wh / metres, r.peak_motor_current_A,
+                                 r.saturation.empty() ? 0.0 : 1.0, goalMissed(r) ? 1.0 : 0.0});
+      if (battery)
+        cells.insert(cells.end(),
+                     {static_cast<double>(r.battery.missions_completed), r.battery.soc_end,
+                      r.battery.min_voltage_V, r.battery.emptied ? 1.0 : 0.0});
+    }
+    for (double& x : cells) x = csvRounded(x);  // a preset's index is an integer: kept
+    t.rows.push_back(std::move(cells));
+  }
+  std::sort(t.rows.begin(), t.rows.end());
+  return t;
 }
 
 SweepTable parseSweepCsv(const std::string& text, const std::string& source) {

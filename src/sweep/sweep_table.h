@@ -1,5 +1,6 @@
-// A sweep's CSV as a table: read back for merging shards and for the chart. And the manifest a
-// shard writes beside its CSV, so that a merge takes only the shards of one sweep, each case once.
+// A sweep's table, kept in memory and written once as its CSV, and read back from shards' CSVs to
+// merge them. And the manifest a shard writes beside its CSV, so that a merge takes only the
+// shards of one sweep, each case once.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,13 @@ struct SweepTable {
   std::vector<std::string> axes() const;      // the swept parameters' columns
 };
 
+// A sweep's rows as its table: case, the axis values, then per backend duration_s, distance_m,
+// charge_Ah, energy_Wh, Wh_per_m, peak_motor_current_A, saturated (a motor hit a limit: 1),
+// goal_missed (the end pose beyond the goal tolerance, sim/run_verdict.h: 1); with a battery or
+// missions also missions, soc_end, min_voltage_V, emptied. Every value is rounded as the CSV
+// writes it (io/csv_format.h), so a sweep run whole and one merged from its shards' CSVs are the
+// same table, and write the same bytes.
+SweepTable sweepTable(const std::vector<SweepAxis>& axes, const std::vector<SweepRow>& rows);
 // Throws InputError with the file and line of anything malformed (a file cut short included).
 SweepTable parseSweepCsv(const std::string& text, const std::string& source);
 // Concatenates shards: same columns, no case twice; throws InputError naming the offending file.

@@ -69,6 +69,11 @@ urdf_case wheel-off-rectangle "s=s.replace('<origin xyz=\"0.10 0.14 0\"', '<orig
 urdf_case com-outside "s=s.replace('<origin xyz=\"0 0 0.03\" rpy=\"0 0 0\"/>', '<origin xyz=\"0.5 0 0.03\" rpy=\"0 0 0\"/>', 1)" \
   "expected the centre of mass inside the wheel footprint (+-0.1, +-0.14 m): outside it the robot tips over"
 urdf_case wheel-axis "s=s.replace('<axis xyz=\"0 1 0\"/>', '<axis xyz=\"1 0 0\"/>', 1)" "wheel-axis.urdf:106: 'joint 'wheel_fl_joint'.axis'"
+# Each side of a friction pair within range, their product (what the contact gets) beyond it.
+python3 -c "import sys; s=open(sys.argv[1]).read().replace('<lateral_friction value=\"0.5\"/>', '<lateral_friction value=\"4\"/>'); open(sys.argv[2],'w').write(s)" "$work/robot.urdf" "$work/grippy.urdf"
+sed -e "s#robot.urdf#grippy.urdf#" -e "s/^  lateral_friction: 1.0/  lateral_friction: 3/" "$work/good.yaml" >"$work/grippy.yaml"
+expect_refusal friction-pair "grippy.yaml:10: 'floor.lateral_friction': expected a friction pair mu_link*mu_floor in [0, 10] (rubber on concrete is about 1), got link 'wheel_fl' lateral_friction 4 x floor 3 = 12" \
+  "$work/out-grippy" "$amrtwin" run "$work/grippy.yaml" --out "$work/out-grippy"
 
 motor_case() {  # name, sed expression on the datasheet, expected message part
   sed "$2" "$work/motor.yaml" >"$work/$1-motor.yaml"

@@ -60,7 +60,18 @@ TEST_CASE("threads do not change a sweep's results") {
   const std::vector<SweepAxis> axes{{SweepParam::CruiseSpeed, {0.2, 0.3, 0.4}}};
   const auto one = runSweep(sc, axes, sweepCases(axes), SweepBackends{}, 1, nullptr);
   const auto two = runSweep(sc, axes, sweepCases(axes), SweepBackends{}, 2, nullptr);
-  CHECK(sweepCsv(axes, one) == sweepCsv(axes, two));
+  CHECK(sweepTableCsv(sweepTable(axes, one)) == sweepTableCsv(sweepTable(axes, two)));
+}
+
+TEST_CASE("a sweep's table is the table its CSV reads back as, bit for bit") {
+  // What makes a sweep run whole byte-equal to one merged from its shards' CSVs.
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
+  const std::vector<SweepAxis> axes{{SweepParam::CruiseSpeed, {0.2, 0.35}}};
+  const SweepTable t = sweepTable(
+      axes, runSweep(sc, axes, sweepCases(axes), SweepBackends{true, false}, 1, nullptr));
+  const SweepTable back = parseSweepCsv(sweepTableCsv(t), "sweep.csv");
+  CHECK(back.columns == t.columns);
+  CHECK(back.rows == t.rows);
 }
 
 TEST_CASE("cases start longest first but come back in case order") {
@@ -105,7 +116,7 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
     const Scenario sc = loadScenario(file);
     const std::vector<SweepAxis> axes{{SweepParam::Payload, {0}}};
     const auto rows = runSweep(sc, axes, sweepCases(axes), SweepBackends{true, false}, 1, nullptr);
-    const SweepTable t = parseSweepCsv(sweepCsv(axes, rows), "sweep.csv");
+    const SweepTable t = sweepTable(axes, rows);
     for (const char* b : {"analytic:paper", "analytic:extended"}) {
       const int col = t.column(std::string(b) + ".goal_missed");
       REQUIRE(col >= 0);
