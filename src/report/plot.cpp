@@ -120,7 +120,8 @@ void barPlot(const std::string& path, const PlotFrame& f,
     plstream& pls = st.pls;
     const int n = static_cast<int>(categories.size());
     pls.col0(kInk);
-    pls.env(0, n, 0, top * 1.25, 0, -2);
+    // Headroom above the tallest bar for the legend's rows (top right), so it covers no bar.
+    pls.env(0, n, 0, top * (1.1 + 0.15 * static_cast<double>(groups.size())), 0, -2);
     pls.col0(kGrid);
     pls.box("", 0, 0, "g", 0, 0);
     pls.col0(kInk);

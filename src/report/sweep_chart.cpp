@@ -7,33 +7,67 @@
 #include "report/plot.h"
 
 namespace amr {
+namespace {
+
+const std::string kPresetAxis = sweepParamName(SweepParam::BatteryPreset);
+
+// A swept value as a reader knows it: a battery preset's name, else the number.
+std::string valueText(const std::string& axis, double v) {
+  if (axis == kPresetAxis) return axisValueText(SweepParam::BatteryPreset, v);
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", v);
+  return s;
+}
+
+// One line (or set of bars): a backend's Wh per metre over some of the table's rows.
+struct Line {
+  std::string label, backend;
+  std::vector<size_t> rows;
+  Eigen::Vector3i rgb;
+};
+
+// Bars for a first axis of names (battery presets): one category per value, in the table's order.
+void writeBars(const std::string& path, const SweepTable& t, const std::vector<Line>& lines,
+               const PlotFrame& frame) {
+  const std::string axis = t.axes().at(0);
+  const int x = t.column(axis);
+  std::vector<double> values;
+  for (const auto& r : t.rows)
+    if (std::find(values.begin(), values.end(), r[x]) == values.end()) values.push_back(r[x]);
+  std::vector<std::string> categories;
+  for (double v : values) categories.push_back(valueText(axis, v));
+  std::vector<BarGroup> groups;
+  for (const Line& l : lines) {
+    const int y = t.column(l.backend + ".Wh_per_m");
+    BarGroup g{l.label, std::vector<double>(values.size(), 0.0), l.rgb};
+    for (size_t r : l.rows) {
+      const auto at = std::find(values.begin(), values.end(), t.rows[r][x]) - values.begin();
+      g.values[static_cast<size_t>(at)] = 1e3 * t.rows[r][y];  // mWh/m
+    }
+    groups.push_back(g);
+  }
+  barPlot(path, frame, categories, groups);
+}
+
+}  // namespace
 
 void writeSweepChart(const std::string& path, const SweepTable& t) {
   const auto axes = t.axes();
   const auto backends = t.backends();
   const int x = t.column(axes.at(0));
-  std::vector<Series> series;
-  double y_lo = 1e300, y_hi = -1e300;
-  auto add = [&](const std::string& label, const std::string& backend,
-                 const std::vector<size_t>& rows, Eigen::Vector3i rgb) {
-    const int y = t.column(backend + ".Wh_per_m");
-    Series s{label, {}, {}, rgb};
-    for (size_t r : rows) {
-      s.x.push_back(t.rows[r][x]);
-      s.y.push_back(1e3 * t.rows[r][y]);  // mWh/m
-      y_lo = std::min(y_lo, s.y.back());
-      y_hi = std::max(y_hi, s.y.back());
-    }
-    series.push_back(s);
-  };
+  const bool bars = axes[0] == kPresetAxis;
+  std::vector<Line> lines;
   std::vector<std::pair<std::string, double>> optima;
   if (axes.size() == 1) {
     std::vector<size_t> all(t.rows.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = i;
     for (const auto& b : backends) {
-      add(b, b, all, backendColour(b));
       const int best = optimumRow(t, b);
       if (best >= 0) optima.push_back({b, t.rows[best][x]});
+      // Bars carry no marker: the lowest is named in the legend.
+      const std::string label =
+          bars && best >= 0 ? b + " (lowest: " + valueText(axes[0], t.rows[best][x]) + ")" : b;
+      lines.push_back({label, b, all, backendColour(b)});
     }
   } else {  // one line per value of the second parameter, for the last backend (physics if run)
     const std::string b = backends.back();
@@ -43,20 +77,33 @@ void writeSweepChart(const std::string& path, const SweepTable& t) {
     static const Eigen::Vector3i kPalette[] = {{31, 119, 180},  {214, 39, 40},  {44, 160, 44},
                                                {148, 103, 189}, {255, 127, 14}, {140, 86, 75}};
     int k = 0;
-    for (const auto& [value, rows] : groups) {
-      char label[96];
-      std::snprintf(label, sizeof label, "%s, %s = %g", b.c_str(), axes[1].c_str(), value);
-      add(label, b, rows, kPalette[k++ % 6]);
+    for (const auto& [value, rows] : groups)
+      lines.push_back(
+          {b + ", " + axes[1] + " = " + valueText(axes[1], value), b, rows, kPalette[k++ % 6]});
+  }
+  const PlotFrame frame{"Energy per metre of route (from the battery)", axes[0],
+                        "energy per metre [mWh/m]"};
+  if (bars) return writeBars(path, t, lines, frame);
+
+  std::vector<Series> series;
+  double y_lo = 1e300, y_hi = -1e300;
+  for (const Line& l : lines) {
+    const int y = t.column(l.backend + ".Wh_per_m");
+    Series s{l.label, {}, {}, l.rgb};
+    for (size_t r : l.rows) {
+      s.x.push_back(t.rows[r][x]);
+      s.y.push_back(1e3 * t.rows[r][y]);  // mWh/m
+      y_lo = std::min(y_lo, s.y.back());
+      y_hi = std::max(y_hi, s.y.back());
     }
+    series.push_back(s);
   }
   for (const auto& [b, xo] : optima) {
     char label[96];
     std::snprintf(label, sizeof label, "lowest, %s: %g", b.c_str(), xo);
     series.push_back({label, {xo, xo}, {y_lo, y_hi}, backendColour(b), 1.2, true});
   }
-  linePlot(path,
-           {"Energy per metre of route (from the battery)", axes[0], "energy per metre [mWh/m]"},
-           series);
+  linePlot(path, frame, series);
 }
 
 }  // namespace amr

@@ -1,4 +1,5 @@
-// The chart of a sweep: Wh per metre against the first swept parameter, the optimum marked.
+// The chart of a sweep: Wh per metre against the first swept parameter, the optimum marked; bars
+// with the presets' names for a battery_preset axis.
 #pragma once
 
 #include <string>
