@@ -64,6 +64,7 @@ class BulletRobot {
   double lateralSpeed() const;     // ... along its +y (left) [m/s]
   double yawRate() const;          // about the floor's normal [rad/s]
   RigidState base() const;
+  const btMatrix3x3& floorAxes() const { return R_WF_; }  // the floor's frame in the world
   btVector3 wheelCentre(int k) const;
   btVector3 wheelAngularVelocity(int k) const;
   double kineticEnergy() const;    // chassis and wheels [J]

@@ -7,6 +7,14 @@
 namespace amr {
 namespace {
 
+Eigen::Vector3d eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Matrix3d eigen(const btMatrix3x3& R) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = R[i][j];
+  return m;
+}
+
 class BulletPlant final : public Plant {
  public:
   explicit BulletPlant(const RunConfig& cfg)
@@ -22,6 +30,11 @@ class BulletPlant final : public Plant {
   Pose2 pose() const override { return robot_.pose(); }
   Twist twist() const override {
     return {robot_.forwardSpeed(), robot_.lateralSpeed(), robot_.yawRate()};
+  }
+  BodyState body() const override {
+    const RigidState b = robot_.base();
+    const btMatrix3x3 R_FW = robot_.floorAxes().transpose();
+    return {eigen(R_FW * b.com_W), eigen(R_FW * b.v_W), eigen(R_FW * b.R_WB)};
   }
 
   void step(const std::array<double, kWheels>& motor_torque_Nm) override {
@@ -81,15 +94,19 @@ class BulletPlant final : public Plant {
 
 }  // namespace
 
+std::unique_ptr<Plant> makeBulletPlant(const RunConfig& cfg) {
+  return std::make_unique<BulletPlant>(cfg);
+}
+
 BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe) {
-  BulletPlant plant(cfg);
+  const std::unique_ptr<Plant> plant = makeBulletPlant(cfg);
   LoopSetup setup;
   setup.backend = {BackendId::Engine::Physics, cfg.feedforward, cfg.pose_tracking};
   setup.feedforward = cfg.analyticAs(cfg.feedforward);
   setup.slip_targets = cfg.feedforward == Variant::Extended;
   setup.contact = true;
   setup.settle_s = cfg.physics.settle_s;
-  return runClosedLoop(cfg, plant, setup, observe);
+  return runClosedLoop(cfg, *plant, setup, observe);
 }
 
 }  // namespace amr

@@ -4,11 +4,20 @@
 // No Bullet type crosses this header.
 #pragma once
 
+#include <memory>
+
 #include "sim/closed_loop.h"
+#include "sim/plant.h"
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
 namespace amr {
+
+// The plant runPhysics drives: the robot of `cfg` in Bullet (its gravity, dt, floor, contact and
+// solver settings, start pose, rotor inertia and drive), placed at cfg.start with its wheels
+// touching the floor and not yet settled (runPhysics settles it under the controllers for
+// physics.settle_s). For stepping it with motor torques of one's own; cfg is not validated here.
+std::unique_ptr<Plant> makeBulletPlant(const RunConfig& cfg);
 
 BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe = nullptr);
 

@@ -1,11 +1,26 @@
 #include "sim/analytic_plant.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace amr {
+namespace {
+// The base link's CoM in the base link's frame [m]. A RobotModel not built from a description
+// has no base link; the default one (a RunConfig's before setRobot) is refused by validate
+// (sim/run_config_check.h) when the loop starts, and zero stands in until then.
+Eigen::Vector3d baseCom_m(const RobotDescription& d) {
+  const LinkDesc* base = d.link(d.root_link);
+  return base ? base->inertial_origin.p : Eigen::Vector3d::Zero();
+}
+}  // namespace
 
 AnalyticPlant::AnalyticPlant(const RunConfig& cfg)
-    : c_(coefficients(cfg.analytic)), stepper_(c_, cfg.dt_s), dt_(cfg.dt_s), pose_(cfg.start) {}
+    : c_(coefficients(cfg.analytic)),
+      stepper_(c_, cfg.dt_s),
+      dt_(cfg.dt_s),
+      pose_(cfg.start),
+      origin_height_m_(cfg.robot.wheel_radius_m - cfg.robot.wheels[0].p_B_m.z()),
+      base_com_B_m_(baseCom_m(cfg.robot.description)) {}
 
 void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   const double heading = pose_.pose().theta_rad;
@@ -29,6 +44,17 @@ void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   const SideSpeeds w = wheelSpeedsFor(body_.v_m_s, body_.w_rad_s, c_.R_m, c_.L_m);
   wheel_left_rad_s_ = w.left_rad_s;
   wheel_right_rad_s_ = w.right_rad_s;
+}
+
+BodyState AnalyticPlant::body() const {
+  const Pose2 p = pose_.pose();
+  BodyState b;
+  b.R_FB = Eigen::AngleAxisd(p.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d r = b.R_FB * base_com_B_m_;  // origin to CoM
+  b.com_m = Eigen::Vector3d(p.x_m, p.y_m, origin_height_m_) + r;
+  b.v_m_s =
+      b.R_FB * Eigen::Vector3d(body_.v_m_s, 0, 0) + Eigen::Vector3d(0, 0, body_.w_rad_s).cross(r);
+  return b;
 }
 
 void AnalyticPlant::report(BackendResult& r) const {

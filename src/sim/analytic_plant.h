@@ -2,7 +2,8 @@
 // side's two wheel torques summed), the kinematics (1)-(3) for the pose, and wheels that roll
 // without slip: each wheel's speed follows from v, ω by (4)-(5) with the variant's track, so a
 // side's two wheels turn at one speed. The robot's half of the ledger is the model's own terms
-// at each step's mid speeds.
+// at each step's mid speeds. The body is rigid on rigid wheels: parallel to the floor, its base
+// link's origin at the height that puts the axles at wheel radius.
 #pragma once
 
 #include "sim/plant.h"
@@ -19,6 +20,7 @@ class AnalyticPlant final : public Plant {
   void step(const std::array<double, kWheels>& motor_torque_Nm) override;
   Pose2 pose() const override { return pose_.pose(); }
   Twist twist() const override { return {body_.v_m_s, 0.0, body_.w_rad_s}; }
+  BodyState body() const override;
   void beginAccounting() override { ledger_ = EnergyLedger{}; }
   void report(BackendResult& r) const override;
 
@@ -29,7 +31,9 @@ class AnalyticPlant final : public Plant {
   BodyVelocity body_;
   PoseIntegrator pose_;
   double wheel_left_rad_s_ = 0, wheel_right_rad_s_ = 0;
-  EnergyLedger ledger_;  // the robot's half only
+  EnergyLedger ledger_;           // the robot's half only
+  double origin_height_m_;        // the base link's origin above the floor
+  Eigen::Vector3d base_com_B_m_;  // the base link's CoM in its frame
 };
 
 }  // namespace amr

@@ -1,10 +1,11 @@
 // The seam between the closed loop and what it drives (sim/closed_loop.h): a plant takes the four
 // motors' torques at the wheel axles for one step and reports what the wheels, the body and the
 // robot's half of the energy ledger did. The analytic model (sim/analytic_plant.h) and Bullet
-// (physics/bullet_plant.h) each implement it; a new engine or contact law is one more.
+// (physics/physics_backend.h) each implement it; a new engine or contact law is one more.
 // Plain types only: no engine's types cross it.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 
 #include "analytic/kinematics.h"
@@ -17,6 +18,14 @@ struct Twist {
   double v_m_s = 0, v_lateral_m_s = 0, w_rad_s = 0;
 };
 
+// The base link's rigid state in three dimensions, in the floor's frame (x, y on the plane, z
+// along its normal, as pose()): for what the planar pose and twist do not say (tilt, height).
+struct BodyState {
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();     // [m] the base link's CoM
+  Eigen::Vector3d v_m_s = Eigen::Vector3d::Zero();     // [m/s] its velocity
+  Eigen::Matrix3d R_FB = Eigen::Matrix3d::Identity();  // the base link's axes in the floor's
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -27,6 +36,7 @@ class Plant {
   virtual void step(const std::array<double, kWheels>& motor_torque_Nm) = 0;
   virtual Pose2 pose() const = 0;  // planar pose of the base-link origin, in the floor's frame
   virtual Twist twist() const = 0;
+  virtual BodyState body() const = 0;
   // The robot's half of the ledger (and any contact statistics) counts from here: after the
   // plant has settled, at the run's start.
   virtual void beginAccounting() = 0;

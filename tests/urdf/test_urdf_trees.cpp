@@ -9,8 +9,9 @@
 #include "common/input_error.h"
 #include "io/embedded.h"
 #include "model/robot_model.h"
-#include "physics/bullet_robot.h"
+#include "physics/physics_backend.h"
 #include "scenario/scenario.h"
+#include "sim/analytic_plant.h"
 #include "urdf/urdf_loader.h"
 
 using namespace amr;
@@ -23,6 +24,14 @@ std::string text(const std::string& name) { return readText(kDir + name).text; }
 
 RobotModel model(const std::string& xml, const std::string& path, const UrdfOptions& o = {}) {
   return buildRobotModel(loadUrdf(xml, path, o));
+}
+
+// A run configuration of robot `m` (the analytic parameters lumped from it), the rest defaults:
+// g 9.81 m/s², dt 1 ms, start at the origin, no rotor inertia, a motor a wheel.
+RunConfig configOf(const RobotModel& m) {
+  RunConfig c;
+  setRobot(c, m);
+  return c;
 }
 
 bool mentions(const std::vector<std::string>& lines, const std::string& what) {
@@ -137,30 +146,31 @@ TEST_CASE("urdf: an off-diagonal chassis inertia loads and stays level in Bullet
   CHECK(m.mass_kg == Approx(24));
   // izz 2.0 (ixz does not enter the yaw moment) + 4 x (0.003 + 0.25^2 + 0.3^2).
   CHECK(m.Iz_kgm2 == Approx(2.0 + 4 * (0.003 + 0.0625 + 0.09)).epsilon(kHandArithmetic));
-  RunConfig c;
-  c.robot = m;
-  BulletRobot robot(m, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0}, 0.0);
-  for (int s = 0; s < 300; ++s) robot.step({0, 0, 0, 0});
+  const RunConfig c = configOf(m);
+  const std::unique_ptr<Plant> robot = makeBulletPlant(c);
+  for (int s = 0; s < 300; ++s) robot->step({0, 0, 0, 0});
   // Resting on four equal springs, the chassis is level: a base frame mistaken for the tensor's
   // principal axes would tilt it by their angle, atan(2 * 0.12 / (2.0 - 0.6)) / 2 = 4.9 deg.
   constexpr double kLevel_rad = 1e-4;  // the springs' unequal deflection is ~1e-7 m over 0.5 m
-  const RigidState b = robot.base();
-  CHECK(std::abs(b.R_WB[2][0]) < kLevel_rad);
-  CHECK(std::abs(b.R_WB[2][1]) < kLevel_rad);
-  CHECK(std::abs(b.R_WB[0][1]) < kLevel_rad);
+  const BodyState b = robot->body();
+  CHECK(std::abs(b.R_FB(2, 0)) < kLevel_rad);
+  CHECK(std::abs(b.R_FB(2, 1)) < kLevel_rad);
+  CHECK(std::abs(b.R_FB(0, 1)) < kLevel_rad);
   // The CoM where the description puts it, 0.1 m above the axle at wheel radius.
   // [m] 1 mm: the contact springs' static deflection m·g/4k is 0.6 mm.
   constexpr double kRestHeight_m = 1e-3;
-  CHECK(b.com_W.z() == Approx(0.2).margin(kRestHeight_m));
+  CHECK(b.com_m.z() == Approx(0.2).margin(kRestHeight_m));
+  // The analytic model's rigid wheels hold it there exactly: the same description read alike.
+  CHECK(AnalyticPlant(c).body().com_m.z() == Approx(0.2).epsilon(kHandArithmetic));
   // Equal torques drive it straight: ixz couples pitch with roll, not with yaw.
-  for (int s = 0; s < 1000; ++s) robot.step({0.5, 0.5, 0.5, 0.5});
+  for (int s = 0; s < 1000; ++s) robot->step({0.5, 0.5, 0.5, 0.5});
   // [m/s] 0.5 N·m a wheel for 1 s: well past 0.1 m/s, so the straightness below means something.
   constexpr double kMoving_m_s = 0.1;
   // [rad, m] A yaw coupling from ixz would turn it by degrees; the symmetric solve leaves rounding.
   constexpr double kStraight = 1e-6;
-  CHECK(robot.forwardSpeed() > kMoving_m_s);
-  CHECK(std::abs(robot.pose().theta_rad) < kStraight);
-  CHECK(std::abs(robot.pose().y_m) < kStraight);
+  CHECK(robot->twist().v_m_s > kMoving_m_s);
+  CHECK(std::abs(robot->pose().theta_rad) < kStraight);
+  CHECK(std::abs(robot->pose().y_m) < kStraight);
 }
 
 TEST_CASE("urdf: package:// visuals with and without the package") {
@@ -261,14 +271,13 @@ TEST_CASE("urdf: a mesh collision on the body becomes its convex hull", "[assimp
     CHECK(std::abs(p.z()) == Approx(0.05));
   }
   CHECK(mentions(m.description.notes, "'cube.stl' taken as the convex hull of its 8 vertices"));
-  RunConfig c;
-  BulletRobot robot(m, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0}, 0.0);
-  for (int s = 0; s < 300; ++s) robot.step({0, 0, 0, 0});
+  const std::unique_ptr<Plant> robot = makeBulletPlant(configOf(m));
+  for (int s = 0; s < 300; ++s) robot->step({0, 0, 0, 0});
   // On its wheels, the hull 0.1 + 0.05 - 0.05 = 0.1 m clear of the floor: at rest.
   // [m/s] Settled on its springs after 0.3 s; a hull through the floor would be thrown up at
   // metres per second.
   constexpr double kAtRest_m_s = 1e-4;
-  CHECK(robot.base().v_W.length() < kAtRest_m_s);
+  CHECK(robot->body().v_m_s.norm() < kAtRest_m_s);
 }
 
 TEST_CASE("urdf: xacro leftovers resolved as xacro would, the rest refused with its line") {
