@@ -455,3 +455,51 @@ TEST_CASE("urdf: the Husky-like export loads unedited given its package folder")
                               4 * (0.02467 + 2.637 * (0.256 * 0.256 + 0.2854 * 0.2854));
   CHECK(m.Iz_kgm2 == Approx(about_origin - mass * (xc * xc + yc * yc)).epsilon(kHandArithmetic));
 }
+
+TEST_CASE("urdf: a base CoM off the origin, on a slope, in both plants' body state") {
+  // The default robot with its base link's CoM 4 cm ahead of the origin (inside a = 0.10 m), so
+  // that the CoM's velocity holds the yaw rate's ω × r; its origin at axle height, R = 0.06 m.
+  const TextFile f = readText(AMRTWIN_SOURCE_DIR "/urdf/amr_skid4.urdf");
+  const std::string inertial =
+      "<origin xyz=\"0 0 0.03\" rpy=\"0 0 0\"/>\n      <mass value=\"6.4\"/>";
+  const RobotModel m =
+      model(test::replaced(f.text, inertial, test::replaced(inertial, "0 0 0.03", "0.04 0 0.03")),
+            f.name);
+  RunConfig c;
+  c.floor.grade_rad = 0.1;  // [rad] uphill along +x: level and height are the floor's
+  c.analytic.variant = Variant::Extended;  // the variant that models a slope
+  setRobot(c, m);
+  const std::array<double, kWheels> turn{-0.5, -0.5, 0.5, 0.5};  // [N·m] left back, right ahead
+  // [rad/s] Turning faster than 1 rad/s, ω × r is over 4 cm/s of the CoM's velocity.
+  constexpr double kTurning_rad_s = 1.0;
+  // [m] 1 mm: the contact springs' static deflection m·g/4k is 0.2 mm.
+  constexpr double kRestHeight_m = 1e-3;
+  // [rad] The body tilts on its contact springs under the load transfer, m·h/((2a)²·k) = 1.7e-4
+  // rad per m/s² of the slope's g·sinθ and the spin's ω²·r (0.7 mrad measured): 5 mrad is seven
+  // times that, and a twentieth of the grade that a body read in the world's frame would show.
+  constexpr double kOnItsSprings_rad = 5e-3;
+  // [rad] Rounding of a heading of a few radians.
+  constexpr double kRounding_rad = 1e-12;
+  for (const bool bullet : {false, true}) {
+    INFO((bullet ? "Bullet" : "analytic") << " plant");
+    const std::unique_ptr<Plant> p =
+        bullet ? makeBulletPlant(c) : std::unique_ptr<Plant>(std::make_unique<AnalyticPlant>(c));
+    for (int s = 0; s < 300; ++s) p->step({0, 0, 0, 0});
+    for (int s = 0; s < 700; ++s) p->step(turn);
+    const BodyState b0 = p->body();
+    p->step(turn);
+    const BodyState b1 = p->body();
+    REQUIRE(std::abs(p->twist().w_rad_s) > kTurning_rad_s);
+    CHECK(b1.com_m.z() == Approx(0.06 + 0.03).margin(kRestHeight_m));
+    CHECK(std::abs(b1.R_FB(2, 0)) < kOnItsSprings_rad);
+    CHECK(std::abs(b1.R_FB(2, 1)) < kOnItsSprings_rad);
+    // The body's heading is the pose's.
+    const double yaw = std::atan2(b1.R_FB(1, 0), b1.R_FB(0, 0));
+    CHECK(std::abs(std::remainder(yaw - p->pose().theta_rad, 2 * M_PI)) < kRounding_rad);
+    // The CoM moved over the step at its velocity, within the step's change of it (Bullet moves
+    // it at the step's end velocity, the analytic model at its middle one); without ω × r it would
+    // be off by ω·r, over 4 cm/s.
+    const Eigen::Vector3d moved_m_s = (b1.com_m - b0.com_m) / c.dt_s;
+    CHECK((moved_m_s - b1.v_m_s).norm() <= (b1.v_m_s - b0.v_m_s).norm());
+  }
+}
