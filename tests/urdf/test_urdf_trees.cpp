@@ -9,8 +9,9 @@
 #include "common/input_error.h"
 #include "io/embedded.h"
 #include "model/robot_model.h"
-#include "physics/bullet_robot.h"
+#include "physics/physics_backend.h"
 #include "scenario/scenario.h"
+#include "sim/analytic_plant.h"
 #include "urdf/urdf_loader.h"
 
 using namespace amr;
@@ -23,6 +24,14 @@ std::string text(const std::string& name) { return readText(kDir + name).text; }
 
 RobotModel model(const std::string& xml, const std::string& path, const UrdfOptions& o = {}) {
   return buildRobotModel(loadUrdf(xml, path, o));
+}
+
+// A run configuration of robot `m` (the analytic parameters lumped from it), the rest defaults:
+// g 9.81 m/s², dt 1 ms, start at the origin, no rotor inertia, a motor a wheel.
+RunConfig configOf(const RobotModel& m) {
+  RunConfig c;
+  setRobot(c, m);
+  return c;
 }
 
 bool mentions(const std::vector<std::string>& lines, const std::string& what) {
@@ -137,30 +146,31 @@ TEST_CASE("urdf: an off-diagonal chassis inertia loads and stays level in Bullet
   CHECK(m.mass_kg == Approx(24));
   // izz 2.0 (ixz does not enter the yaw moment) + 4 x (0.003 + 0.25^2 + 0.3^2).
   CHECK(m.Iz_kgm2 == Approx(2.0 + 4 * (0.003 + 0.0625 + 0.09)).epsilon(kHandArithmetic));
-  RunConfig c;
-  c.robot = m;
-  BulletRobot robot(m, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0}, 0.0);
-  for (int s = 0; s < 300; ++s) robot.step({0, 0, 0, 0});
+  const RunConfig c = configOf(m);
+  const std::unique_ptr<Plant> robot = makeBulletPlant(c);
+  for (int s = 0; s < 300; ++s) robot->step({0, 0, 0, 0});
   // Resting on four equal springs, the chassis is level: a base frame mistaken for the tensor's
   // principal axes would tilt it by their angle, atan(2 * 0.12 / (2.0 - 0.6)) / 2 = 4.9 deg.
   constexpr double kLevel_rad = 1e-4;  // the springs' unequal deflection is ~1e-7 m over 0.5 m
-  const RigidState b = robot.base();
-  CHECK(std::abs(b.R_WB[2][0]) < kLevel_rad);
-  CHECK(std::abs(b.R_WB[2][1]) < kLevel_rad);
-  CHECK(std::abs(b.R_WB[0][1]) < kLevel_rad);
+  const BodyState b = robot->body();
+  CHECK(std::abs(b.R_FB(2, 0)) < kLevel_rad);
+  CHECK(std::abs(b.R_FB(2, 1)) < kLevel_rad);
+  CHECK(std::abs(b.R_FB(0, 1)) < kLevel_rad);
   // The CoM where the description puts it, 0.1 m above the axle at wheel radius.
   // [m] 1 mm: the contact springs' static deflection m·g/4k is 0.6 mm.
   constexpr double kRestHeight_m = 1e-3;
-  CHECK(b.com_W.z() == Approx(0.2).margin(kRestHeight_m));
+  CHECK(b.com_m.z() == Approx(0.2).margin(kRestHeight_m));
+  // The analytic model's rigid wheels hold it there exactly: the same description read alike.
+  CHECK(AnalyticPlant(c).body().com_m.z() == Approx(0.2).epsilon(kHandArithmetic));
   // Equal torques drive it straight: ixz couples pitch with roll, not with yaw.
-  for (int s = 0; s < 1000; ++s) robot.step({0.5, 0.5, 0.5, 0.5});
+  for (int s = 0; s < 1000; ++s) robot->step({0.5, 0.5, 0.5, 0.5});
   // [m/s] 0.5 N·m a wheel for 1 s: well past 0.1 m/s, so the straightness below means something.
   constexpr double kMoving_m_s = 0.1;
   // [rad, m] A yaw coupling from ixz would turn it by degrees; the symmetric solve leaves rounding.
   constexpr double kStraight = 1e-6;
-  CHECK(robot.forwardSpeed() > kMoving_m_s);
-  CHECK(std::abs(robot.pose().theta_rad) < kStraight);
-  CHECK(std::abs(robot.pose().y_m) < kStraight);
+  CHECK(robot->twist().v_m_s > kMoving_m_s);
+  CHECK(std::abs(robot->pose().theta_rad) < kStraight);
+  CHECK(std::abs(robot->pose().y_m) < kStraight);
 }
 
 TEST_CASE("urdf: package:// visuals with and without the package") {
@@ -261,14 +271,13 @@ TEST_CASE("urdf: a mesh collision on the body becomes its convex hull", "[assimp
     CHECK(std::abs(p.z()) == Approx(0.05));
   }
   CHECK(mentions(m.description.notes, "'cube.stl' taken as the convex hull of its 8 vertices"));
-  RunConfig c;
-  BulletRobot robot(m, c.floor, c.physics, 9.81, 1e-3, {0, 0, 0}, 0.0);
-  for (int s = 0; s < 300; ++s) robot.step({0, 0, 0, 0});
+  const std::unique_ptr<Plant> robot = makeBulletPlant(configOf(m));
+  for (int s = 0; s < 300; ++s) robot->step({0, 0, 0, 0});
   // On its wheels, the hull 0.1 + 0.05 - 0.05 = 0.1 m clear of the floor: at rest.
   // [m/s] Settled on its springs after 0.3 s; a hull through the floor would be thrown up at
   // metres per second.
   constexpr double kAtRest_m_s = 1e-4;
-  CHECK(robot.base().v_W.length() < kAtRest_m_s);
+  CHECK(robot->body().v_m_s.norm() < kAtRest_m_s);
 }
 
 TEST_CASE("urdf: xacro leftovers resolved as xacro would, the rest refused with its line") {
@@ -445,4 +454,52 @@ TEST_CASE("urdf: the Husky-like export loads unedited given its package folder")
   const double about_origin = 2.0296 + 46.034 * (0.00065 * 0.00065 + 0.085 * 0.085) +
                               4 * (0.02467 + 2.637 * (0.256 * 0.256 + 0.2854 * 0.2854));
   CHECK(m.Iz_kgm2 == Approx(about_origin - mass * (xc * xc + yc * yc)).epsilon(kHandArithmetic));
+}
+
+TEST_CASE("urdf: a base CoM off the origin, on a slope, in both plants' body state") {
+  // The default robot with its base link's CoM 4 cm ahead of the origin (inside a = 0.10 m), so
+  // that the CoM's velocity holds the yaw rate's ω × r; its origin at axle height, R = 0.06 m.
+  const TextFile f = readText(AMRTWIN_SOURCE_DIR "/urdf/amr_skid4.urdf");
+  const std::string inertial =
+      "<origin xyz=\"0 0 0.03\" rpy=\"0 0 0\"/>\n      <mass value=\"6.4\"/>";
+  const RobotModel m =
+      model(test::replaced(f.text, inertial, test::replaced(inertial, "0 0 0.03", "0.04 0 0.03")),
+            f.name);
+  RunConfig c;
+  c.floor.grade_rad = 0.1;  // [rad] uphill along +x: level and height are the floor's
+  c.analytic.variant = Variant::Extended;  // the variant that models a slope
+  setRobot(c, m);
+  const std::array<double, kWheels> turn{-0.5, -0.5, 0.5, 0.5};  // [N·m] left back, right ahead
+  // [rad/s] Turning faster than 1 rad/s, ω × r is over 4 cm/s of the CoM's velocity.
+  constexpr double kTurning_rad_s = 1.0;
+  // [m] 1 mm: the contact springs' static deflection m·g/4k is 0.2 mm.
+  constexpr double kRestHeight_m = 1e-3;
+  // [rad] The body tilts on its contact springs under the load transfer, m·h/((2a)²·k) = 1.7e-4
+  // rad per m/s² of the slope's g·sinθ and the spin's ω²·r (0.7 mrad measured): 5 mrad is seven
+  // times that, and a twentieth of the grade that a body read in the world's frame would show.
+  constexpr double kOnItsSprings_rad = 5e-3;
+  // [rad] Rounding of a heading of a few radians.
+  constexpr double kRounding_rad = 1e-12;
+  for (const bool bullet : {false, true}) {
+    INFO((bullet ? "Bullet" : "analytic") << " plant");
+    const std::unique_ptr<Plant> p =
+        bullet ? makeBulletPlant(c) : std::unique_ptr<Plant>(std::make_unique<AnalyticPlant>(c));
+    for (int s = 0; s < 300; ++s) p->step({0, 0, 0, 0});
+    for (int s = 0; s < 700; ++s) p->step(turn);
+    const BodyState b0 = p->body();
+    p->step(turn);
+    const BodyState b1 = p->body();
+    REQUIRE(std::abs(p->twist().w_rad_s) > kTurning_rad_s);
+    CHECK(b1.com_m.z() == Approx(0.06 + 0.03).margin(kRestHeight_m));
+    CHECK(std::abs(b1.R_FB(2, 0)) < kOnItsSprings_rad);
+    CHECK(std::abs(b1.R_FB(2, 1)) < kOnItsSprings_rad);
+    // The body's heading is the pose's.
+    const double yaw = std::atan2(b1.R_FB(1, 0), b1.R_FB(0, 0));
+    CHECK(std::abs(std::remainder(yaw - p->pose().theta_rad, 2 * M_PI)) < kRounding_rad);
+    // The CoM moved over the step at its velocity, within the step's change of it (Bullet moves
+    // it at the step's end velocity, the analytic model at its middle one); without ω × r it would
+    // be off by ω·r, over 4 cm/s.
+    const Eigen::Vector3d moved_m_s = (b1.com_m - b0.com_m) / c.dt_s;
+    CHECK((moved_m_s - b1.v_m_s).norm() <= (b1.v_m_s - b0.v_m_s).norm());
+  }
 }
