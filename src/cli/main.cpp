@@ -138,7 +138,7 @@ int cmdInverse(const std::string& profile_path, const std::string& scenario, con
   file.write(amr::inverseCsvHeader() + "\n");
   const amr::InverseTotals totals = amr::runInverse(
       prof, sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended),
-      sc.run.motor, sc.run.driver, sc.run.paper_torque_constant_Nm_per_A,
+      sc.run.motor, sc.run.driver, sc.run.drive, sc.run.paper_torque_constant_Nm_per_A,
       [&](const amr::InverseRow& r) {
         file.write(amr::inverseCsvLine(r));
       });  // streamed: no rows held

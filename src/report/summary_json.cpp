@@ -180,7 +180,9 @@ nlohmann::json sizingJson(const MotorSizing& s) {
 }
 
 nlohmann::json inverseTotalsJson(const InverseTotals& t) {
-  return {{"duration_s", t.duration_s},
+  return {{"drive", driveName(t.drive)},
+          {"motors", motorCount(t.drive)},
+          {"duration_s", t.duration_s},
           {"paper_integrated_torque_Nms", t.paper_integrated_torque_Nms},
           {"paper_current_figure_As", t.paper_current_figure_As},
           {"charge_Ah", t.charge_Ah},

@@ -46,7 +46,7 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
   }
   run.paper_block =
       inverseOfProfile(sc.run.profile, sc.run.dt_s, sc.run.analyticAs(Variant::Paper), sc.run.motor,
-                       sc.run.driver, sc.run.paper_torque_constant_Nm_per_A);
+                       sc.run.driver, sc.run.drive, sc.run.paper_torque_constant_Nm_per_A);
   // Every other backend against each physics run; the tracked physics run against open-loop
   // physics once, not the reverse too.
   for (const auto& p : run.results) {

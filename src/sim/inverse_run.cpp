@@ -8,8 +8,16 @@
 namespace amr {
 
 InverseStream::InverseStream(const AnalyticParams& p, const MotorParams& m, const DriverLimits& d,
-                             double paper_Kt, InverseRowSink sink)
-    : p_(p), coeffs_(coefficients(p)), m_(m), d_(d), paper_Kt_(paper_Kt), sink_(std::move(sink)) {}
+                             DriveTopology drive, double paper_Kt, InverseRowSink sink)
+    : p_(p),
+      coeffs_(coefficients(p)),
+      m_(m),
+      d_(d),
+      motors_per_side_(motorsPerSide(drive)),
+      paper_Kt_(paper_Kt),
+      sink_(std::move(sink)) {
+  T_.drive = drive;
+}
 
 void InverseStream::add(double t, double v, double w, double dv, double dw) {
   InverseRow r{};
@@ -39,8 +47,10 @@ void InverseStream::withCurrents(InverseRow r) {
   const SideSpeeds s = wheelSpeedsFor(r.v_m_s, r.w_rad_s, p_.R_m, p_.L_m);
   r.wheel_left_rad_s = s.left_rad_s;
   r.wheel_right_rad_s = s.right_rad_s;
-  r.current_left_A = currentForTorque(m_, 0.5 * r.dyn.tau_left_Nm, s.left_rad_s);
-  r.current_right_A = currentForTorque(m_, 0.5 * r.dyn.tau_right_Nm, s.right_rad_s);
+  // The side's motors share its torque, each at the side's wheel speed: the kinematics (4)-(5)
+  // turn both wheels of a side alike.
+  r.current_left_A = currentForTorque(m_, r.dyn.tau_left_Nm / motors_per_side_, s.left_rad_s);
+  r.current_right_A = currentForTorque(m_, r.dyn.tau_right_Nm / motors_per_side_, s.right_rad_s);
   GradientWindow<2>::Values di;
   if (di_.push(r.t_s, {r.current_left_A, r.current_right_A}, di)) emit(pending_, di);
   pending_ = r;
@@ -51,7 +61,7 @@ void InverseStream::emit(InverseRow& r, const GradientWindow<2>::Values& di) {
   // (13): V = Ra·i + La·di/dt + Ke·ω
   r.voltage_left_V = m_.Ra_ohm * iL + m_.La_H * di[0] + m_.Ke_V_s_per_rad * r.wheel_left_rad_s;
   r.voltage_right_V = m_.Ra_ohm * iR + m_.La_H * di[1] + m_.Ke_V_s_per_rad * r.wheel_right_rad_s;
-  r.bus_power_W = 2.0 * (r.voltage_left_V * iL + r.voltage_right_V * iR);
+  r.bus_power_W = motors_per_side_ * (r.voltage_left_V * iL + r.voltage_right_V * iR);
   const double abs_tau = std::abs(r.dyn.tau_left_Nm) + std::abs(r.dyn.tau_right_Nm);
   const double drawn = std::max(r.bus_power_W, 0.0);
   T_.peak_motor_current_A = std::max({T_.peak_motor_current_A, std::abs(iL), std::abs(iR)});
@@ -88,8 +98,9 @@ InverseTotals InverseStream::finish() {
 }
 
 InverseTotals runInverse(const SampledProfile& prof, const AnalyticParams& p, const MotorParams& m,
-                         const DriverLimits& d, double paper_Kt, const InverseRowSink& sink) {
-  InverseStream block(p, m, d, paper_Kt, sink);
+                         const DriverLimits& d, DriveTopology drive, double paper_Kt,
+                         const InverseRowSink& sink) {
+  InverseStream block(p, m, d, drive, paper_Kt, sink);
   const size_t n = prof.t_s.size();
   const bool exact = prof.dv_m_s2.size() == n && prof.dw_rad_s2.size() == n;
   for (size_t k = 0; k < n; ++k) {
@@ -102,8 +113,9 @@ InverseTotals runInverse(const SampledProfile& prof, const AnalyticParams& p, co
 }
 
 InverseTotals inverseOfProfile(const Profile& profile, double dt, const AnalyticParams& p,
-                               const MotorParams& m, const DriverLimits& d, double paper_Kt) {
-  InverseStream block(p, m, d, paper_Kt);
+                               const MotorParams& m, const DriverLimits& d, DriveTopology drive,
+                               double paper_Kt) {
+  InverseStream block(p, m, d, drive, paper_Kt);
   ProfileCursor cursor(profile);
   const long n = std::lround(profile.duration() / dt);
   for (long k = 0; k <= n; ++k) {

@@ -4,12 +4,18 @@
 // non-uniform grid inside, first-order one-sided at the two ends. Integrals use the trapezoid rule.
 // The samples stream through: each row goes to a sink as soon as its neighbours are known, and
 // only a few samples are held, however long the profile.
+// The motors follow the drive topology (model/drive_topology.h) as the closed loop does: per wheel,
+// two motors a side share the side torque, each at its wheel's speed; per side, one motor a side
+// carries the whole side torque at the side's wheel speed. Rotor inertia is in the analytic
+// parameters' wheel_inertia_kgm2 (lumpedAnalytic: a rotor a wheel, or half a side's rotor on each
+// of its wheels), which the extended variant's inverse dynamics counts; the paper's has none.
 #pragma once
 
 #include <functional>
 #include <vector>
 
 #include "analytic/dynamics.h"
+#include "model/drive_topology.h"
 #include "motor/dc_motor.h"
 #include "sim/gradient_window.h"
 #include "trajectory/profile.h"
@@ -25,18 +31,19 @@ struct InverseRow {
   double t_s, v_m_s, w_rad_s, dv_m_s2, dw_rad_s2;
   InverseResult dyn;  // (16)-(21); tau_left/right are side totals
   double wheel_left_rad_s, wheel_right_rad_s;
-  double current_left_A, current_right_A;  // per motor (two motors a side)
+  double current_left_A, current_right_A;  // per motor (motorsPerSide(drive) a side)
   double voltage_left_V, voltage_right_V;  // per motor, eq (13) with La·di/dt
-  double bus_power_W;                      // Σ V·i over the four motors
+  double bus_power_W;                      // Σ V·i over the motorCount(drive) motors
 };
 
 struct InverseTotals {
+  DriveTopology drive = DriveTopology::PerWheel;  // the motors the block drove the profile with
   double duration_s = 0;
   double paper_integrated_torque_Nms = 0;  // ∫(|τl| + |τr|) dt
   double paper_current_figure_As = 0;      // ÷ the paper's torque constant
   double charge_Ah = 0, energy_Wh = 0;     // drawn from the battery (positive bus power)
-  double peak_motor_current_A = 0, peak_motor_voltage_V = 0;
-  bool within_supply = true;  // |V| <= supply everywhere
+  double peak_motor_current_A = 0, peak_motor_voltage_V = 0;  // of any one motor
+  bool within_supply = true;                                  // |V| <= supply everywhere
 };
 
 using InverseRowSink = std::function<void(const InverseRow&)>;
@@ -46,7 +53,8 @@ using InverseRowSink = std::function<void(const InverseRow&)>;
 class InverseStream {
  public:
   InverseStream(const AnalyticParams& p, const MotorParams& motor, const DriverLimits& driver,
-                double paper_torque_constant_Nm_per_A, InverseRowSink sink = {});
+                DriveTopology drive, double paper_torque_constant_Nm_per_A,
+                InverseRowSink sink = {});
   void add(double t, double v, double w, double dv, double dw);
   void addSampled(double t, double v, double w);
   // Emits the rows still held and returns the totals.
@@ -60,6 +68,7 @@ class InverseStream {
   AnalyticCoeffs coeffs_;
   MotorParams m_;
   DriverLimits d_;
+  double motors_per_side_;  // [-] 2 per wheel, 1 per side
   double paper_Kt_;
   InverseRowSink sink_;
   GradientWindow<2> dvw_, di_;        // of (v, ω), of (iL, iR)
@@ -71,13 +80,13 @@ class InverseStream {
 
 // A sampled profile through the block.
 InverseTotals runInverse(const SampledProfile& profile, const AnalyticParams& p,
-                         const MotorParams& motor, const DriverLimits& driver,
+                         const MotorParams& motor, const DriverLimits& driver, DriveTopology drive,
                          double paper_torque_constant_Nm_per_A, const InverseRowSink& sink = {});
 
 // A piecewise profile sampled every dt from 0 to its end, with its exact derivatives, through the
 // block: the paper's figures for a run's commanded motion.
 InverseTotals inverseOfProfile(const Profile& profile, double dt_s, const AnalyticParams& p,
                                const MotorParams& motor, const DriverLimits& driver,
-                               double paper_torque_constant_Nm_per_A);
+                               DriveTopology drive, double paper_torque_constant_Nm_per_A);
 
 }  // namespace amr

@@ -4,6 +4,7 @@
 
 #include "../analytic/easy_params.h"
 #include "motor/dc_motor.h"
+#include "report/summary_json.h"
 #include "sim/inverse_run.h"
 
 using namespace amr;
@@ -29,8 +30,8 @@ TEST_CASE(
   // v = t² on t = 0, 1, 3: dv/dt by gradient is 1, 2, 4 (the case above).
   SampledProfile prof{{0, 1, 3}, {0, 1, 9}, {0, 0, 0}, {}, {}};
   std::vector<InverseRow> rows;
-  const InverseTotals T =
-      runInverse(prof, p, m, DriverLimits{}, 0.32, [&](const InverseRow& r) { rows.push_back(r); });
+  const InverseTotals T = runInverse(prof, p, m, DriverLimits{}, DriveTopology::PerWheel, 0.32,
+                                     [&](const InverseRow& r) { rows.push_back(r); });
   REQUIRE(rows.size() == 3);
   CHECK(rows[0].dv_m_s2 == Approx(1.0));
   CHECK(rows[1].dv_m_s2 == Approx(2.0));
@@ -50,8 +51,8 @@ TEST_CASE("inverse at constant speed: rolling and viscous resistance only, curre
   MotorParams m;
   SampledProfile prof{{0, 0.5, 1.0}, {1, 1, 1}, {0, 0, 0}, {}, {}};
   std::vector<InverseRow> rows;
-  const InverseTotals totals =
-      runInverse(prof, p, m, DriverLimits{}, 0.32, [&](const InverseRow& r) { rows.push_back(r); });
+  const InverseTotals totals = runInverse(prof, p, m, DriverLimits{}, DriveTopology::PerWheel, 0.32,
+                                          [&](const InverseRow& r) { rows.push_back(r); });
   REQUIRE(rows.size() == 3);
   // F = 1 + 0.5 = 1.5 N; each side 0.75 N → 0.075 N·m, each motor 0.0375 N·m at 10 rad/s.
   for (const auto& r : rows) {
@@ -63,4 +64,43 @@ TEST_CASE("inverse at constant speed: rolling and viscous resistance only, curre
   CHECK(totals.paper_current_figure_As == Approx(0.15 / 0.32));
   const double P = 4 * rows[0].voltage_left_V * rows[0].current_left_A;
   CHECK(totals.energy_Wh == Approx(P / 3600.0));
+}
+
+TEST_CASE("inverse, one motor a side: the whole side torque on one motor, the bus over two") {
+  // The constant-speed case above: each side 0.075 N·m at 10 rad/s. Per wheel each of a side's
+  // two motors gives half of it, per side its one motor all of it. Driving, (12) inverted is
+  // i = (τ + τf)/Kt, so per side i = (0.075 + τf)/Kt = 2·i_per_wheel − τf/Kt: twice the current
+  // less one no-load current, because the side has one motor's friction instead of two.
+  const AnalyticParams p = test::easy(Variant::Paper);
+  MotorParams m;
+  m.La_H = 0;  // V = Ra·i + Ke·ω at every row
+  const SampledProfile prof{{0, 0.5, 1.0}, {1, 1, 1}, {0, 0, 0}, {}, {}};
+  std::vector<InverseRow> wheel_rows, side_rows;
+  const InverseTotals per_wheel =
+      runInverse(prof, p, m, DriverLimits{}, DriveTopology::PerWheel, 0.32,
+                 [&](const InverseRow& r) { wheel_rows.push_back(r); });
+  const InverseTotals per_side =
+      runInverse(prof, p, m, DriverLimits{}, DriveTopology::PerSide, 0.32,
+                 [&](const InverseRow& r) { side_rows.push_back(r); });
+  REQUIRE(side_rows.size() == 3);
+  const double Kt = m.Kt_Nm_per_A(), I0 = m.friction_torque_Nm / Kt;  // [N·m/A], [A]
+  const double i_side = (0.075 + m.friction_torque_Nm) / Kt;          // [A]
+  const double V_side = m.Ra_ohm * i_side + m.Ke_V_s_per_rad * 10.0;  // [V]
+  for (size_t k = 0; k < side_rows.size(); ++k) {
+    CHECK(side_rows[k].dyn.tau_left_Nm == Approx(0.075));
+    CHECK(side_rows[k].current_left_A == Approx(i_side));
+    CHECK(side_rows[k].current_right_A == Approx(i_side));
+    CHECK(side_rows[k].current_left_A == Approx(2 * wheel_rows[k].current_left_A - I0));
+    CHECK(side_rows[k].voltage_left_V == Approx(V_side));
+    CHECK(side_rows[k].bus_power_W == Approx(2 * V_side * i_side));  // two motors, not four
+  }
+  // 1 s at that power; the torque figures are the robot's, the same for either drive.
+  CHECK(per_side.energy_Wh == Approx(2 * V_side * i_side / 3600.0));
+  CHECK(per_side.charge_Ah == Approx(per_side.energy_Wh / DriverLimits{}.supply_V));
+  CHECK(per_side.peak_motor_current_A == Approx(i_side));
+  CHECK(per_side.paper_integrated_torque_Nms == Approx(per_wheel.paper_integrated_torque_Nms));
+  // The summary's paper_block says which motors it drove.
+  CHECK(inverseTotalsJson(per_side).at("drive") == "per_side");
+  CHECK(inverseTotalsJson(per_side).at("motors") == 2);
+  CHECK(inverseTotalsJson(per_wheel).at("motors") == 4);
 }
