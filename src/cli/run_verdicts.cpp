@@ -25,11 +25,15 @@ bool undersizedRefusal(const std::vector<Scenario>& loaded, bool allow, std::FIL
 
 int reportVerdicts(const std::vector<ScenarioRun>& runs, bool strict, std::FILE* out) {
   int n = 0;
+  auto print = [out](const char* label, const ScenarioRun& run, const ScenarioWarning& w) {
+    std::fprintf(out, "%s: %s%s%s: %s: %s\n", label, run.scenario->run.name.c_str(),
+                 w.backend.empty() ? "" : " ", w.backend.c_str(), w.warning.kind.c_str(),
+                 w.warning.message.c_str());
+  };
   for (const auto& run : runs) {
+    for (const ScenarioWarning& w : run.notes()) print("note", run, w);
     for (const ScenarioWarning& w : run.warnings()) {
-      std::fprintf(out, "warning: %s%s%s: %s: %s\n", run.scenario->run.name.c_str(),
-                   w.backend.empty() ? "" : " ", w.backend.c_str(), w.warning.kind.c_str(),
-                   w.warning.message.c_str());
+      print("warning", run, w);
       ++n;
     }
   }

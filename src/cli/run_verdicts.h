@@ -17,8 +17,8 @@ constexpr int kExitRunFailedStrict = 3;  // --strict: a run finished with warnin
 // to be refused (some undersized, not allowed).
 bool undersizedRefusal(const std::vector<Scenario>& loaded, bool allow_undersized, std::FILE* err);
 
-// Prints each warning of each run to `out` (under the table); returns the exit status: 0, or
-// kExitRunFailedStrict with `strict` and any warning.
+// Prints each note and warning of each run to `out` (under the table); returns the exit status:
+// 0, or kExitRunFailedStrict with `strict` and any warning (notes never fail a run).
 int reportVerdicts(const std::vector<ScenarioRun>& runs, bool strict, std::FILE* out);
 
 }  // namespace amr::cli

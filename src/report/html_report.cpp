@@ -68,12 +68,20 @@ void verdictSection(std::ostringstream& h, const ScenarioRun& run) {
       << num(c.torque_available_Nm, "%.3f") << "</td><td>"
       << (c.ok ? "ok" : "<span class=\"sat\">undersized</span>") << "</td></tr>\n";
   h << "</table>\n";
-  const std::vector<ScenarioWarning> warnings = run.warnings();
+  auto list = [&h](const std::vector<ScenarioWarning>& ws) {
+    for (const auto& w : ws)
+      h << "<li>" << esc(w.backend) << " " << esc(w.warning.kind) << ": " << esc(w.warning.message)
+        << "</li>\n";
+  };
+  const std::vector<ScenarioWarning> notes = run.notes(), warnings = run.warnings();
+  if (!notes.empty()) {
+    h << "<p>Notes (the run did what was asked):</p>\n<ul>\n";
+    list(notes);
+    h << "</ul>\n";
+  }
   if (warnings.empty()) return;
   h << "<p class=\"sat\">The run did not do what was asked:</p>\n<ul class=\"sat\">\n";
-  for (const auto& w : warnings)
-    h << "<li>" << esc(w.backend) << " " << esc(w.warning.kind) << ": " << esc(w.warning.message)
-      << "</li>\n";
+  list(warnings);
   h << "</ul>\n";
 }
 

@@ -141,11 +141,13 @@ nlohmann::json backendJson(const BackendResult& r) {
 }
 
 nlohmann::json verdictJson(const BackendResult& r) {
-  nlohmann::json w = nlohmann::json::array();
+  nlohmann::json w = nlohmann::json::array(), n = nlohmann::json::array();
   for (const auto& x : r.warnings) w.push_back({{"kind", x.kind}, {"message", x.message}});
+  for (const auto& x : r.notes) n.push_back({{"kind", x.kind}, {"message", x.message}});
   return {
       {"ok", r.warnings.empty()},
       {"warnings", w},
+      {"notes", n},
       {"commanded", {{"time_s", r.commanded_duration_s}, {"distance_m", r.commanded_distance_m}}},
       {"achieved",
        {{"time_s", r.arrived ? nlohmann::json(r.arrival_time_s) : nlohmann::json()},
@@ -257,11 +259,15 @@ nlohmann::json summaryJson(const ScenarioRun& run) {
          {{of, d.path_deviation_rms_of_m}, {against, d.path_deviation_rms_against_m}}},
     };
   }
-  nlohmann::json warnings = nlohmann::json::array();
-  for (const ScenarioWarning& w : run.warnings())
-    warnings.push_back(
-        {{"backend", w.backend}, {"kind", w.warning.kind}, {"message", w.warning.message}});
-  j["verdict"] = {{"ok", warnings.empty()}, {"warnings", warnings}};
+  auto listed = [](const std::vector<ScenarioWarning>& ws) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const ScenarioWarning& w : ws)
+      a.push_back(
+          {{"backend", w.backend}, {"kind", w.warning.kind}, {"message", w.warning.message}});
+    return a;
+  };
+  const nlohmann::json warnings = listed(run.warnings());
+  j["verdict"] = {{"ok", warnings.empty()}, {"warnings", warnings}, {"notes", listed(run.notes())}};
   if (run.feasibility) j["feasibility"] = feasibilityJson(*run.feasibility);
   return j;
 }

@@ -17,4 +17,11 @@ std::vector<ScenarioWarning> ScenarioRun::warnings() const {
   return all;
 }
 
+std::vector<ScenarioWarning> ScenarioRun::notes() const {
+  std::vector<ScenarioWarning> all;
+  for (const auto& r : results)
+    for (const auto& n : r.notes) all.push_back({r.backend, n});
+  return all;
+}
+
 }  // namespace amr

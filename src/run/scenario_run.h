@@ -33,8 +33,8 @@ struct BackendDifference {
   double path_deviation_rms_of_m = 0, path_deviation_rms_against_m = 0;
 };
 
-// A warning of the scenario's verdict: one backend's (sim/run_verdict.h), or the scenario's own
-// (an undersized motor run anyway: backend empty).
+// A warning (or note) of the scenario's verdict: one backend's (sim/run_verdict.h), or the
+// scenario's own (an undersized motor run anyway: backend empty).
 struct ScenarioWarning {
   std::string backend;
   RunWarning warning;
@@ -48,6 +48,7 @@ struct ScenarioRun {
   std::vector<BackendDifference> differences;
   std::optional<Feasibility> feasibility;
   std::vector<ScenarioWarning> warnings() const;  // empty: every run did what was asked
+  std::vector<ScenarioWarning> notes() const;     // every backend's notes: not failures
 };
 
 }  // namespace amr

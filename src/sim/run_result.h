@@ -173,6 +173,7 @@ struct BackendResult {
   double arrival_time_s = 0;        // from then on within the goal tolerance (if arrived)
   double final_speed_m_s = 0, final_yaw_rate_rad_s = 0;  // at the end of the run
   std::vector<RunWarning> warnings;  // what went wrong: empty for a run that did what was asked
+  std::vector<RunWarning> notes;  // what ended the run as asked, worth saying (sim/run_verdict.h)
   EnergyLedger ledger;
   std::vector<SaturationInterval> saturation;
   bool has_contact_stats = false;

@@ -30,6 +30,48 @@ double limitedTime_s(std::vector<SaturationInterval> iv) {
   return total;
 }
 
+// The run was asked to drive until the pack is empty: its cutoff is the end asked for.
+bool untilEmpty(const MissionOptions& m) { return m.enabled && m.repeat == 0 && m.until_soc <= 0; }
+
+// The drives the run was asked for were all delivered before the pack emptied (in the last
+// dwell, or on the single run's last step): the commanded end was reached. Never for a run until
+// a state of charge or the cutoff, which has no count to deliver.
+bool driveDelivered(const MissionOptions& m, const BatteryReport& B) {
+  if (m.enabled && m.repeat == 0) return false;
+  return B.missions_completed >= (m.enabled ? m.repeat : 1);
+}
+
+// A battery that emptied before the run's end: a note for a run asked to run until empty whose
+// pack reached its cutoff, or whose drive was delivered; else a warning.
+void judgeBattery(const RunConfig& cfg, BackendResult& r) {
+  const BatteryReport& B = r.battery;
+  const MissionOptions& m = cfg.mission;
+  const bool delivered = driveDelivered(m, B);
+  // A drive delivered and no record of its period's end: the pack emptied at rest, in a dwell.
+  const bool at_rest = B.missions_completed > static_cast<int>(B.missions.size());
+  // What emptied it (run_accumulator.cpp): a collapse, the charge itself, or the cutoff voltage.
+  std::string msg = B.collapsed        ? "the battery collapsed (the drive asked for more power "
+                                         "than it can give)"
+                    : B.soc_end <= 0.0 ? "the battery's charge ran out"
+                                       : "the battery reached its cutoff voltage";
+  // SoC a rounding below 0 on the step that emptied it: shown as 0.
+  msg += format(" at t = %.1f s (%.2f h), SoC %.3f, ", B.time_to_empty_s,
+                B.time_to_empty_s / 3600.0, std::max(B.soc_end, 0.0));
+  if (m.enabled)
+    msg += format("after %.0f mission(s)", B.missions_completed) +
+           (m.repeat > 0 ? format(" of the %.0f asked", m.repeat) : "");
+  else
+    msg += delivered ? "at the end of the commanded profile"
+                     : "before the end of the commanded profile";
+  if (at_rest)
+    msg += "; the run stopped at rest in the dwell after a mission";
+  else if (!delivered)
+    msg += std::string("; the run stopped ") + (m.enabled ? "mid-mission" : "short of it") +
+           format(", %.3f m from the pose commanded then", r.final_pose_error_m);
+  const bool as_asked = !B.collapsed && (untilEmpty(m) || delivered);
+  (as_asked ? r.notes : r.warnings).push_back({"battery_empty", msg});
+}
+
 }  // namespace
 
 GoalTolerance goalTolerance(const RobotModel& robot) {
@@ -58,6 +100,7 @@ void judgeRun(const RunConfig& cfg, BackendResult& r) {
   r.commanded_duration_s = cfg.profile.duration();
   r.commanded_distance_m = commandedDistance_m(cfg.profile);
   r.warnings.clear();
+  r.notes.clear();
   if (!r.saturation.empty()) {
     std::string wheels;
     for (int k = 0; k < kWheels; ++k)
@@ -72,6 +115,10 @@ void judgeRun(const RunConfig& cfg, BackendResult& r) {
                               format("%.2f s", r.duration_s) + " in all (" + wheels +
                               "): the motors could not give what the plan asked"});
   }
+  if (r.battery.emptied) judgeBattery(cfg, r);
+  // The end pose and speeds judge the end of what was commanded, which a run stopped by its
+  // battery before its drive was delivered never reached.
+  if (r.battery.emptied && !driveDelivered(cfg.mission, r.battery)) return;
   const GoalTolerance tol = goalTolerance(cfg.robot);
   if (r.final_pose_error_m > tol.position_m ||
       std::abs(r.final_heading_error_rad) > tol.heading_rad)

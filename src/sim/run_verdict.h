@@ -6,7 +6,17 @@
 //  - goal missed: the end pose is farther from the commanded end pose than half the robot's
 //    larger footprint side (max(wheelbase, track)/2) or kGoalHeadingTolerance_rad;
 //  - time-out: the run's time (the commanded duration) ran out with the robot still moving:
-//    at its end speed it would leave the goal tolerance within kTimeOutHorizon_s.
+//    at its end speed it would leave the goal tolerance within kTimeOutHorizon_s;
+//  - battery empty: the pack's charge ran out, it stayed below its cutoff voltage, or it
+//    collapsed, before the run's end (RunAccumulator sets BatteryReport::emptied). Goal missed
+//    and time-out describe the end of what was commanded, which such a run never reached: they
+//    are not judged for it. A run asked to drive until the pack is empty (mission `repeat:
+//    until_empty` without `until_soc`) did what was asked when its pack ran out: a note, not a
+//    warning; so did a run whose asked drives were all delivered (the pack empty in the last
+//    dwell), whose end is judged as any run's. A run of `repeat: N` missions, one until a state
+//    of charge, or one without a mission, whose pack emptied before its drive was delivered is a
+//    warning; so is a collapse (the drive asked for more power than the pack can give).
+// Notes are printed and listed as warnings are, but do not fail the run (`--strict`).
 // Beside them, the achieved figures next to the commanded ones: the arrival time (from when on
 // the robot stayed within the goal tolerance to the end; none if it ended outside) and the
 // distance driven against the profile's path length.
@@ -38,7 +48,8 @@ struct GoalTolerance {
 GoalTolerance goalTolerance(const RobotModel& robot);
 
 struct RunWarning {
-  std::string kind;  // "motor_saturation", "goal_missed", "time_out", "undersized_motor"
+  // "motor_saturation", "goal_missed", "time_out", "battery_empty", "undersized_motor"
+  std::string kind;
   std::string message;
 };
 
@@ -47,7 +58,8 @@ const char* wheelName(int wheel);  // "front_left", ... (robot_model.h's order)
 // [m] ∫|v| dt of the commanded profile, exact for its constant-acceleration pieces.
 double commandedDistance_m(const Profile& profile);
 
-// Fills r.commanded_*, and r.warnings from r's saturation, end pose, end speeds and arrival.
+// Fills r.commanded_*, and r.warnings and r.notes from r's saturation, battery, end pose, end
+// speeds and arrival.
 void judgeRun(const RunConfig& cfg, BackendResult& r);
 
 }  // namespace amr

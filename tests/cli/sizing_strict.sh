@@ -2,7 +2,9 @@
 # Motor sizing and failed runs as a user meets them: the 44 kg test robot with the bundled motor
 # is refused before the run (exit 2, its figures, nothing written) unless --allow-undersized; run
 # anyway it misses its goal, which prints warnings under the table (exit 0) and, with --strict,
-# exits 3; with an adequate motor it runs clean.
+# exits 3; with an adequate motor it runs clean. A shift on a 0.1 Ah pack (empty in its third
+# mission, under a second to run): until empty it did what was asked (a note, --strict exits 0);
+# asked for 5 missions it failed (a battery_empty warning, exit 3), without time_out or goal_missed.
 amrtwin=$1
 src=$2
 source "$src/tests/cli/refusal_lib.sh"
@@ -60,4 +62,18 @@ grep -q "(--strict: exit status 3)" "$work/stdout" || { echo "FAIL strict: no no
 
 check_run adequate 0 "$amrtwin" run "$work/heavy_big.yaml" --out "$work/o4" --strict "${fast[@]}"
 grep -q "^warning" "$work/stdout" "$work/stderr" && { echo "FAIL adequate: warnings"; fail=1; }
+
+sed -e "s#\.\./urdf/#$src/urdf/#" -e 's/^  initial_soc: 1.0$/&\n  capacity_Ah: 0.1/' \
+  "$src/worlds/shift_route_sharp.yaml" >"$work/tiny.yaml"
+sed -e 's/repeat: until_empty/repeat: 5/' "$work/tiny.yaml" >"$work/tiny5.yaml"
+grep -q "capacity_Ah: 0.1" "$work/tiny.yaml" && grep -q "repeat: 5" "$work/tiny5.yaml" ||
+  { echo "FAIL tiny pack: the scenarios were not derived"; fail=1; }
+check_run until-empty 0 "$amrtwin" run "$work/tiny.yaml" --out "$work/o5" --strict "${fast[@]}"
+grep -q "^note: shift_route_sharp analytic:extended: battery_empty: the battery's charge ran out" \
+  "$work/stdout" || { echo "FAIL until-empty: no battery_empty note"; cat "$work/stdout"; fail=1; }
+grep -q "^warning" "$work/stdout" && { echo "FAIL until-empty: warnings"; fail=1; }
+check_run five-missions 3 "$amrtwin" run "$work/tiny5.yaml" --out "$work/o6" --strict "${fast[@]}"
+grep -q "^warning: shift_route_sharp analytic:extended: battery_empty: .* of the 5 asked" \
+  "$work/stdout" || { echo "FAIL five-missions: no battery_empty warning"; cat "$work/stdout"; fail=1; }
+grep -qE "time_out|goal_missed" "$work/stdout" && { echo "FAIL five-missions: end judged"; fail=1; }
 exit $fail

@@ -1,5 +1,5 @@
-// Run verdicts (sim/run_verdict.h): the goal tolerance, saturation and time-out warnings, and the
-// achieved time and distance beside the commanded ones.
+// Run verdicts (sim/run_verdict.h): the goal tolerance, saturation, time-out and battery-empty
+// warnings and notes, and the achieved time and distance beside the commanded ones.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -11,16 +11,33 @@ using namespace amr;
 
 namespace {
 const std::string kSharp = AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml";
+const std::string kShift = AMRTWIN_SOURCE_DIR "/worlds/shift_route_sharp.yaml";
 // The commanded path length is the profile's pieces summed in closed form: rounding only.
 constexpr double kClosedForm = 1e-12;
 // The distance driven by the extended model against the commanded 4 m: the speed loop's lag at
 // each of the eight ramps and the corners' side slip, millimetres in all.
 constexpr double kDrivenDistance = 1e-3;
 
-bool has(const BackendResult& r, const std::string& kind) {
-  for (const auto& w : r.warnings)
+bool has(const std::vector<RunWarning>& list, const std::string& kind) {
+  for (const auto& w : list)
     if (w.kind == kind) return true;
   return false;
+}
+bool has(const BackendResult& r, const std::string& kind) { return has(r.warnings, kind); }
+
+// A result whose pack reached its cutoff during the drive of its fourth mission, the robot still
+// moving and (open-loop drift) off the pose commanded then: what a shift ends with.
+BackendResult emptiedMidMission() {
+  BackendResult r;
+  r.duration_s = 400;
+  r.final_speed_m_s = 0.8;      // would leave 0.14 m within 1 s: a time-out if judged
+  r.final_pose_error_m = 0.18;  // beyond 0.14 m: goal missed if judged
+  r.battery.emptied = true;
+  r.battery.time_to_empty_s = 400;
+  r.battery.soc_end = 0.021;
+  r.battery.missions_completed = 3;
+  r.battery.missions.resize(3);  // three missions and their dwells ended
+  return r;
 }
 }  // namespace
 
@@ -74,4 +91,87 @@ TEST_CASE("verdict: the sharp square arrives, time and distance beside the comma
   // The controller lags the command by a few steps at the end of the leg.
   constexpr double kArrivalLag_s = 0.01;
   CHECK(std::abs(r.arrival_time_s - hand) < kArrivalLag_s);
+}
+
+TEST_CASE("verdict: a shift asked to run until empty ends at its cutoff as asked: a note",
+          "[verdict]") {
+  RunConfig cfg = loadScenario(kShift).run;
+  REQUIRE(cfg.mission.enabled);
+  REQUIRE(cfg.mission.repeat == 0);  // until_empty
+  BackendResult r = emptiedMidMission();
+  judgeRun(cfg, r);
+  // Stopped mid-mission by the cutoff it was asked to reach: neither goal missed nor time-out.
+  CHECK(r.warnings.empty());
+  REQUIRE(r.notes.size() == 1);
+  CHECK(r.notes[0].kind == "battery_empty");
+  const std::string& msg = r.notes[0].message;
+  CHECK(msg.find("reached its cutoff voltage at t = 400.0 s (0.11 h), SoC 0.021, after 3 "
+                 "mission(s)") != std::string::npos);
+  CHECK(msg.find("stopped mid-mission, 0.180 m from the pose commanded then") != std::string::npos);
+  // A collapse is not the emptying asked for: the pack could not give what the drive asked.
+  r.battery.collapsed = true;
+  judgeRun(cfg, r);
+  CHECK(r.notes.empty());
+  CHECK(has(r, "battery_empty"));
+  CHECK(r.warnings.size() == 1);
+  // Until a state of charge: the cutoff came before it, mid-mission.
+  r.battery.collapsed = false;
+  cfg.mission.until_soc = 0.2;
+  judgeRun(cfg, r);
+  CHECK(r.notes.empty());
+  CHECK(has(r, "battery_empty"));
+  // Motor saturation is judged whatever stopped the run.
+  cfg.mission.until_soc = 0;
+  r.saturation.push_back({0, "voltage", 399.0, 399.5});
+  judgeRun(cfg, r);
+  CHECK(has(r.notes, "battery_empty"));
+  CHECK(has(r, "motor_saturation"));
+  CHECK(r.warnings.size() == 1);
+}
+
+TEST_CASE("verdict: repeat N whose pack emptied before the N-th mission is a failure",
+          "[verdict]") {
+  RunConfig cfg = loadScenario(kShift).run;
+  cfg.mission.repeat = 5;
+  BackendResult r = emptiedMidMission();
+  judgeRun(cfg, r);
+  CHECK(r.notes.empty());
+  REQUIRE(r.warnings.size() == 1);  // battery_empty alone: not goal_missed, not time_out
+  CHECK(r.warnings[0].kind == "battery_empty");
+  CHECK(r.warnings[0].message.find("after 3 mission(s) of the 5 asked") != std::string::npos);
+  // The five drives delivered, the pack empty in the last dwell, the robot at rest at its goal:
+  // the run did what was asked, and its end is judged as any run's.
+  r.battery.missions_completed = 5;
+  r.battery.missions.resize(4);
+  r.final_speed_m_s = 0;
+  r.final_pose_error_m = 0.01;
+  judgeRun(cfg, r);
+  CHECK(r.warnings.empty());
+  REQUIRE(r.notes.size() == 1);
+  CHECK(r.notes[0].message.find("at rest in the dwell after a mission") != std::string::npos);
+  r.final_pose_error_m = 0.5;
+  judgeRun(cfg, r);
+  CHECK(has(r, "goal_missed"));
+}
+
+TEST_CASE("verdict: a tiny pack on the shift, until empty against repeat 5", "[verdict]") {
+  // 0.1 Ah of the 5 Ah pack: the extended model draws about 0.04 Ah a mission (0.48 Wh at ~13 V),
+  // so the pack empties in the third mission, some 300 s into the run.
+  RunConfig cfg = loadScenario(kShift).run;
+  cfg.analytic.variant = Variant::Extended;
+  cfg.log_time_series = false;
+  cfg.battery.model.capacity_Ah = 0.1;
+  const BackendResult until = runAnalytic(cfg);
+  REQUIRE(until.battery.emptied);
+  CHECK(until.battery.missions_completed >= 1);
+  CHECK(until.battery.missions_completed < 5);
+  CHECK(until.final_speed_m_s != 0);  // stopped while driving
+  CHECK(until.warnings.empty());
+  CHECK(has(until.notes, "battery_empty"));
+  cfg.mission.repeat = 5;
+  const BackendResult five = runAnalytic(cfg);
+  CHECK(five.battery.missions_completed == until.battery.missions_completed);
+  REQUIRE(five.warnings.size() == 1);
+  CHECK(five.warnings[0].kind == "battery_empty");
+  CHECK(five.notes.empty());
 }
