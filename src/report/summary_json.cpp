@@ -141,19 +141,23 @@ nlohmann::json backendJson(const BackendResult& r) {
 }
 
 nlohmann::json verdictJson(const BackendResult& r) {
-  nlohmann::json w = nlohmann::json::array(), n = nlohmann::json::array();
-  for (const auto& x : r.warnings) w.push_back({{"kind", x.kind}, {"message", x.message}});
-  for (const auto& x : r.notes) n.push_back({{"kind", x.kind}, {"message", x.message}});
-  return {
+  auto listed = [](const std::vector<RunWarning>& ws) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& x : ws) a.push_back({{"kind", x.kind}, {"message", x.message}});
+    return a;
+  };
+  nlohmann::json j = {
       {"ok", r.warnings.empty()},
-      {"warnings", w},
-      {"notes", n},
+      {"warnings", listed(r.warnings)},
       {"commanded", {{"time_s", r.commanded_duration_s}, {"distance_m", r.commanded_distance_m}}},
       {"achieved",
        {{"time_s", r.arrived ? nlohmann::json(r.arrival_time_s) : nlohmann::json()},
         {"distance_m", r.distance_m}}},
       {"final_speed_m_s", r.final_speed_m_s},
       {"final_yaw_rate_rad_s", r.final_yaw_rate_rad_s}};
+  if (!r.notes.empty())
+    j["notes"] = listed(r.notes);  // only when any: runs without keep their form
+  return j;
 }
 
 nlohmann::json sizingJson(const MotorSizing& s) {
