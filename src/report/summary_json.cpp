@@ -141,17 +141,23 @@ nlohmann::json backendJson(const BackendResult& r) {
 }
 
 nlohmann::json verdictJson(const BackendResult& r) {
-  nlohmann::json w = nlohmann::json::array();
-  for (const auto& x : r.warnings) w.push_back({{"kind", x.kind}, {"message", x.message}});
-  return {
+  auto listed = [](const std::vector<RunWarning>& ws) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& x : ws) a.push_back({{"kind", x.kind}, {"message", x.message}});
+    return a;
+  };
+  nlohmann::json j = {
       {"ok", r.warnings.empty()},
-      {"warnings", w},
+      {"warnings", listed(r.warnings)},
       {"commanded", {{"time_s", r.commanded_duration_s}, {"distance_m", r.commanded_distance_m}}},
       {"achieved",
        {{"time_s", r.arrived ? nlohmann::json(r.arrival_time_s) : nlohmann::json()},
         {"distance_m", r.distance_m}}},
       {"final_speed_m_s", r.final_speed_m_s},
       {"final_yaw_rate_rad_s", r.final_yaw_rate_rad_s}};
+  if (!r.notes.empty())
+    j["notes"] = listed(r.notes);  // only when any: runs without keep their form
+  return j;
 }
 
 nlohmann::json sizingJson(const MotorSizing& s) {
@@ -180,7 +186,9 @@ nlohmann::json sizingJson(const MotorSizing& s) {
 }
 
 nlohmann::json inverseTotalsJson(const InverseTotals& t) {
-  return {{"duration_s", t.duration_s},
+  return {{"drive", driveName(t.drive)},
+          {"motors", motorCount(t.drive)},
+          {"duration_s", t.duration_s},
           {"paper_integrated_torque_Nms", t.paper_integrated_torque_Nms},
           {"paper_current_figure_As", t.paper_current_figure_As},
           {"charge_Ah", t.charge_Ah},
@@ -255,11 +263,15 @@ nlohmann::json summaryJson(const ScenarioRun& run) {
          {{of, d.path_deviation_rms_of_m}, {against, d.path_deviation_rms_against_m}}},
     };
   }
-  nlohmann::json warnings = nlohmann::json::array();
-  for (const ScenarioWarning& w : run.warnings())
-    warnings.push_back(
-        {{"backend", w.backend}, {"kind", w.warning.kind}, {"message", w.warning.message}});
-  j["verdict"] = {{"ok", warnings.empty()}, {"warnings", warnings}};
+  auto listed = [](const std::vector<ScenarioWarning>& ws) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const ScenarioWarning& w : ws)
+      a.push_back(
+          {{"backend", w.backend}, {"kind", w.warning.kind}, {"message", w.warning.message}});
+    return a;
+  };
+  const nlohmann::json warnings = listed(run.warnings());
+  j["verdict"] = {{"ok", warnings.empty()}, {"warnings", warnings}, {"notes", listed(run.notes())}};
   if (run.feasibility) j["feasibility"] = feasibilityJson(*run.feasibility);
   return j;
 }
