@@ -26,9 +26,12 @@ std::string fnv1a64(const std::string& text) {
   return hex;
 }
 
+// The run did not reach the end asked of it: its end pose missed the goal, or its battery stopped
+// it before the drives asked were done (a warning; an until-empty shift's emptying is a note).
 bool goalMissed(const BackendResult& r) {
-  return std::any_of(r.warnings.begin(), r.warnings.end(),
-                     [](const RunWarning& w) { return w.kind == "goal_missed"; });
+  return std::any_of(r.warnings.begin(), r.warnings.end(), [](const RunWarning& w) {
+    return w.kind == "goal_missed" || w.kind == "battery_empty";
+  });
 }
 
 std::string caseList(const std::vector<int>& cases) {

@@ -22,10 +22,11 @@ struct SweepTable {
 
 // A sweep's rows as its table: case, the axis values, then per backend duration_s, distance_m,
 // charge_Ah, energy_Wh, Wh_per_m, peak_motor_current_A, saturated (a motor hit a limit: 1),
-// goal_missed (the end pose beyond the goal tolerance, sim/run_verdict.h: 1); with a battery or
-// missions also missions, soc_end, min_voltage_V, emptied. Every value is rounded as the CSV
-// writes it (io/csv_format.h), so a sweep run whole and one merged from its shards' CSVs are the
-// same table, and write the same bytes.
+// goal_missed (1: the end pose beyond the goal tolerance, or the battery stopped the run before
+// the drives asked were done; sim/run_verdict.h); with a battery or missions also missions,
+// soc_end, min_voltage_V, emptied. Every value is rounded as the CSV writes it (io/csv_format.h),
+// so a sweep run whole and one merged from its shards' CSVs are the same table, and write the
+// same bytes.
 SweepTable sweepTable(const std::vector<SweepAxis>& axes, const std::vector<SweepRow>& rows);
 // Throws InputError with the file and line of anything malformed (a file cut short included).
 SweepTable parseSweepCsv(const std::string& text, const std::string& source);

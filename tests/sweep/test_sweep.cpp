@@ -124,6 +124,20 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
       CHECK(optimumRow(t, b) == (missed != 0 ? -1 : 0));
     }
   }
+  // A pack that empties before the missions asked are done missed its goal; emptying on a shift
+  // asked to run until empty is what was asked (0.1 Ah empties in the third mission).
+  Scenario shift = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/shift_route_sharp.yaml");
+  const std::vector<SweepAxis> tiny{{SweepParam::BatteryCapacity, {0.1}}};
+  for (const int repeat : {0, 5}) {
+    INFO("mission.repeat " << repeat);
+    shift.run.mission.repeat = repeat;
+    const SweepTable t = sweepTable(
+        tiny, runSweep(shift, tiny, sweepCases(tiny), SweepBackends{true, false}, 1, nullptr));
+    const int col = t.column("analytic:extended.goal_missed");
+    REQUIRE(col >= 0);
+    CHECK(t.rows[0][t.column("analytic:extended.emptied")] == 1);
+    CHECK(t.rows[0][col] == (repeat > 0 ? 1 : 0));
+  }
   const std::string csv =
       "case,payload_kg,path_length_m,x.Wh_per_m,x.saturated,x.goal_missed\n0,0,4,1,0,1\n1,2,4,2,0,"
       "0\n";
