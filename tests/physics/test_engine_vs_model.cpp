@@ -129,3 +129,119 @@ TEST_CASE("the 1 m squares: extended charge within 5 % of physics, ledger measur
               << " Ah (" << 100 * (paper.charge_Ah / phys.charge_Ah - 1) << " %)");
   }
 }
+
+namespace {
+// A known limit of the extended model: it loads the four wheels alike (N = m·g/4) and turns the
+// robot about its base origin, whatever the CoM. With the CoM x_c ahead of the axle midline the
+// floor carries N = (m·g/4)(1 ± x_c/a) front and rear; the lighter rear wheels slide further, so
+// the robot pivots near the loaded axle and the skid costs less than the model's moment.
+//
+// [N] The run's wheel normal forces against the static split (1 ± x_c/a)·m·g/4: the turn's
+// centripetal force on the CoM, m·ω²·(x_pivot − x_c) ≤ 8 kg·(2.4 rad/s)²·0.07 m = 3.2 N, at the
+// CoM's height (~0.08 m) over the 0.2 m wheelbase moves up to 0.65 N a wheel from the front axle
+// to the rear one (measured 0.44-0.59 N).
+constexpr double kLoadTransfer_N = 1.0;
+// [m] The pivot from 10 ms pose differences, on sphere contacts whose points roll over the
+// spheres as the chassis tilts on its springs: 5 mm of a 100 mm half-wheelbase.
+constexpr double kPivotEstimate_m = 0.005;
+
+// The default run with the root link's CoM (its inertial origin) moved forward by dx [m].
+RunConfig withBaseComAhead(double dx) {
+  RunConfig c = test::defaultRun();
+  RobotDescription d = c.robot.description;
+  for (LinkDesc& l : d.links)
+    if (l.name == d.root_link) l.inertial_origin.p.x() += dx;
+  setRobot(c, buildRobotModel(d));
+  c.analytic.variant = Variant::Extended;
+  return c;
+}
+
+// The pivot's distance ahead of the base origin [m], −v_y/ω of the origin in the body frame, from
+// the logged poses over [t0, t1].
+double pivotAhead(const BackendResult& r, double t0, double t1) {
+  double s = 0;
+  int n = 0;
+  for (size_t i = 1; i < r.log.size(); ++i) {
+    const LogRow &p = r.log[i - 1], &q = r.log[i];
+    if (p.t_s < t0 || q.t_s > t1) continue;
+    const double th = 0.5 * (p.pose.theta_rad + q.pose.theta_rad);
+    const double vy = (-std::sin(th) * (q.pose.x_m - p.pose.x_m) +
+                       std::cos(th) * (q.pose.y_m - p.pose.y_m)) /
+                      (q.t_s - p.t_s);
+    s += -vy / (0.5 * (p.w_rad_s + q.w_rad_s));
+    ++n;
+  }
+  return n ? s / n : 0.0;
+}
+
+// The sliding friction work per radian turned [N·m]: the skid moment the run paid.
+double slidingMoment(const BackendResult& r) {
+  double angle = 0;
+  for (size_t i = 1; i < r.log.size(); ++i)
+    angle += 0.5 * std::abs(r.log[i].w_rad_s + r.log[i - 1].w_rad_s) *
+             (r.log[i].t_s - r.log[i - 1].t_s);
+  return r.ledger.sliding_friction_J / angle;
+}
+}  // namespace
+
+TEST_CASE(
+    "CoM ahead of the axle midline, in place: physics loads the front axle and pivots near it, "
+    "skidding for less than the extended model's equal-load moment (a known limit)") {
+  RunConfig c0 = withBaseComAhead(0.0);
+  c0.profile = test::turnInPlace(2.0, 6.0, 3.0);
+  const double centred = slidingMoment(runPhysics(c0));  // the default robot: the model's ±0.2 %
+  for (double dx : {0.02, 0.04}) {
+    RunConfig c = withBaseComAhead(dx);
+    c.profile = c0.profile;
+    const BackendResult phys = runPhysics(c), model = runAnalytic(c);
+    const AnalyticParams& a = c.analytic;
+    const double xc = c.robot.com_B_m.x(), N = a.m_kg * a.g_m_s2 / 4;
+    const double pivot = pivotAhead(phys, 1.0, 3.0);
+    const double w = mean(phys, 1.0, 3.0, [](const LogRow& x) { return x.w_rad_s; });
+    INFO("root CoM +" << dx << " m, robot CoM " << xc << " m: physics pivot " << pivot
+                      << " m, yaw rate " << w << " rad/s, skid moment " << slidingMoment(phys)
+                      << " N·m (model " << slidingMoment(model) << "), energy " << phys.energy_Wh
+                      << " Wh (model " << model.energy_Wh << ")");
+    for (int k = 0; k < kWheels; ++k) {
+      const bool front = k == kFrontLeft || k == kFrontRight;
+      CHECK(phys.wheel_contact[k].mean_normal_force_N ==
+            Approx(N * (1 + (front ? xc : -xc) / a.a_m)).margin(kLoadTransfer_N));
+    }
+    // It turns neither about its CoM nor about its base origin (the model's pivot) but between
+    // the CoM and the loaded front axle.
+    CHECK(pivot > xc + kPivotEstimate_m);
+    CHECK(pivot < a.a_m + kPivotEstimate_m);
+    // The model's moment does not see the offset; the physics' falls with it, by more than the
+    // in-place agreement of the centred robot.
+    CHECK(slidingMoment(model) == Approx(coefficients(a).M_slide_Nm).epsilon(kInPlaceTorque));
+    CHECK(slidingMoment(phys) < (1 - kInPlaceTorque) * centred);
+    // The side speeds the model asks for turn the robot faster than commanded.
+    CHECK(w > 2.0 * (1 + kArcYawRate));
+    WARN("known limit, CoM " << xc << " m ahead: pivot " << pivot << " m, yaw " << w
+                             << " rad/s of 2, skid moment " << slidingMoment(phys) << " N·m against the "
+                             << "model's " << slidingMoment(model) << " N·m");
+  }
+}
+
+TEST_CASE(
+    "CoM ahead of the axle midline, on a 1 m arc: the extended model's equal loads overstate the "
+    "turning torque (a known limit)") {
+  for (double dx : {0.02, 0.04}) {
+    RunConfig c = withBaseComAhead(dx);
+    c.profile = test::arc(0.1, 1.0, 0.5, 4.0, 4.0);
+    const BackendResult phys = runPhysics(c), model = runAnalytic(c);
+    auto turning = [](const BackendResult& r) {
+      return wheelTorque(r, 1.5, 4.0, kFrontRight) + wheelTorque(r, 1.5, 4.0, kRearRight) -
+             wheelTorque(r, 1.5, 4.0, kFrontLeft) - wheelTorque(r, 1.5, 4.0, kRearLeft);
+    };
+    INFO("root CoM +" << dx << " m: turning torque " << turning(phys) << " N·m (model "
+                      << turning(model) << "), yaw rate "
+                      << mean(phys, 1.5, 4.0, [](const LogRow& x) { return x.w_rad_s; })
+                      << " rad/s of 0.1, energy " << phys.energy_Wh << " Wh (model "
+                      << model.energy_Wh << ")");
+    // The centred robot agrees within kArcTurningTorque (above); the offset one does not.
+    CHECK(turning(phys) < (1 - kArcTurningTorque) * turning(model));
+    WARN("known limit, 1 m arc, root CoM +" << dx << " m: turning torque " << turning(phys)
+                                            << " N·m against the model's " << turning(model));
+  }
+}
