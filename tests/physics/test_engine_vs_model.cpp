@@ -7,6 +7,7 @@
 #include "physics/physics_backend.h"
 #include "run/run_scenario.h"
 #include "sim/analytic_backend.h"
+#include "sim/analytic_plant.h"
 
 using namespace amr;
 using test::mean;
@@ -165,9 +166,9 @@ double pivotAhead(const BackendResult& r, double t0, double t1) {
     const LogRow &p = r.log[i - 1], &q = r.log[i];
     if (p.t_s < t0 || q.t_s > t1) continue;
     const double th = 0.5 * (p.pose.theta_rad + q.pose.theta_rad);
-    const double vy = (-std::sin(th) * (q.pose.x_m - p.pose.x_m) +
-                       std::cos(th) * (q.pose.y_m - p.pose.y_m)) /
-                      (q.t_s - p.t_s);
+    const double vy =
+        (-std::sin(th) * (q.pose.x_m - p.pose.x_m) + std::cos(th) * (q.pose.y_m - p.pose.y_m)) /
+        (q.t_s - p.t_s);
     s += -vy / (0.5 * (p.w_rad_s + q.w_rad_s));
     ++n;
   }
@@ -178,8 +179,8 @@ double pivotAhead(const BackendResult& r, double t0, double t1) {
 double slidingMoment(const BackendResult& r) {
   double angle = 0;
   for (size_t i = 1; i < r.log.size(); ++i)
-    angle += 0.5 * std::abs(r.log[i].w_rad_s + r.log[i - 1].w_rad_s) *
-             (r.log[i].t_s - r.log[i - 1].t_s);
+    angle +=
+        0.5 * std::abs(r.log[i].w_rad_s + r.log[i - 1].w_rad_s) * (r.log[i].t_s - r.log[i - 1].t_s);
   return r.ledger.sliding_friction_J / angle;
 }
 }  // namespace
@@ -213,12 +214,14 @@ TEST_CASE(
     CHECK(pivot < a.a_m + kPivotEstimate_m);
     // The model's moment does not see the offset; the physics' falls with it, by more than the
     // in-place agreement of the centred robot.
-    CHECK(slidingMoment(model) == Approx(coefficients(a).M_slide_Nm).epsilon(kInPlaceTorque));
+    CHECK(slidingMoment(model) ==
+          Approx(coefficients(c0.analytic).M_slide_Nm).epsilon(kInPlaceTorque));
     CHECK(slidingMoment(phys) < (1 - kInPlaceTorque) * centred);
     // The side speeds the model asks for turn the robot faster than commanded.
     CHECK(w > 2.0 * (1 + kArcYawRate));
     WARN("known limit, CoM " << xc << " m ahead: pivot " << pivot << " m, yaw " << w
-                             << " rad/s of 2, skid moment " << slidingMoment(phys) << " N·m against the "
+                             << " rad/s of 2, skid moment " << slidingMoment(phys)
+                             << " N·m against the "
                              << "model's " << slidingMoment(model) << " N·m");
   }
 }
@@ -243,5 +246,28 @@ TEST_CASE(
     CHECK(turning(phys) < (1 - kArcTurningTorque) * turning(model));
     WARN("known limit, 1 m arc, root CoM +" << dx << " m: turning torque " << turning(phys)
                                             << " N·m against the model's " << turning(model));
+  }
+}
+
+TEST_CASE(
+    "CoM 32 mm ahead, open loop at ±0.3 N·m a wheel: physics turns in place, the extended model "
+    "holds (a known limit)") {
+  const RunConfig c = withBaseComAhead(0.04);
+  const std::array<double, kWheels> turn{-0.3, -0.3, 0.3, 0.3};  // [N·m] left back, right ahead
+  // The model's drive moment (L_eff/2R)·(τr − τl) = 4.23 N·m is below its sliding moment
+  // μs·m·g·a·√(a² + b²)/b = 4.82 N·m whatever the CoM: it never breaks away.
+  const AnalyticCoeffs k = coefficients(c.analytic);
+  REQUIRE(k.L_m / (2 * k.R_m) * (2 * turn[kFrontRight] - 2 * turn[kFrontLeft]) < k.M_slide_Nm);
+  // [rad/s] Turning: well above the rate a creeping breakaway would leave after 2 s.
+  constexpr double kTurning_rad_s = 1.0;
+  for (const bool bullet : {false, true}) {
+    INFO((bullet ? "Bullet" : "analytic") << " plant");
+    const std::unique_ptr<Plant> p =
+        bullet ? makeBulletPlant(c) : std::unique_ptr<Plant>(std::make_unique<AnalyticPlant>(c));
+    for (int s = 0; s < 300; ++s) p->step({0, 0, 0, 0});  // settle on the contact springs
+    for (int s = 0; s < 2000; ++s) p->step(turn);
+    CHECK((std::abs(p->twist().w_rad_s) > kTurning_rad_s) == bullet);
+    WARN((bullet ? "Bullet" : "analytic")
+         << " plant after 2 s at ±0.3 N·m: " << p->twist().w_rad_s << " rad/s");
   }
 }
