@@ -75,7 +75,7 @@ void verdictSection(std::ostringstream& h, const ScenarioRun& run) {
   };
   const std::vector<ScenarioWarning> notes = run.notes(), warnings = run.warnings();
   if (!notes.empty()) {
-    h << "<p>Notes (the run did what was asked):</p>\n<ul>\n";
+    h << "<p>Notes (not failures):</p>\n<ul>\n";
     list(notes);
     h << "</ul>\n";
   }

@@ -64,9 +64,16 @@ void writeSweepChart(const std::string& path, const SweepTable& t) {
     for (const auto& b : backends) {
       const int best = optimumRow(t, b);
       if (best >= 0) optima.push_back({b, t.rows[best][x]});
-      // Bars carry no marker: the lowest is named in the legend.
-      const std::string label =
-          bars && best >= 0 ? b + " (lowest: " + valueText(axes[0], t.rows[best][x]) + ")" : b;
+      // Bars carry no marker: the lowest is named in the legend, unless every bar is as low (a
+      // pack changes the energy at its terminals only when a motor meets its limits).
+      std::string label = b;
+      if (bars && best >= 0) {
+        const int y = t.column(b + ".Wh_per_m");
+        const bool tie = std::all_of(t.rows.begin(), t.rows.end(),
+                                     [&](const auto& r) { return r[y] == t.rows[best][y]; });
+        label += tie ? " (the same for every value)"
+                     : " (lowest: " + valueText(axes[0], t.rows[best][x]) + ")";
+      }
       lines.push_back({label, b, all, backendColour(b)});
     }
   } else {  // one line per value of the second parameter, for the last backend (physics if run)

@@ -1,5 +1,6 @@
 #include "scenario/run_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -11,18 +12,31 @@ namespace amr {
 
 namespace {
 
-// Every link's friction pair with the floor (model/floor_contact.h) within what a coefficient can
-// be: each side alone is checked where it is read, but two within range can multiply past it (and
-// Bullet would clamp the pair at 10 where the analytic model would not).
+// Every link's friction pair with the floor (model/floor_contact.h) within what one coefficient or
+// length can be: each side alone is checked where it is read, but two within range can multiply
+// past it (and Bullet would clamp a μ at 10 where the analytic model would not). Under the ellipse
+// law the wheels' μ along the wheel is the ratio times the pair's.
 void checkFloorPairs(const RunConfig& run, const RunCheckSites& at) {
+  const double along = run.physics.contact_law == ContactLaw::Ellipse
+                           ? std::max(1.0, run.physics.longitudinal_friction_ratio)
+                           : 1.0;
   for (const LinkDesc& l : run.robot.description.links) {
-    const double mu = floorContact(l.contact, run.floor).friction;
-    if (mu > limits::kFrictionCoefficient.max)
-      throw InputError(
-          at.floor_friction,
-          "a friction pair mu_link*mu_floor in " + describe(limits::kFrictionCoefficient),
-          "link '" + l.name + "' lateral_friction " + showNumber(l.contact.lateral_friction) +
-              " x floor " + showNumber(run.floor.lateral_friction) + " = " + showNumber(mu));
+    const FloorContact pair = floorContact(l.contact, run.floor);
+    const auto check = [&](double x, const Range& r, const char* what) {
+      if (x > r.max)
+        throw InputError(at.floor_friction,
+                         std::string("a friction pair's ") + what + " in " + describe(r),
+                         "link '" + l.name + "' with lateral_friction " +
+                             showNumber(l.contact.lateral_friction) + ", rolling " +
+                             showNumber(l.contact.rolling_friction_m) + " m on floor " +
+                             showNumber(run.floor.lateral_friction) + ", rolling " +
+                             showNumber(run.floor.rolling_friction_m) + " m: " + showNumber(x));
+    };
+    check(pair.friction * along, limits::kFrictionCoefficient,
+          along > 1 ? "mu_link*mu_floor*longitudinal_friction_ratio" : "mu_link*mu_floor");
+    check(pair.rolling_friction_m, limits::kFrictionLength_m,
+          "rolling length rf_link*mu_floor + rf_floor*mu_link");
+    check(pair.spinning_friction_m, limits::kFrictionLength_m, "spinning length sf_link*mu_floor");
   }
 }
 

@@ -72,8 +72,11 @@ urdf_case wheel-axis "s=s.replace('<axis xyz=\"0 1 0\"/>', '<axis xyz=\"1 0 0\"/
 # Each side of a friction pair within range, their product (what the contact gets) beyond it.
 python3 -c "import sys; s=open(sys.argv[1]).read().replace('<lateral_friction value=\"0.5\"/>', '<lateral_friction value=\"4\"/>'); open(sys.argv[2],'w').write(s)" "$work/robot.urdf" "$work/grippy.urdf"
 sed -e "s#robot.urdf#grippy.urdf#" -e "s/^  lateral_friction: 1.0/  lateral_friction: 3/" "$work/good.yaml" >"$work/grippy.yaml"
-expect_refusal friction-pair "grippy.yaml:10: 'floor.lateral_friction': expected a friction pair mu_link*mu_floor in [0, 10] (rubber on concrete is about 1), got link 'wheel_fl' lateral_friction 4 x floor 3 = 12" \
+expect_refusal friction-pair "grippy.yaml:10: 'floor.lateral_friction': expected a friction pair's mu_link*mu_floor in [0, 10] (rubber on concrete is about 1), got link 'wheel_fl' with lateral_friction 4, rolling 0.0009 m on floor 3, rolling 0 m: 12" \
   "$work/out-grippy" "$amrtwin" run "$work/grippy.yaml" --out "$work/out-grippy"
+sed -e "s#robot.urdf#grippy.urdf#" -e "s/^  rolling_friction_m: 0.0/  rolling_friction_m: 0.05/" "$work/good.yaml" >"$work/rolling-pair.yaml"
+expect_refusal rolling-pair "rolling-pair.yaml:10: 'floor.lateral_friction': expected a friction pair's rolling length rf_link*mu_floor + rf_floor*mu_link in [0, 0.05] m" \
+  "$work/out-rolling-pair" "$amrtwin" run "$work/rolling-pair.yaml" --out "$work/out-rolling-pair"
 
 motor_case() {  # name, sed expression on the datasheet, expected message part
   sed "$2" "$work/motor.yaml" >"$work/$1-motor.yaml"

@@ -138,6 +138,13 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
     CHECK(t.rows[0][t.column("analytic:extended.emptied")] == 1);
     CHECK(t.rows[0][col] == (repeat > 0 ? 1 : 0));
   }
+  // A pack too small for one mission: its Wh per metre of a part-mission is no figure to rank.
+  shift.run.mission.repeat = 0;
+  const std::vector<SweepAxis> none{{SweepParam::BatteryCapacity, {0.001}}};
+  const SweepTable t = sweepTable(
+      none, runSweep(shift, none, sweepCases(none), SweepBackends{true, false}, 1, nullptr));
+  CHECK(t.rows[0][t.column("analytic:extended.missions")] == 0);
+  CHECK(t.rows[0][t.column("analytic:extended.goal_missed")] == 1);
   const std::string csv =
       "case,payload_kg,path_length_m,x.Wh_per_m,x.saturated,x.goal_missed\n0,0,4,1,0,1\n1,2,4,2,0,"
       "0\n";
