@@ -20,6 +20,7 @@ add_executable(amrtwin_tests
   sim/test_golden_run.cpp
   sim/test_run_config_check.cpp
   io/test_bad_input.cpp
+  io/test_output_folders.cpp
   io/test_robot_model.cpp
   urdf/test_urdf_trees.cpp
   io/test_run_watchdog.cpp

@@ -51,9 +51,14 @@ std::vector<fs::path> createFolders(const fs::path& folder) {
   }
   std::vector<fs::path> created;
   for (const auto& p : missing) {
-    if (!fs::create_directory(p, ec) || ec) {
+    const bool made = fs::create_directory(p, ec);
+    // Not made, yet a folder now: another run made it at the same moment (the shards of a job
+    // array starting together under one missing folder). Taken, and not ours to remove.
+    if (!ec && !made && fs::is_directory(fs::symlink_status(p, ec))) continue;
+    if (!made || ec) {
       removeEmptyFolders(created);
-      throw std::runtime_error("cannot create the folder '" + p.string() + "': " + ec.message());
+      throw std::runtime_error("cannot create the folder '" + p.string() +
+                               "': " + (ec ? ec.message() : "something else is there"));
     }
     created.push_back(p);
   }
