@@ -10,19 +10,23 @@
 
 namespace amr {
 
+// x with 10 significant digits, locale-free, into buf.
+inline const char* formatCsvNumber(char (&buf)[32], double x) {
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
 inline void appendNumber(std::string& line, double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
   if (!line.empty() && line.back() != '\n') line += ',';
-  line += buf;
+  line += formatCsvNumber(buf, x);
 }
 
 // x as a CSV holds it: the double its 10 digits read back as. A table kept in memory with its
 // values rounded so is the table its CSV gives back, bit for bit (and writes the same bytes).
 inline double csvRounded(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return std::strtod(buf, nullptr);
+  return std::strtod(formatCsvNumber(buf, x), nullptr);
 }
 
 // The cells of one CSV line (no quoting: amrtwin's CSVs hold numbers and plain names), with

@@ -27,8 +27,10 @@ std::string fnv1a64(const std::string& text) {
 }
 
 // The run did not reach the end asked of it: its end pose missed the goal, or its battery stopped
-// it before the drives asked were done (a warning; an until-empty shift's emptying is a note).
+// it before the drives asked were done (a warning; an until-empty shift's emptying is a note) or
+// before it completed one (its Wh per metre of a part-mission ranks nothing).
 bool goalMissed(const BackendResult& r) {
+  if (r.battery.present && r.battery.missions_completed < 1) return true;
   return std::any_of(r.warnings.begin(), r.warnings.end(), [](const RunWarning& w) {
     return w.kind == "goal_missed" || w.kind == "battery_empty";
   });
@@ -86,10 +88,9 @@ SweepTable sweepTable(const std::vector<SweepAxis>& axes, const std::vector<Swee
     for (const auto& r : row.results) {
       // Over several missions the energy is per metre driven, not per metre of one mission.
       const double metres = battery ? r.distance_m : row.path_length_m;
-      cells.insert(cells.end(),
-                   {r.duration_s, r.distance_m, r.charge_Ah, r.energy_Wh, r.energy_Wh / metres,
-                    r.peak_motor_current_A, r.saturation.empty() ? 0.0 : 1.0,
-                    goalMissed(r) || (battery && r.battery.missions_completed < 1) ? 1.0 : 0.0});
+      cells.insert(cells.end(), {r.duration_s, r.distance_m, r.charge_Ah, r.energy_Wh,
+                                 r.energy_Wh / metres, r.peak_motor_current_A,
+                                 r.saturation.empty() ? 0.0 : 1.0, goalMissed(r) ? 1.0 : 0.0});
       if (battery)
         cells.insert(cells.end(),
                      {static_cast<double>(r.battery.missions_completed), r.battery.soc_end,
