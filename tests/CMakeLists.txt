@@ -12,6 +12,7 @@ add_executable(amrtwin_tests
   trajectory/test_trapezoid.cpp
   trajectory/test_route.cpp
   trajectory/test_route_files.cpp
+  trajectory/test_fleet_orders.cpp
   sim/test_analytic_backend.cpp
   sim/test_inverse_run.cpp
   sim/test_log_memory.cpp

@@ -66,7 +66,7 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend,
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
   for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s, load));
-  amr::printRobotFiles(loaded, std::cerr);
+  amr::printInputNotes(loaded, std::cerr);
   for (auto& sc : loaded) sc.run.show_progress = ::isatty(2);
   if (loaded.size() > 1) requireUniqueNames(loaded);
   if (amr::cli::undersizedRefusal(loaded, checks.allow_undersized, stderr)) return 2;

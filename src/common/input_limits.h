@@ -121,6 +121,7 @@ constexpr Range kSettle_s{0, 10, "s", "soft contacts settle in a fraction of a s
 constexpr Range kTimeStep_s{1e-6, 0.1, "s", "from 1 µs; the fastest dynamics set the real limit"};
 constexpr Range kLogInterval_s{1e-6, 10, "s", "a logged time series"};
 constexpr Range kTime_s{0, 1e6, "s", "a time within 11 days"};
+constexpr Range kActionDuration_s{0, 3600, "s", "a pick, a drop, a charge stop within an hour"};
 // A profile CSV's samples: the inverse divides by their spacing.
 constexpr Range kSampleSpacing_s{1e-6, 1e3, "s",
                                  "the time since the previous sample: the inverse differentiates"};

@@ -23,6 +23,7 @@ constexpr Range kAngleDeviation_rad{0, 3.14159265359, "rad", "a deviation of at 
 constexpr double kStraightTrajectory_m = 1e-3;
 // Lines are kept down to a trajectory's control point: edges[i].trajectory.controlPoints[j].
 constexpr int kKeptDepth = 5;
+constexpr double kPi = 3.14159265358979323846;
 
 struct Element {
   long long sequence_id;
@@ -35,6 +36,7 @@ struct Element {
 struct Node {
   std::string id;
   std::optional<JsonObject> position;
+  std::vector<RouteAction> actions;  // their waypoint set when the node is driven
 };
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -47,11 +49,34 @@ struct Ignored {
   }
 };
 
-int actionCount(const JsonObject& o) {
-  if (!o.has("actions")) return 0;
+// A node's or an edge's actions (VDA 5050 2.0 action: actionType, actionId, blockingType,
+// actionDescription, actionParameters).
+std::vector<RouteAction> actionsOf(const JsonDocument& doc, const JsonObject& o,
+                                   std::size_t waypoint) {
+  std::vector<RouteAction> out;
+  if (!o.has("actions")) return out;
   const json& a = o.value("actions");
   if (!a.is_array()) throw InputError(o.at("actions"), "an array of actions [...]");
-  return static_cast<int>(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const JsonObject act(doc, a[k], o.path().key("actions").index(k));
+    act.onlyKeys(
+        {"actionType", "actionId", "actionDescription", "blockingType", "actionParameters"},
+        "a VDA 5050 action");
+    act.text("actionDescription");
+    RouteAction r;
+    r.waypoint = waypoint;
+    r.type = act.requiredText("actionType");
+    r.id = act.requiredText("actionId");
+    const std::string blocking = act.requiredText("blockingType");
+    static const std::map<std::string, ActionBlocking> kBlocking = {{"NONE", ActionBlocking::None},
+                                                                    {"SOFT", ActionBlocking::Soft},
+                                                                    {"HARD", ActionBlocking::Hard}};
+    if (!kBlocking.count(blocking))
+      throw InputError(act.at("blockingType"), "NONE, SOFT or HARD", "'" + blocking + "'");
+    r.blocking = kBlocking.at(blocking);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 const json& array(const JsonObject& o, const std::string& key) {
@@ -87,28 +112,31 @@ void checkStraight(const JsonDocument& doc, const JsonObject& edge, const Eigen:
   }
 }
 
-// An edge's orientation: forwards along it is all a skid-steer robot drives.
-void checkOrientation(const JsonObject& edge, double edge_heading) {
+// An edge's orientation: a skid-steer robot drives along its heading, forwards or backwards.
+// Returns whether it drives the edge backwards.
+bool backwardsOn(const JsonObject& edge, double edge_heading) {
   const auto type = edge.text("orientationType").value_or("TANGENTIAL");
   if (type != "TANGENTIAL" && type != "GLOBAL")
     throw InputError(edge.at("orientationType"), "TANGENTIAL or GLOBAL", "'" + type + "'");
   const auto o = edge.number("orientation", kOrderAngle_rad);
-  if (!o) return;
+  if (!o) return false;
   const double off = wrap(*o - (type == "GLOBAL" ? edge_heading : 0.0));
-  if (std::abs(off) > kHeadingMatch_rad)
-    throw InputError(edge.at("orientation"),
-                     type == "GLOBAL"
-                         ? "the edge's own heading " + showNumber(edge_heading) +
-                               " rad: a skid-steer robot drives forwards along its heading"
-                         : "0 (forwards): a skid-steer robot drives neither backwards nor "
-                           "sideways along an edge",
-                     showNumber(*o));
+  if (std::abs(off) <= kHeadingMatch_rad) return false;
+  if (std::abs(std::abs(off) - kPi) <= kHeadingMatch_rad) return true;
+  throw InputError(edge.at("orientation"),
+                   type == "GLOBAL"
+                       ? "the edge's own heading " + showNumber(edge_heading) +
+                             " rad or it + pi "
+                             "(backwards): a skid-steer robot drives along its heading"
+                       : "0 (forwards) or pi (backwards): a skid-steer robot does not drive "
+                         "sideways along an edge",
+                   showNumber(*o));
 }
 
 std::vector<std::string> notesFrom(const Ignored& ig) {
   static const std::map<std::string, std::string> kWhy = {
       {"horizon", "not released: only the base is driven"},
-      {"actions", "amrtwin simulates the motion; an action takes no time and does nothing here"},
+      {"edge actions", "they run while the robot drives and take no time of the route"},
       {"allowedDeviationXY",
        "the sharp strategy drives through each node, the smooth one rounds it (corner_radius_m)"},
       {"trajectory", "each is the straight line between its nodes, as amrtwin drives it"},
@@ -158,14 +186,14 @@ RouteFile readVda5050Order(const std::string& path) {
     n.onlyKeys({"nodeId", "sequenceId", "nodeDescription", "released", "nodePosition", "actions"},
                "a VDA 5050 node");
     n.text("nodeDescription");
-    Node node{n.requiredText("nodeId"), std::nullopt};
+    Node node{n.requiredText("nodeId"), std::nullopt, {}};
     if (n.has("nodePosition"))
       node.position.emplace(doc, n.value("nodePosition"), p.key("nodePosition"));
     node_ids.insert(node.id);
     if (!n.has("released")) n.value("released");
     const bool released = *n.flag("released");
     seq.push_back({n.wholeNumber("sequenceId", 0), true, i, released, p});
-    if (released) ignored.add("actions", actionCount(n));
+    node.actions = actionsOf(doc, n, 0);
     nodes.push_back(std::move(node));
   }
   for (std::size_t i = 0; i < edges_json.size(); ++i) {
@@ -183,7 +211,7 @@ RouteFile readVda5050Order(const std::string& path) {
     if (!e.has("released")) e.value("released");
     const bool released = *e.flag("released");
     seq.push_back({e.wholeNumber("sequenceId", 0), false, i, released, p});
-    if (released) ignored.add("actions", actionCount(e));
+    if (released) ignored.add("edge actions", static_cast<int>(actionsOf(doc, e, 0).size()));
     edges.push_back(e);
   }
 
@@ -230,6 +258,10 @@ RouteFile readVda5050Order(const std::string& path) {
                    "a VDA 5050 nodePosition");
       r.waypoints_m.emplace_back(pos.requiredNumber("x", limits::kCoordinate_m),
                                  pos.requiredNumber("y", limits::kCoordinate_m));
+      for (RouteAction a : n.actions) {
+        a.waypoint = r.waypoints_m.size() - 1;
+        r.actions.push_back(std::move(a));
+      }
       out.waypoint_at.push_back(doc.at(el.path));
       const std::string map = pos.requiredText("mapId");
       pos.text("mapDescription");
@@ -276,7 +308,6 @@ RouteFile readVda5050Order(const std::string& path) {
       ignored.add("maxRotationSpeed");
     }
     leg.rotation_allowed = e.flag("rotationAllowed").value_or(true);
-    r.legs.push_back(leg);
     // The end node's position is checked when its turn comes; here it is only needed for the
     // edge's heading and the trajectory, so read it without the checks.
     if (to.position && to.position->has("x") && to.position->has("y")) {
@@ -284,21 +315,21 @@ RouteFile readVda5050Order(const std::string& path) {
       const Eigen::Vector2d b(to.position->requiredNumber("x", limits::kCoordinate_m),
                               to.position->requiredNumber("y", limits::kCoordinate_m));
       if ((b - a).norm() > 0) {
-        checkOrientation(e, std::atan2(b.y() - a.y(), b.x() - a.x()));
+        leg.backwards = backwardsOn(e, std::atan2(b.y() - a.y(), b.x() - a.x()));
         if (e.has("trajectory")) {
           checkStraight(doc, e, a, b);
           ignored.add("trajectory");
         }
       }
     }
+    r.legs.push_back(leg);
     if (e.has("corridor")) ignored.add("corridor");
     for (const char* k2 : {"maxHeight", "minHeight", "direction", "length"})
       if (e.has(k2)) ignored.add("maxHeight, minHeight, direction, length");
   }
-  if (r.waypoints_m.size() < 2)
-    throw InputError(doc.at({"/nodes", "nodes"}),
-                     "at least two base nodes (released: true) joined by an edge",
-                     std::to_string(r.waypoints_m.size()) + " base node(s)");
+  if (r.waypoints_m.empty())
+    throw InputError(doc.at({"/nodes", "nodes"}), "at least one base node (released: true)",
+                     "none");
   r.notes = notesFrom(ignored);
   return out;
 }

@@ -3,17 +3,22 @@
 // waypoints, per-leg limits and headings.
 //  - Nodes and edges in sequenceId order (one sequence across both), alternating node, edge,
 //    node; each edge's startNodeId and endNodeId the nodes before and after it. Only the base
-//    (released: true) is driven; the horizon is listed as ignored.
+//    (released: true) is driven; the horizon is listed as ignored. One base node is an order in
+//    place: a turn to its theta, its actions.
 //  - nodePosition x, y [m] are the waypoints (every base node needs one, all on one mapId); theta
 //    [rad] the heading at the node (route.h: a turn in place for the sharp strategy),
 //    matched within allowedDeviationTheta (default kHeadingMatch_rad).
 //  - An edge's maxSpeed [m/s] caps its leg under limits.v_max_m_s; maxRotationSpeed [rad/s] caps
 //    the smooth corners that turn on it; rotationAllowed: false refuses the smooth strategy there.
-//  - Refused, since amrtwin cannot follow them: an orientation other than forwards along the edge
-//    (a skid-steer robot drives along its heading), a NURBS trajectory that leaves the straight
-//    line between its nodes, base nodes on more than one map, another protocol major version.
-//  - Listed as ignored (Route::notes): actions (they take no time here), allowedDeviationXY, a
-//    straight trajectory, corridor, maxHeight, minHeight, direction, length, zoneSetId.
+//  - An edge's orientation 0 (TANGENTIAL, or GLOBAL along the edge) drives it forwards, pi
+//    backwards (a skid-steer robot reverses along its heading).
+//  - A base node's actions (actionType, actionId, blockingType) are the route's actions at its
+//    waypoint; how long each type takes is the scenario's (route.action_durations_s).
+//  - Refused, since amrtwin cannot follow them: any other orientation (a skid-steer robot does not
+//    drive sideways), a NURBS trajectory that leaves the straight line between its nodes, base
+//    nodes on more than one map, another protocol major version.
+//  - Listed as ignored (Route::notes): edge actions (they run while driving), allowedDeviationXY,
+//    a straight trajectory, corridor, maxHeight, minHeight, direction, length, zoneSetId.
 // The header fields (headerId, timestamp, version, manufacturer, serialNumber, orderId,
 // orderUpdateId) may be absent; a field the schema does not know is refused (a typo).
 #pragma once

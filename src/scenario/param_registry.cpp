@@ -247,6 +247,14 @@ std::vector<ParamEntry> build() {
           [](const Scenario& s) -> std::string { return strategyName(s.route.strategy); },
           "stop and turn in place at each waypoint, or round the corners"),
       number(
+          "route.start_heading_deg", limits::kHeading_deg,
+          [](const Scenario& s) { return *s.route.start_heading_rad * 180 / M_PI; },
+          "the robot's heading before the route; it turns in place from it")
+          .unless("along the first leg (or the first waypoint's heading)"),
+      list("route.action_durations_s", "s", &limits::kActionDuration_s,
+           "how long each VDA 5050 actionType takes at rest: {pick: 8, drop: 6}",
+           "none: a blocking action takes no time (a note says which)"),
+      number(
           "route.corner_radius_m", limits::kCornerRadius_m,
           [](const Scenario& s) { return s.route.corner_radius_m; },
           "the radius of a smooth corner's arc")

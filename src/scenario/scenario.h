@@ -79,7 +79,8 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options = {});
 // Every file the scenario was read from: itself, the URDF, the motor datasheet, mesh files.
 std::vector<std::string> inputFiles(const Scenario& sc);
 // What loading each robot file changed, assumed and found implausible (its notes and warnings in
-// full, the count of assumptions), once per URDF.
-void printRobotFiles(const std::vector<Scenario>& loaded, std::ostream& out);
+// full, the count of assumptions), once per URDF; what a route file held that the route does not
+// use or gives no time (its notes), once per file.
+void printInputNotes(const std::vector<Scenario>& loaded, std::ostream& out);
 
 }  // namespace amr

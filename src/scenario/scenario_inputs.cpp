@@ -18,9 +18,12 @@ std::vector<std::string> inputFiles(const Scenario& sc) {
   return out;
 }
 
-void printRobotFiles(const std::vector<Scenario>& loaded, std::ostream& out) {
+void printInputNotes(const std::vector<Scenario>& loaded, std::ostream& out) {
   std::set<std::string> seen;
   for (const Scenario& sc : loaded) {
+    const Route& r = sc.route;
+    if (!r.source_file.empty() && seen.insert(r.source_file).second)
+      for (const auto& n : r.notes) out << "amrtwin: " << r.source_file << ": note: " << n << "\n";
     if (!seen.insert(sc.urdf_path).second) continue;
     const RobotModel& m = sc.run.robot;
     const std::string who = "amrtwin: " + sc.urdf_path + ": ";

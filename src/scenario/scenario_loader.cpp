@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "common/input_limits.h"
 #include "control/derived_gains.h"
@@ -93,6 +95,28 @@ RouteFile routeGeometry(const YamlMap& route, const std::string& scenario_file) 
                     order ? readVda5050Order : readWaypointCsv);
 }
 
+// route.action_durations_s: each action's time at rest by its type; a blocking action whose
+// type is not given takes none, and a note says so.
+void applyActionDurations(const YamlMap& durations, Route& route) {
+  std::map<std::string, double> by_type;
+  for (const std::string& type : durations.keys())
+    by_type[type] = durations.number(type, paramRange("route.action_durations_s"));
+  durations.finish();
+  std::set<std::string> timeless;
+  for (RouteAction& a : route.actions) {
+    const auto it = by_type.find(a.type);
+    if (it != by_type.end())
+      a.duration_s = it->second;
+    else if (a.blocking != ActionBlocking::None)
+      timeless.insert(a.type);
+  }
+  for (const std::string& type : timeless)
+    route.notes.push_back("action '" + type +
+                          "' blocks the robot but is given no time: it takes 0 s here (set "
+                          "route.action_durations_s." +
+                          type + ")");
+}
+
 // robot.motor_params: the datasheet's derived values replaced where given. The torque constant
 // Kt = η·Ke: given with or without η, Ke follows from both.
 void overrideMotor(const YamlMap& m, MotorParams& motor) {
@@ -152,6 +176,9 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   sc.route = route_file.route;
   sc.route.strategy = paramEnum(route, "strategy", sc.route.strategy, strategyName);
   sc.route.corner_radius_m = paramNumber(route, "corner_radius_m", sc.route.corner_radius_m);
+  if (route.has("start_heading_deg"))
+    sc.route.start_heading_rad = paramNumber(route, "start_heading_deg") * M_PI / 180;
+  applyActionDurations(route.map("action_durations_s"), sc.route);
   route.finish();
 
   const YamlMap lim = y.map("limits");

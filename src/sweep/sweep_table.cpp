@@ -320,15 +320,42 @@ void checkShards(const std::vector<std::pair<std::string, SweepTable>>& csvs,
   }
 }
 
-int optimumRow(const SweepTable& t, const std::string& backend) {
+namespace {
+// The valid rows (no saturation, goal reached) of a backend, lowest Wh per metre first.
+std::vector<int> rankedRows(const SweepTable& t, const std::string& backend) {
   const int wh = t.column(backend + kSuffix), sat = t.column(backend + ".saturated"),
             missed = t.column(backend + ".goal_missed");
-  int best = -1;
-  for (size_t i = 0; i < t.rows.size(); ++i) {
-    if ((sat >= 0 && t.rows[i][sat] != 0) || (missed >= 0 && t.rows[i][missed] != 0)) continue;
-    if (best < 0 || t.rows[i][wh] < t.rows[best][wh]) best = static_cast<int>(i);
-  }
-  return best;
+  std::vector<int> rows;
+  for (size_t i = 0; i < t.rows.size(); ++i)
+    if (!(sat >= 0 && t.rows[i][sat] != 0) && !(missed >= 0 && t.rows[i][missed] != 0))
+      rows.push_back(static_cast<int>(i));
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](int a, int b) { return t.rows[a][wh] < t.rows[b][wh]; });
+  return rows;
+}
+}  // namespace
+
+int optimumRow(const SweepTable& t, const std::string& backend) {
+  const auto rows = rankedRows(t, backend);
+  return rows.empty() ? -1 : rows.front();
+}
+
+OptimumMargin optimumMargin(const SweepTable& t, const std::string& backend) {
+  OptimumMargin m;
+  const auto rows = rankedRows(t, backend);
+  if (rows.empty()) return m;
+  m.best = rows[0];
+  if (rows.size() < 2) return m;
+  m.runner_up = rows[1];
+  const int wh = t.column(backend + kSuffix);
+  m.lead_Wh_per_m = t.rows[m.runner_up][wh] - t.rows[m.best][wh];
+  const int model = t.column("analytic:extended" + kSuffix), physics = t.column("physics" + kSuffix);
+  m.compared = model >= 0 && physics >= 0;
+  if (m.compared)
+    for (int r : {m.best, m.runner_up})
+      m.spread_Wh_per_m = std::max(m.spread_Wh_per_m, std::abs(t.rows[r][model] - t.rows[r][physics]));
+  m.within_noise = m.compared && m.lead_Wh_per_m < m.spread_Wh_per_m;
+  return m;
 }
 
 }  // namespace amr

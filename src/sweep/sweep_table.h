@@ -61,4 +61,20 @@ void checkShards(const std::vector<std::pair<std::string, SweepTable>>& csvs,
 // that reached their goal (-1 if none).
 int optimumRow(const SweepTable& t, const std::string& backend);
 
+// Whether a sweep tells its optimum from the next-best case. The twin's two independent models
+// (the extended analytic model and contact physics) bracket what it knows: where they disagree on
+// a case's Wh per metre by more than the optimum's lead over the next-best case, the ranking of
+// those two cases is within the twin's own uncertainty.
+struct OptimumMargin {
+  int best = -1, runner_up = -1;  // rows; -1: none
+  double lead_Wh_per_m = 0;       // runner-up minus best
+  // The larger disagreement of the extended model and physics at the best and the runner-up
+  // (whichever backend's optimum this is: the paper's variant is known to be approximate, and
+  // physics:tracked is physics under another controller).
+  double spread_Wh_per_m = 0;
+  bool compared = false;      // the sweep ran both the extended model and physics
+  bool within_noise = false;  // compared and lead < spread
+};
+OptimumMargin optimumMargin(const SweepTable& t, const std::string& backend);
+
 }  // namespace amr

@@ -13,11 +13,6 @@ constexpr double kSamePoint_m = 1e-9;
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-double legHeading(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
-  const Eigen::Vector2d d = to - from;
-  return std::atan2(d.y(), d.x());
-}
-
 // Turns in place by `turn` [rad] under the yaw limits, from rest to rest.
 void turn(Profile& p, double turn_rad, const MotionLimits& lim, const std::string& label) {
   if (std::abs(turn_rad) <= kSameHeading_rad) return;
@@ -37,21 +32,31 @@ void extend(Profile& p, const Profile& q, const std::string& prefix) {
   }
   for (; e < events.size(); ++e) p.addEvent(prefix + events[e].label);
 }
+
+// The route driven back: its waypoints, legs and headings reversed, each leg in the direction it
+// was driven out; its actions were done on the way out.
+Route reversed(const Route& route) {
+  Route back = route;
+  std::reverse(back.waypoints_m.begin(), back.waypoints_m.end());
+  std::reverse(back.legs.begin(), back.legs.end());
+  std::reverse(back.headings.begin(), back.headings.end());
+  back.start_heading_rad.reset();
+  back.actions.clear();
+  return back;
+}
 }  // namespace
 
 Profile missionProfile(const Route& route, const MotionLimits& lim) {
   const auto& W = route.waypoints_m;
   Profile p = buildProfile(route, lim);
-  const double start_heading = legHeading(W[0], W[1]);
-  double heading = legHeading(W[W.size() - 2], W.back());
+  double heading = endHeading(route);
   if ((W.back() - W.front()).norm() > kSamePoint_m) {
-    Route back = route;
-    std::reverse(back.waypoints_m.begin(), back.waypoints_m.end());
-    turn(p, wrap(legHeading(W.back(), W[W.size() - 2]) - heading), lim, "turn back");
+    const Route back = reversed(route);
+    turn(p, wrap(startHeading(back) - heading), lim, "turn back");
     extend(p, buildProfile(back, lim), "back: ");
-    heading = legHeading(W[1], W[0]);
+    heading = endHeading(back);
   }
-  turn(p, wrap(start_heading - heading), lim, "turn to the start heading");
+  turn(p, wrap(startHeading(route) - heading), lim, "turn to the start heading");
   p.addEvent("mission end");
   return p;
 }

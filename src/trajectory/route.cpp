@@ -1,5 +1,6 @@
 #include "trajectory/route.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "trajectory/trapezoid.h"
@@ -17,13 +18,15 @@ constexpr double kMaxSmoothTurn_rad = 175.0 * kPi / 180.0;
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
+// A trapezoid's phases: a turn in place (sign: its direction) or a straight drive (sign: -1 in
+// reverse).
 void appendTrapezoid(Profile& p, const std::vector<TrapezoidPhase>& phases, bool rotate,
                      double sign) {
   for (const auto& ph : phases) {
     if (rotate)
       p.append(ph.duration_s, 0.0, 0.0, sign * ph.v0, sign * ph.a);
     else
-      p.append(ph.duration_s, ph.v0, ph.a, 0.0, 0.0);
+      p.append(ph.duration_s, sign * ph.v0, sign * ph.a, 0.0, 0.0);
   }
 }
 
@@ -77,22 +80,50 @@ bool matches(const WaypointHeading& h, double heading) {
 }
 std::string show(double x) { return std::to_string(x); }
 
+// The robot's heading on a leg: along it, or against it when the leg is driven backwards.
+double legHeading(const Route& r, size_t leg) {
+  const Eigen::Vector2d d = r.waypoints_m.at(leg + 1) - r.waypoints_m[leg];
+  const double along = std::atan2(d.y(), d.x());
+  return legLimits(r, leg).backwards ? wrap(along + kPi) : along;
+}
+double driveSign(const Route& r, size_t leg) { return legLimits(r, leg).backwards ? -1.0 : 1.0; }
+
 }  // namespace
 
 double startHeading(const Route& route) {
-  const Eigen::Vector2d d = route.waypoints_m.at(1) - route.waypoints_m[0];
-  const double first_leg = std::atan2(d.y(), d.x());
+  if (route.start_heading_rad) return *route.start_heading_rad;
   const auto& h = headingAt(route, 0);
+  if (route.waypoints_m.size() < 2) return h ? h->theta_rad : 0.0;
+  const double first_leg = legHeading(route, 0);
   return h && !matches(*h, first_leg) ? h->theta_rad : first_leg;
+}
+
+double endHeading(const Route& route) {
+  const size_t last = route.waypoints_m.size() - 1;
+  const double arrive = last == 0 ? startHeading(route) : legHeading(route, last - 1);
+  const auto& h = headingAt(route, last);
+  return h && !matches(*h, arrive) ? h->theta_rad : arrive;
+}
+
+double dwellAt(const Route& route, size_t waypoint) {
+  double hard = 0, soft = 0;
+  for (const RouteAction& a : route.actions) {
+    if (a.waypoint != waypoint) continue;
+    if (a.blocking == ActionBlocking::Hard) hard += a.duration_s;
+    if (a.blocking == ActionBlocking::Soft) soft = std::max(soft, a.duration_s);
+  }
+  return hard + soft;
 }
 
 Profile buildProfile(const Route& route, const MotionLimits& lim) {
   const auto& W = route.waypoints_m;
-  if (W.size() < 2) throw RouteError("a route needs at least 2 waypoints");
+  if (W.empty()) throw RouteError("a route needs at least 1 waypoint");
   if (!route.legs.empty() && route.legs.size() + 1 != W.size())
     throw RouteError("one set of leg limits per leg");
   if (!route.headings.empty() && route.headings.size() != W.size())
     throw RouteError("one heading (or none) per waypoint");
+  for (const RouteAction& a : route.actions)
+    if (a.waypoint >= W.size()) throw RouteError("an action at a waypoint the route does not have");
   std::vector<double> len, heading;
   for (size_t i = 0; i + 1 < W.size(); ++i) {
     const Eigen::Vector2d d = W[i + 1] - W[i];
@@ -101,7 +132,7 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
           "waypoints " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide",
           static_cast<int>(i + 1));
     len.push_back(d.norm());
-    heading.push_back(std::atan2(d.y(), d.x()));
+    heading.push_back(legHeading(route, i));
   }
   Profile p;
   p.addEvent("start");
@@ -114,31 +145,43 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
     appendTrapezoid(p, trapezoid(std::abs(turn), 0, 0, lim.w_max_rad_s, lim.alpha_max_rad_s2), true,
                     turn > 0 ? 1.0 : -1.0);
   };
-  // At the end, at rest on the last waypoint: its heading.
+  // At rest on waypoint i, arrived with heading h: its heading (one turn when it is the next
+  // leg's), its actions, then the turn to the next leg.
+  const auto atRest = [&](size_t i, double h) {
+    const auto& want = headingAt(route, i);
+    const bool leaving = i < legs;
+    if (want && !matches(*want, h) && !(leaving && matches(*want, heading[i]))) {
+      turnInPlace(h, want->theta_rad, "heading at waypoint " + std::to_string(i));
+      h = want->theta_rad;
+    }
+    if (const double dwell = dwellAt(route, i); dwell > 0) {
+      p.addEvent("actions at waypoint " + std::to_string(i));
+      p.append(dwell, 0.0, 0.0, 0.0, 0.0);
+    }
+    if (leaving)
+      turnInPlace(h, heading[i], i == 0 ? "heading at waypoint 0" : "corner " + std::to_string(i));
+  };
   const auto finish = [&] {
-    const auto& h = headingAt(route, legs);
-    if (h && !matches(*h, heading.back()))
-      turnInPlace(heading.back(), h->theta_rad, "heading at waypoint " + std::to_string(legs));
+    atRest(legs, legs == 0 ? startHeading(route) : heading.back());
     p.addEvent("end");
+    if (p.duration() <= 0)
+      throw RouteError(
+          "a route of one waypoint that neither turns nor acts: give its heading "
+          "(theta) other than the start heading, or an action with a duration",
+          0);
     return p;
   };
-  turnInPlace(startHeading(route), heading[0], "heading at waypoint 0");
+  if (legs == 0) return finish();
+  atRest(0, startHeading(route));
   const auto legSpeed = [&](size_t i) {
     return std::min(lim.v_max_m_s, legLimits(route, i).v_max_m_s);
   };
 
   if (route.strategy == Strategy::Sharp) {
     for (size_t i = 0; i < legs; ++i) {
-      if (i > 0) {
-        double h = heading[i - 1];
-        const auto& want = headingAt(route, i);
-        if (want && !matches(*want, h) && !matches(*want, heading[i])) {
-          turnInPlace(h, want->theta_rad, "heading at waypoint " + std::to_string(i));
-          h = want->theta_rad;
-        }
-        turnInPlace(h, heading[i], "corner " + std::to_string(i));
-      }
-      appendTrapezoid(p, trapezoid(len[i], 0, 0, legSpeed(i), lim.a_max_m_s2), false, 1.0);
+      if (i > 0) atRest(i, heading[i - 1]);
+      appendTrapezoid(p, trapezoid(len[i], 0, 0, legSpeed(i), lim.a_max_m_s2), false,
+                      driveSign(route, i));
     }
     return finish();
   }
@@ -148,6 +191,15 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
   std::vector<Corner> corners(legs + 1);  // corners[i] at waypoint i (0 and legs unused)
   std::vector<double> turn(legs + 1, 0.0), v_pass(legs + 1, 0.0);
   for (size_t i = 1; i < legs; ++i) {
+    if (driveSign(route, i - 1) != driveSign(route, i))
+      throw RouteError("the robot changes its driving direction at waypoint " + std::to_string(i) +
+                           ", so it must stop there: use the sharp strategy",
+                       static_cast<int>(i));
+    if (dwellAt(route, i) > 0)
+      throw RouteError("waypoint " + std::to_string(i) +
+                           " has a blocking action, so the robot must stop there: use the sharp "
+                           "strategy",
+                       static_cast<int>(i));
     MotionLimits corner_lim = lim;
     corner_lim.w_max_rad_s = std::min(
         {lim.w_max_rad_s, legLimits(route, i - 1).w_max_rad_s, legLimits(route, i).w_max_rad_s});
@@ -178,15 +230,16 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
     corners[i] = planCorner(turn[i], v_pass[i], route.corner_radius_m, corner_lim);
   }
   for (size_t i = 0; i < legs; ++i) {
+    const double sign = driveSign(route, i);
     const bool corner_in = i > 0 && corners[i].v > 0,
                corner_out = i + 1 < legs && corners[i + 1].v > 0;
     if (corner_in) {
       p.addEvent("corner " + std::to_string(i));
       const Corner& c = corners[i];
       const double s = turn[i] > 0 ? 1.0 : -1.0;
-      p.append(c.t_ramp, c.v, 0.0, 0.0, s * lim.alpha_max_rad_s2);
-      p.append(c.t_hold, c.v, 0.0, s * c.w_peak, 0.0);
-      p.append(c.t_ramp, c.v, 0.0, s * c.w_peak, -s * lim.alpha_max_rad_s2);
+      p.append(c.t_ramp, sign * c.v, 0.0, 0.0, s * lim.alpha_max_rad_s2);
+      p.append(c.t_hold, sign * c.v, 0.0, s * c.w_peak, 0.0);
+      p.append(c.t_ramp, sign * c.v, 0.0, s * c.w_peak, -s * lim.alpha_max_rad_s2);
     }
     // Every interior waypoint is passed at its corner speed; the route starts and ends at rest.
     const double v_in = i == 0 ? 0.0 : v_pass[i];
@@ -204,7 +257,7 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
                            std::to_string(v_in) + " and " + std::to_string(v_out) +
                            " m/s at a_max: lower the corner speed or raise a_max",
                        static_cast<int>(i));
-    appendTrapezoid(p, phases, false, 1.0);
+    appendTrapezoid(p, phases, false, sign);
   }
   return finish();
 }

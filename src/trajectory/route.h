@@ -3,15 +3,23 @@
 //  - Smooth: no stop. Each corner is turned at constant speed v_c = min(v_max, ω_max·r_c) with ω
 //    ramped at α_max up to v_c/r_c and back (clothoid-arc-clothoid); the legs are shortened by
 //    the corner's tangent length so the path is tangent to both legs.
-// The robot starts at the first waypoint facing the second (or at its heading, when given), and
-// ends at rest on the last. A route read from a file may add, per leg, its own speed limits under
-// the scenario's, and per waypoint a heading the robot must hold there (a VDA 5050 node's theta):
+// The robot starts at the first waypoint facing along the first leg (or at its heading, or at the
+// route's start heading, when given: it then turns in place to the leg), and ends at rest on the
+// last. A leg may be driven backwards (a VDA 5050 edge with orientation pi): the robot faces away
+// from the leg's direction and drives in reverse. A route of one waypoint is a turn in place (from
+// the start heading to the waypoint's) and its actions. A route read from a file may add, per leg,
+// its own speed limits under the scenario's, and per waypoint a heading the robot must hold there
+// (a VDA 5050 node's theta):
 //  - Sharp: the robot stops at every waypoint anyway, so it turns in place to the heading, then
 //    to the next leg (one turn when the heading is either leg's); at the first waypoint it starts
 //    at the heading, at the last it turns to it after stopping.
 //  - Smooth: the first and last are as sharp; an interior waypoint is passed without stopping, so
 //    its heading must lie on the corner's sweep from one leg's heading to the next (the robot
-//    holds it as it rounds the waypoint); any other heading is refused (use sharp).
+//    holds it as it rounds the waypoint); any other heading is refused (use sharp), and so are a
+//    change of driving direction and a blocking action there (the robot would have to stop).
+// Actions at a waypoint (a VDA 5050 node's) hold the robot at rest there, after it has turned to
+// the waypoint's heading: the HARD ones one after another, the SOFT ones side by side (VDA 5050
+// 2.0, blockingType); NONE actions run while it drives on and take no time of the route.
 #pragma once
 
 #include <Eigen/Core>
@@ -42,6 +50,7 @@ struct LegLimits {
   // the waypoints, never on a leg).
   double w_max_rad_s = std::numeric_limits<double>::infinity();
   bool rotation_allowed = true;  // false: no corner may turn on it (smooth refuses)
+  bool backwards = false;        // driven in reverse: the robot faces against the leg
 };
 
 // The heading the robot must hold at a waypoint, within a tolerance.
@@ -50,13 +59,26 @@ struct WaypointHeading {
   double tolerance_rad = 0;  // matches a leg's heading (no extra turn) within this
 };
 
+enum class ActionBlocking { None, Soft, Hard };
+
+// An action the robot performs at a waypoint, and how long it takes there.
+struct RouteAction {
+  std::size_t waypoint = 0;
+  std::string type;  // VDA 5050 actionType: pick, drop, ... (the key of its duration)
+  std::string id;    // actionId
+  ActionBlocking blocking = ActionBlocking::Hard;
+  double duration_s = 0;  // at rest (None: while driving, not counted)
+};
+
 struct Route {
   std::vector<Eigen::Vector2d> waypoints_m;  // world frame
   Strategy strategy = Strategy::Sharp;
   double corner_radius_m = 0.1;  // Smooth only: radius of the circular middle of each corner
   std::vector<LegLimits> legs;   // empty, or one per leg
   std::vector<std::optional<WaypointHeading>> headings;  // empty, or one per waypoint
-  std::string source_file;         // the file the route was read from; empty: the scenario
+  std::optional<double> start_heading_rad;  // the robot's heading before the route [rad]
+  std::vector<RouteAction> actions;         // in the order they are performed
+  std::string source_file;                  // the file the route was read from; empty: the scenario
   std::vector<std::string> notes;  // what that file held that the route does not use, and why
 };
 
@@ -69,7 +91,14 @@ struct RouteError : std::invalid_argument {
 };
 
 Profile buildProfile(const Route& route, const MotionLimits& limits);
-// The heading the robot starts with: the first waypoint's, else facing the second waypoint.
+// The heading the robot starts with: the route's start heading, else the first waypoint's, else
+// facing along the first leg (against it when the leg is driven backwards); 0 for a single
+// waypoint with none given.
 double startHeading(const Route& route);
+// The heading the robot ends with, at rest on the last waypoint.
+double endHeading(const Route& route);
+// How long the robot stands at a waypoint for its actions [s]: the HARD ones in sequence, the SOFT
+// ones in parallel with each other.
+double dwellAt(const Route& route, std::size_t waypoint);
 
 }  // namespace amr

@@ -47,6 +47,8 @@ scenario 's/^robot:/robot:\n  wheel_radius_scale: 3/' wheel-scale "'robot.wheel_
 scenario 's/^robot:/robot:\n  com_offset_x_m: 2/' com-offset "'robot.com_offset_x_m': expected a value in [-1, 1] m"
 scenario 's/^robot:/robot:\n  motor_params:\n    gear_efficiency: 0/' motor-efficiency "'robot.motor_params.gear_efficiency': expected a value in (0, 1]"
 scenario 's/^robot:/robot:\n  motor_params:\n    winding_ohm: 1/' motor-key "'robot.motor_params.winding_ohm'"
+scenario 's/^route:/route:\n  start_heading_deg: 400/' start-heading "'route.start_heading_deg': expected a value in [-360, 360] deg"
+scenario 's/^route:/route:\n  action_durations_s: {pick: 1e5}/' action-duration "'route.action_durations_s.pick': expected a value in [0, 3600] s"
 { for i in $(seq 1 9); do printf 'l%d: &a%d [' "$i" "$i"; for _ in $(seq 10); do printf '*a%d,' $((i - 1)); done; printf '0]\n'; done; } |
   sed 's/\*a0,/0,/g' >"$work/bomb-head.yaml"
 cat "$work/bomb-head.yaml" "$work/good.yaml" >"$work/bomb.yaml"

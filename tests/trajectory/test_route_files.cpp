@@ -97,7 +97,7 @@ TEST_CASE("the shipped VDA 5050 order drives the YAML route's profile, bit for b
   std::string notes;
   for (const auto& n : order.route.notes) notes += n + "\n";
   CHECK_THAT(notes, Catch::Contains("horizon (2)"));
-  CHECK_THAT(notes, Catch::Contains("actions (1)"));
+  CHECK_THAT(notes, Catch::Contains("action 'drop' blocks the robot but is given no time"));
   CHECK_THAT(notes, Catch::Contains("allowedDeviationXY (10)"));
   // The order is an input of the run (output safety refuses an --out holding it).
   const auto inputs = inputFiles(order);
@@ -272,8 +272,8 @@ TEST_CASE("bad orders are refused with the field and its line") {
     CHECK(e.where().field == "edges[0].trajectory.controlPoints[1]");
     CHECK_THAT(e.got(), Catch::Contains("0.5 m off"));
   }
-  SECTION("driving an edge backwards") {
-    const InputError e = badOrder("\"maxSpeed\": 1.0", "\"maxSpeed\": 1.0, \"orientation\": 3.14");
+  SECTION("driving an edge sideways") {
+    const InputError e = badOrder("\"maxSpeed\": 1.0", "\"maxSpeed\": 1.0, \"orientation\": 1.57");
     CHECK(e.where().field == "edges[0].orientation");
   }
   SECTION("base nodes on two maps") {
