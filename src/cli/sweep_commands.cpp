@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "io/csv_format.h"
 #include "io/embedded.h"
 #include "io/output_dir.h"
 #include "report/picture_support.h"
@@ -47,15 +48,15 @@ void writeOutputs(const SweepTable& t, const OutputTarget& target,
     o["charge_Ah"] = t.rows[m.best][t.column(b + ".charge_Ah")];
     if (m.runner_up >= 0) {
       o["next_best"] = point(m.runner_up);
-      o["lead_Wh_per_m"] = m.lead_Wh_per_m;
+      o["lead_Wh_per_m"] = csvRounded(m.lead_Wh_per_m);
       o["models_disagree_Wh_per_m"] =
-          m.compared ? nlohmann::json(m.spread_Wh_per_m) : nlohmann::json(nullptr);
+          m.compared ? nlohmann::json(csvRounded(m.spread_Wh_per_m)) : nlohmann::json(nullptr);
       o["within_noise"] = m.compared ? nlohmann::json(m.within_noise) : nlohmann::json(nullptr);
       if (m.within_noise)
         notes.push_back(b + "'s lowest case " + point(m.best).dump() + " leads the next, " +
-                        point(m.runner_up).dump() + ", by " + csvNumber(1e3 * m.lead_Wh_per_m) +
+                        point(m.runner_up).dump() + ", by " + showNumber(1e3 * m.lead_Wh_per_m) +
                         " mWh/m, less than the extended model and physics disagree there (" +
-                        csvNumber(1e3 * m.spread_Wh_per_m) +
+                        showNumber(1e3 * m.spread_Wh_per_m) +
                         " mWh/m): the sweep cannot tell the two apart");
     }
     j["optimum"][b] = o;

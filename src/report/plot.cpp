@@ -45,10 +45,23 @@ void axes(plstream& pls, const PlotFrame& f, double x0, double x1, double y0, do
   pls.lab(f.x_label.c_str(), f.y_label.c_str(), f.title.c_str());
 }
 
-void legend(plstream& pls, const std::vector<std::string>& labels, const std::vector<int>& opts,
-            const std::vector<int>& colours, const std::vector<double>& widths,
-            const std::vector<int>& styles, bool outside) {
+// A legend beside the box has the page's right part, 1 − kBoxRight of its width: on a 900 px page
+// at text scale 0.9, 25 characters of DejaVu Sans after the line sample (measured on the sweep
+// chart). A longer label is set smaller, down to 0.65 (34 characters), so that it is read whole,
+// not cut at the page's edge; labels are kept shorter than that.
+constexpr double kLegendScale = 0.9, kLegendSmallest = 0.65;
+constexpr double kLegendChars = 25, kLegendPage_px = 900;
+
+void legend(plstream& pls, const PlotFrame& f, const std::vector<std::string>& labels,
+            const std::vector<int>& opts, const std::vector<int>& colours,
+            const std::vector<double>& widths, const std::vector<int>& styles, bool outside) {
   const int n = static_cast<int>(labels.size());
+  std::size_t longest = 0;
+  for (const auto& l : labels) longest = std::max(longest, l.size());
+  const double fits = kLegendChars * f.width_px / kLegendPage_px;
+  const double text_scale = outside && static_cast<double>(longest) > fits
+                                ? kLegendScale * fits / static_cast<double>(longest)
+                                : kLegendScale;
   std::vector<const char*> text;
   for (const auto& l : labels) text.push_back(l.c_str());
   std::vector<PLINT> opt(opts.begin(), opts.end()), col(colours.begin(), colours.end()),
@@ -59,9 +72,9 @@ void legend(plstream& pls, const std::vector<std::string>& labels, const std::ve
   pls.legend(&lx, &ly, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
              outside ? PL_POSITION_RIGHT | PL_POSITION_OUTSIDE
                      : PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE,
-             0.02, 0.02, 0.08, 0, kInk, 1, 0, 0, n, opt.data(), 1.0, 0.9, 2.0, 0.0, tcol.data(),
-             text.data(), col.data(), pat.data(), scale.data(), w.data(), col.data(), sty.data(),
-             w.data(), nullptr, nullptr, nullptr, nullptr);
+             0.02, 0.02, 0.08, 0, kInk, 1, 0, 0, n, opt.data(), 1.0, text_scale, 2.0, 0.0,
+             tcol.data(), text.data(), col.data(), pat.data(), scale.data(), w.data(), col.data(),
+             sty.data(), w.data(), nullptr, nullptr, nullptr, nullptr);
 }
 
 // PLplot's cairo driver reports no write errors: a chart is written when its file ends with the
@@ -115,7 +128,7 @@ void linePlot(const std::string& path, const PlotFrame& f, const std::vector<Ser
       widths.push_back(s.width);
     }
     pls.lsty(1);
-    legend(pls, labels, opts, cols, widths, styles, true);
+    legend(pls, f, labels, opts, cols, widths, styles, true);
   }  // the file is written when the stream ends
   requireWritten(path);
 }
@@ -159,7 +172,7 @@ void barPlot(const std::string& path, const PlotFrame& f,
       styles.push_back(1);
       widths.push_back(8);
     }
-    legend(pls, labels, opts, cols, widths, styles, false);  // above the bars: headroom
+    legend(pls, f, labels, opts, cols, widths, styles, false);  // above the bars: headroom
   }
   requireWritten(path);
 }

@@ -103,7 +103,14 @@ void writeSweepChart(const std::string& path, const SweepTable& t) {
                            labelOf(axes[1]).unit,
                        b, rows, kPalette[k++ % 6]});
   }
-  const PlotFrame frame{"Energy per metre of route (from the battery); marks: the cases run",
+  // A lowest case the extended model and physics cannot tell from the next (sweep.json
+  // within_noise) is said in the title: the legend keeps to one short line per entry.
+  bool within_noise = false;
+  for (const auto& b : backends) within_noise = within_noise || optimumMargin(t, b).within_noise;
+  const PlotFrame frame{within_noise ? "Energy per metre (battery); lowest case within the models' "
+                                       "spread"
+                                     : "Energy per metre of route (from the battery); marks: the "
+                                       "cases run",
                         labelOf(axes[0]).axis(), "energy per metre [mWh/m]"};
   if (bars) return writeBars(path, t, lines, frame);
 
@@ -122,10 +129,12 @@ void writeSweepChart(const std::string& path, const SweepTable& t) {
     series.push_back(s);
   }
   for (const auto& [b, xo] : optima) {
-    char label[96];
-    std::snprintf(label, sizeof label, "lowest, %s: %g %s", b.c_str(), xo,
-                  labelOf(axes[0]).unit.c_str());
-    series.push_back({label, {xo, xo}, {y_lo, y_hi}, backendColour(b), 1.2, true});
+    series.push_back({"lowest, " + b + ": " + valueText(axes[0], xo) + " " + labelOf(axes[0]).unit,
+                      {xo, xo},
+                      {y_lo, y_hi},
+                      backendColour(b),
+                      1.2,
+                      true});
   }
   linePlot(path, frame, series);
 }

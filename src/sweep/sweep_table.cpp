@@ -349,11 +349,13 @@ OptimumMargin optimumMargin(const SweepTable& t, const std::string& backend) {
   m.runner_up = rows[1];
   const int wh = t.column(backend + kSuffix);
   m.lead_Wh_per_m = t.rows[m.runner_up][wh] - t.rows[m.best][wh];
-  const int model = t.column("analytic:extended" + kSuffix), physics = t.column("physics" + kSuffix);
+  const int model = t.column("analytic:extended" + kSuffix),
+            physics = t.column("physics" + kSuffix);
   m.compared = model >= 0 && physics >= 0;
   if (m.compared)
     for (int r : {m.best, m.runner_up})
-      m.spread_Wh_per_m = std::max(m.spread_Wh_per_m, std::abs(t.rows[r][model] - t.rows[r][physics]));
+      m.spread_Wh_per_m =
+          std::max(m.spread_Wh_per_m, std::abs(t.rows[r][model] - t.rows[r][physics]));
   m.within_noise = m.compared && m.lead_Wh_per_m < m.spread_Wh_per_m;
   return m;
 }

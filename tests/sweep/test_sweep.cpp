@@ -152,3 +152,28 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
       "0\n";
   CHECK(optimumRow(parseSweepCsv(csv, "c"), "x") == 1);  // the lower Wh of case 0 missed its goal
 }
+
+TEST_CASE("an optimum whose lead is below the models' disagreement is within noise") {
+  // Three speeds; physics ranks 0.8 lowest by 0.02 Wh/m over 0.6, but the extended model and
+  // physics differ by 0.05 Wh/m at 0.6: the two cases cannot be told apart. At 1.0 the lead is
+  // 1 Wh/m against a spread of 0.01: distinct.
+  const std::string head =
+      "case,limits.v_max_m_s,path_length_m,analytic:extended.Wh_per_m,physics.Wh_per_m\n";
+  const SweepTable close = parseSweepCsv(head + "0,0.6,4,1.07,1.02\n1,0.8,4,1.0,1.0\n", "c");
+  const OptimumMargin m = optimumMargin(close, "physics");
+  CHECK(m.best == 1);
+  CHECK(m.runner_up == 0);
+  CHECK(m.lead_Wh_per_m == Approx(0.02));
+  CHECK(m.spread_Wh_per_m == Approx(0.05));
+  CHECK(m.compared);
+  CHECK(m.within_noise);
+  const SweepTable clear = parseSweepCsv(head + "0,0.6,4,2.01,2.0\n1,0.8,4,1.0,1.0\n", "d");
+  CHECK_FALSE(optimumMargin(clear, "physics").within_noise);
+  // One backend: nothing to compare with, so no claim either way.
+  const SweepTable alone = parseSweepCsv(
+      "case,limits.v_max_m_s,path_length_m,physics.Wh_per_m\n0,0.6,4,1.02\n1,0.8,4,1\n", "e");
+  CHECK_FALSE(optimumMargin(alone, "physics").compared);
+  CHECK_FALSE(optimumMargin(alone, "physics").within_noise);
+  // A single valid case has no runner-up.
+  CHECK(optimumMargin(parseSweepCsv(head + "0,0.6,4,1,1\n", "f"), "physics").runner_up == -1);
+}
