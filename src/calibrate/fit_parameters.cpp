@@ -110,7 +110,6 @@ RunConfig trialConfig(const Scenario& sc, const std::vector<const FitParameter*>
                       const std::vector<double>& values) {
   Scenario t = sc;
   for (size_t i = 0; i < params.size(); ++i) params[i]->entry->assign(t, values[i]);
-  t.run.analytic = lumpedAnalytic(t.run);  // from the trial's robot, floor and motor (as a sweep)
   return std::move(t.run);
 }
 

@@ -145,10 +145,11 @@ int cmdInverse(const std::string& profile_path, const std::string& scenario, con
   target.inputs.push_back(profile_path);
   amr::OutputFile file(target, {amr::inverseCsvHeader(), overwrite});  // checked before the work
   file.write(amr::inverseCsvHeader() + "\n");
-  amr::InverseStream block(
-      sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended),
-      sc.run.motor, sc.run.driver, sc.run.drive, sc.run.paper_torque_constant_Nm_per_A,
-      [&](const amr::InverseRow& r) { file.write(amr::inverseCsvLine(r)); });
+  amr::InverseStream block(amr::lumpedAnalytic(sc.run, variant == "paper" ? amr::Variant::Paper
+                                                                          : amr::Variant::Extended),
+                           sc.run.motor, sc.run.driver, sc.run.drive,
+                           sc.run.paper_torque_constant_Nm_per_A,
+                           [&](const amr::InverseRow& r) { file.write(amr::inverseCsvLine(r)); });
   // Streamed: a row is read, computed and written while the next is read; none is held.
   amr::streamProfileCsv(profile_path,
                         [&](double t, double v, double w) { block.addSampled(t, v, w); });

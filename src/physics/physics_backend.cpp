@@ -18,13 +18,14 @@ Eigen::Matrix3d eigen(const btMatrix3x3& R) {
 class BulletPlant final : public Plant {
  public:
   explicit BulletPlant(const RunConfig& cfg)
-      : robot_(cfg.robot, cfg.floor, cfg.physics, cfg.analytic.g_m_s2, cfg.dt_s, cfg.start,
+      : robot_(cfg.robot, cfg.floor, cfg.physics, cfg.world.gravity_m_s2, cfg.dt_s, cfg.start,
                cfg.motor.rotor_inertia_kgm2, cfg.drive),
         dt_(cfg.dt_s),
         // Viscous drag μv as bearing drag at each wheel, c·(R·ω) per unit rim speed with
         // c = μv/4: μv·v on a straight line and μv·b_eff²·ω in a turn, the extended variant's
         // terms.
-        c_bearing_Nm_s_(0.25 * cfg.analytic.mu_v * cfg.analytic.R_m * cfg.analytic.R_m) {}
+        c_bearing_Nm_s_(0.25 * cfg.viscous_N_s_per_m * cfg.robot.wheel_radius_m *
+                        cfg.robot.wheel_radius_m) {}
 
   double wheelSpeed(int k) const override { return robot_.wheelSpeed(k); }
   Pose2 pose() const override { return robot_.pose(); }
@@ -102,7 +103,7 @@ BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe) {
   const std::unique_ptr<Plant> plant = makeBulletPlant(cfg);
   LoopSetup setup;
   setup.backend = {BackendId::Engine::Physics, cfg.feedforward, cfg.pose_tracking};
-  setup.feedforward = cfg.analyticAs(cfg.feedforward);
+  setup.feedforward = lumpedAnalytic(cfg, cfg.feedforward);
   setup.slip_targets = cfg.feedforward == Variant::Extended;
   setup.contact = true;
   setup.settle_s = cfg.physics.settle_s;

@@ -64,7 +64,7 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   // colliders[k] is wheel k's collider. Wheels touch only static bodies (the floor).
   // The robot is finalised (its links and colliders set up).
   void setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders);
-  void setContactLaw(ContactLaw law, double longitudinal_friction_ratio) {
+  void setFrictionLaw(ContactLaw law, double longitudinal_friction_ratio) {
     law_ = law;
     longitudinal_ratio_ = longitudinal_friction_ratio;
   }

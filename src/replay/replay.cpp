@@ -16,16 +16,16 @@ namespace {
 // The plant a backend replays on, and the controller's feed-forward model for it.
 std::unique_ptr<Plant> makePlant(const RunConfig& cfg, const BackendId& backend) {
   if (backend.physics()) return makeBulletPlant(cfg);
-  if (backend.variant == cfg.analytic.variant) return std::make_unique<AnalyticPlant>(cfg);
+  if (backend.variant == cfg.variant) return std::make_unique<AnalyticPlant>(cfg);
   RunConfig other = cfg;  // the other analytic variant: same robot, same friction
-  other.analytic = cfg.analyticAs(backend.variant);
+  other.variant = backend.variant;
   return std::make_unique<AnalyticPlant>(other);
 }
 
 AnalyticParams feedforwardFor(const RunConfig& cfg, const BackendId& backend) {
   // Model-matched for the analytic plant (each variant inverts itself), as runAnalytic does; the
   // controller's model for physics, as runPhysics does.
-  return cfg.analyticAs(backend.physics() ? cfg.feedforward : backend.variant);
+  return lumpedAnalytic(cfg, backend.physics() ? cfg.feedforward : backend.variant);
 }
 
 // The two series the wheels follow, checked to be there.

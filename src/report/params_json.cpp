@@ -20,7 +20,7 @@ std::string shownPath(const std::string& path, const std::string& from) {
 
 nlohmann::json paramsJson(const Scenario& sc, const std::string& paths_from) {
   const RunConfig& r = sc.run;
-  const AnalyticParams& a = r.analytic;
+  const AnalyticParams a = lumpedAnalytic(r, r.variant);
   const MotorParams& m = r.motor;
   nlohmann::json j;
   if (!paths_from.empty()) j["paths_relative_to"] = "the output folder (--out)";

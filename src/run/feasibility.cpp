@@ -20,7 +20,7 @@ bool runAt(const Scenario& sc, double s, bool physics, bool& saturated) {
   }
   cfg.log_time_series = false;
   cfg.mission = MissionOptions{};  // the motion's limits: one route, not a shift
-  cfg.analytic.variant = Variant::Extended;
+  cfg.variant = Variant::Extended;
   saturated = !(physics ? runPhysics(cfg) : runAnalytic(cfg)).saturation.empty();
   return true;
 }

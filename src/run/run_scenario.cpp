@@ -35,18 +35,18 @@ ScenarioRun runScenario(const Scenario& sc, const RunOptions& opt) {
   RunConfig cfg = sc.run;
   cfg.log_time_series = opt.time_series;
   for (Variant v : opt.analytic_variants) {
-    cfg.analytic.variant = v;
+    cfg.variant = v;
     run.results.push_back(runAnalytic(cfg));
   }
-  cfg.analytic.variant = sc.run.analytic.variant;
+  cfg.variant = sc.run.variant;
   if (opt.physics) run.results.push_back(runPhysics(cfg));
   if (opt.physics_tracked) {
     cfg.pose_tracking = true;
     run.results.push_back(runPhysics(cfg));
   }
-  run.paper_block =
-      inverseOfProfile(sc.run.profile, sc.run.dt_s, sc.run.analyticAs(Variant::Paper), sc.run.motor,
-                       sc.run.driver, sc.run.drive, sc.run.paper_torque_constant_Nm_per_A);
+  run.paper_block = inverseOfProfile(
+      sc.run.profile, sc.run.dt_s, lumpedAnalytic(sc.run, Variant::Paper), sc.run.motor,
+      sc.run.driver, sc.run.drive, sc.run.paper_torque_constant_Nm_per_A);
   // Every other backend against each physics run; the tracked physics run against open-loop
   // physics once, not the reverse too.
   for (const auto& p : run.results) {

@@ -78,7 +78,7 @@ SkidpadCircle driveCircle(const RunConfig& base, const SkidpadOptions& o, double
   const BackendResult run = runPhysics(cfg, [&](const StepSample& x) {
     if (x.t_s > ramps && x.t_s <= ramps + o.hold_s) held.push_back(x);
   });
-  const double R = cfg.analytic.R_m, b = 0.5 * cfg.analytic.L_m;
+  const double R = cfg.robot.wheel_radius_m, b = 0.5 * cfg.robot.track_m;
   const size_t n = std::max<size_t>(1, static_cast<size_t>(std::lround(o.window_s / cfg.dt_s)));
   const size_t windows = held.size() / n;
   // The first window that agrees with the one before it; else the last one.
@@ -107,7 +107,7 @@ std::string SkidpadCircle::whyNotUsable() const {
 }
 
 CircleFigures modelCircle(const RunConfig& cfg, double v, double w) {
-  const AnalyticParams p = cfg.analyticAs(Variant::Extended);
+  const AnalyticParams p = lumpedAnalytic(cfg, Variant::Extended);
   const SideSlip slip = sideSlip(p, v, w, 0, 0, SideSlip{});
   const InverseResult inv = inverseDynamics(p, v, w, 0, 0);
   const double R = p.R_m;
@@ -141,9 +141,9 @@ RunConfig circleRun(const RunConfig& base, const SkidpadOptions& o, double radiu
 SkidpadResult runSkidpad(const RunConfig& base, const SkidpadOptions& o) {
   SkidpadResult r;
   r.contact_law = contactLawName(base.physics.contact_law);
-  r.track_m = base.analytic.L_m;
-  r.wheel_radius_m = base.analytic.R_m;
-  r.half_wheelbase_m = base.analytic.a_m;
+  r.track_m = base.robot.track_m;
+  r.wheel_radius_m = base.robot.wheel_radius_m;
+  r.half_wheelbase_m = base.robot.halfWheelbase();
   r.circles.push_back(driveCircle(base, o, 0.0));
   for (const double radius : o.radii_m) r.circles.push_back(driveCircle(base, o, radius));
   return r;

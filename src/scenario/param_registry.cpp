@@ -130,11 +130,11 @@ void assignPreset(Scenario& sc, double index) {
   sc.run.driver.supply_V = sc.run.battery.model.ocv(soc);
 }
 
-// A robot adjustment (model/robot_adjustments.h) set, and the robot lumped again from the URDF's
+// A robot adjustment (model/robot_adjustments.h) set, and the robot built again from the URDF's
 // description as the loader builds it.
 void adjustRobot(Scenario& sc, double& field, double x) {
   field = x;
-  setRobot(sc.run, buildRobotModel(adjustedDescription(sc.urdf_description, sc.robot_adjustments)));
+  sc.run.robot = buildRobotModel(adjustedDescription(sc.urdf_description, sc.robot_adjustments));
 }
 
 // Kt = η·Ke at the output shaft: a torque constant set with η kept.
@@ -151,7 +151,7 @@ std::vector<ParamEntry> build() {
       text("robot.motor", "the motor datasheet (YAML), relative to the scenario", "required"),
       number(
           "robot.viscous_N_s_per_m", limits::kViscous_N_s_per_m,
-          [](const Scenario& s) { return s.run.analytic.mu_v; }, "viscous friction μv"),
+          [](const Scenario& s) { return s.run.viscous_N_s_per_m; }, "viscous friction μv"),
       choice(
           "robot.drive", namesOf(driveName, 2),
           [](const Scenario& s) -> std::string { return driveName(s.run.drive); },
@@ -403,7 +403,7 @@ std::vector<ParamEntry> build() {
           "physics.longitudinal_friction_ratio", limits::kLongitudinalFrictionRatio,
           [](const Scenario& s) { return s.run.physics.longitudinal_friction_ratio; },
           "ellipse only: μ_long/μ_lat")
-          .fit([](Scenario& s, double x) { setContactLaw(s.run, ContactLaw::Ellipse, x); })
+          .fit([](Scenario& s, double x) { useEllipse(s.run.physics, x); })
           .needs([](const Scenario& s) { return s.run.physics.contact_law != ContactLaw::Pyramid; },
                  "physics.contact_law", "circle or ellipse (the pyramid law grips alike both ways)")
           .except("the URDF's gazebo mu1/mu2"),
@@ -464,7 +464,7 @@ std::vector<ParamEntry> build() {
           [](const Scenario& s) { return s.run.log_interval_s; }, "the log's row spacing"),
       number(
           "sim.gravity_m_s2", limits::kGravity_m_s2,
-          [](const Scenario& s) { return s.run.analytic.g_m_s2; }, "gravity"),
+          [](const Scenario& s) { return s.run.world.gravity_m_s2; }, "gravity"),
   };
   std::vector<ParamEntry> out;
   for (const auto& c : t) out.push_back(c.e);

@@ -44,7 +44,7 @@ void checkFloorPairs(const RunConfig& run, const RunCheckSites& at) {
 void checkContact(const RunConfig& run, const RunCheckSites& at) {
   const double k = run.physics.contact_stiffness_N_per_m;
   const double c = run.physics.contact_damping_N_s_per_m;
-  const double wheel_load_N = run.robot.mass_kg * run.analytic.g_m_s2 / kWheels;
+  const double wheel_load_N = run.robot.mass_kg * run.world.gravity_m_s2 / kWheels;
   const double deflection_m = wheel_load_N / k;
   const double R = run.robot.wheel_radius_m;
   if (deflection_m > kMaxStaticDeflection * R)

@@ -72,7 +72,7 @@ void applyRobotContact(RobotModel& robot, const YamlMap& physics, RunConfig& run
       requireInRange(c.longitudinal_friction_ratio,
                      {robot.description.source, 0, "gazebo <mu1>/<mu2>"},
                      limits::kLongitudinalFrictionRatio);
-      setContactLaw(run, ContactLaw::Ellipse, c.longitudinal_friction_ratio);
+      useEllipse(run.physics, c.longitudinal_friction_ratio);
       notes.push_back(ratio + ": the ellipse contact law with longitudinal_friction_ratio " +
                       showNumber(c.longitudinal_friction_ratio) + " (mu1 along the wheel)");
     }

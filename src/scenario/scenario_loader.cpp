@@ -59,7 +59,7 @@ auto referenced(const std::string& path, const InputLocation& from, Read read) {
 void deriveAbsentGains(Scenario& sc, bool kp_given, bool ki_given) {
   if (kp_given && ki_given) return;
   RunConfig& run = sc.run;
-  const double J = motorLoopInertia_kgm2(run.analytic, run.drive);
+  const double J = motorLoopInertia_kgm2(lumpedAnalytic(run, run.variant), run.drive);
   const InputLocation where{sc.motor_path, 0, "controller gains derived from this motor"};
   if (!kp_given) {
     run.gains.Kp_V_per_rad_s = requireInRange(derivedGains(run.motor, J).Kp_V_per_rad_s, where,
@@ -126,7 +126,7 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   const YamlMap robot = y.map("robot");
   sc.urdf_path = resolveRelative(f.name, robot.text("urdf"));
   sc.motor_path = resolveRelative(f.name, robot.text("motor"));
-  run.analytic.mu_v = paramNumber(robot, "viscous_N_s_per_m", run.analytic.mu_v);
+  run.viscous_N_s_per_m = paramNumber(robot, "viscous_N_s_per_m", run.viscous_N_s_per_m);
   const UrdfOptions urdf_options = urdfOptions(robot, f.name);
   run.drive = paramEnum(robot, "drive", run.drive, driveName);
   RobotAdjustments& adjust = sc.robot_adjustments;
@@ -225,7 +225,7 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   const YamlMap sim = y.map("sim");
   run.dt_s = paramNumber(sim, "dt_s", run.dt_s);
   run.log_interval_s = paramNumber(sim, "log_interval_s", run.log_interval_s);
-  run.analytic.g_m_s2 = paramNumber(sim, "gravity_m_s2", run.analytic.g_m_s2);
+  run.world.gravity_m_s2 = paramNumber(sim, "gravity_m_s2", run.world.gravity_m_s2);
   if (run.log_interval_s < run.dt_s)
     throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
   sim.finish();
@@ -256,7 +256,7 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   try {
     RobotModel model = buildRobotModel(adjustedDescription(sc.urdf_description, adjust));
     applyRobotContact(model, phy, run);
-    setRobot(run, std::move(model));
+    run.robot = std::move(model);
   } catch (const InputError& e) {
     throw withUrdfLine(e, urdf.text);
   }

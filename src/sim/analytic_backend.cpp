@@ -29,8 +29,9 @@ Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt) {
 BackendResult runAnalytic(const RunConfig& cfg) {
   AnalyticPlant plant(cfg);
   LoopSetup setup;
-  setup.backend = {BackendId::Engine::Analytic, cfg.analytic.variant, cfg.pose_tracking};
-  setup.feedforward = cfg.analytic;  // model-matched: each variant inverts itself (16)-(21)
+  setup.backend = {BackendId::Engine::Analytic, cfg.variant, cfg.pose_tracking};
+  setup.feedforward =
+      lumpedAnalytic(cfg, cfg.variant);  // model-matched: each variant inverts itself (16)-(21)
   return runClosedLoop(cfg, plant, setup);
 }
 

@@ -1,6 +1,7 @@
 // The analytic backend: the closed loop (sim/closed_loop.h) on the analytic plant
-// (sim/analytic_plant.h) of cfg.analytic's variant. The controller's feed-forward is the plant's
-// own inverse (model-matched); `RunConfig::feedforward` is the physics backend's choice.
+// (sim/analytic_plant.h) of cfg.variant, lumped from cfg's description. The controller's
+// feed-forward is the plant's own inverse (model-matched); `RunConfig::feedforward` is the physics
+// backend's choice.
 #pragma once
 
 #include <vector>

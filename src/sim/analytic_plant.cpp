@@ -6,7 +6,7 @@
 namespace amr {
 namespace {
 // The base link's CoM in the base link's frame [m]. A RobotModel not built from a description
-// has no base link; the default one (a RunConfig's before setRobot) is refused by validate
+// has no base link; the default one (a RunConfig's before it is resolved) is refused by validate
 // (sim/run_config_check.h) when the loop starts, and zero stands in until then.
 Eigen::Vector3d baseCom_m(const RobotDescription& d) {
   const LinkDesc* base = d.link(d.root_link);
@@ -15,7 +15,7 @@ Eigen::Vector3d baseCom_m(const RobotDescription& d) {
 }  // namespace
 
 AnalyticPlant::AnalyticPlant(const RunConfig& cfg)
-    : c_(coefficients(cfg.analytic)),
+    : c_(coefficients(lumpedAnalytic(cfg, cfg.variant))),
       stepper_(c_, cfg.dt_s),
       dt_(cfg.dt_s),
       pose_(cfg.start),

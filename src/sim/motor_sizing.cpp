@@ -96,7 +96,7 @@ MotorSizing sizeMotors(const RunConfig& cfg) {
   s.wheels_per_motor = wheelsPerMotor(cfg.drive);
   const double motors_per_side = motorsPerSide(cfg.drive);
 
-  const AnalyticCoeffs c = coefficients(cfg.analyticAs(Variant::Extended));
+  const AnalyticCoeffs c = coefficients(lumpedAnalytic(cfg, Variant::Extended));
   const Peaks k = peaksOf(cfg.profile, c.L_m);
   const double uphill = cfg.floor.grade_heading_rad;
   auto point = [&](SizingCase kind, const Command& cmd) {

@@ -27,4 +27,10 @@ struct PhysicsSettings {
   double settle_s = 0.3;  // at rest before the profile starts: contacts reach equilibrium
 };
 
+// The ellipse contact law with μ_longitudinal/μ_lateral = ratio.
+inline void useEllipse(PhysicsSettings& p, double ratio) {
+  p.contact_law = ContactLaw::Ellipse;
+  p.longitudinal_friction_ratio = ratio;
+}
+
 }  // namespace amr

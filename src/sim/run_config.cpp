@@ -7,8 +7,11 @@
 
 namespace amr {
 
-AnalyticParams lumpedAnalytic(const RunConfig& cfg) {
-  AnalyticParams a = cfg.analytic;
+AnalyticParams lumpedAnalytic(const TwinDescription& cfg, Variant variant) {
+  AnalyticParams a;
+  a.variant = variant;
+  a.mu_v = cfg.viscous_N_s_per_m;
+  a.g_m_s2 = cfg.world.gravity_m_s2;
   const RobotModel& r = cfg.robot;
   a.m_kg = r.mass_kg;
   a.Iz_kgm2 = r.Iz_kgm2;
@@ -41,11 +44,6 @@ AnalyticParams lumpedAnalytic(const RunConfig& cfg) {
   return a;
 }
 
-void setRobot(RunConfig& cfg, RobotModel robot) {
-  cfg.robot = std::move(robot);
-  cfg.analytic = lumpedAnalytic(cfg);
-}
-
 double plannedDuration(const RunConfig& cfg) {
   const MissionOptions& m = cfg.mission;
   if (!m.enabled) return cfg.profile.duration();
@@ -60,16 +58,10 @@ long plannedMissions(const RunConfig& cfg) {
   return static_cast<long>(std::ceil(m.max_duration_s / (cfg.profile.duration() + m.dwell_s)));
 }
 
-void setContactLaw(RunConfig& cfg, ContactLaw law, double longitudinal_friction_ratio) {
-  cfg.physics.contact_law = cfg.analytic.contact_law = law;
-  cfg.physics.longitudinal_friction_ratio = cfg.analytic.longitudinal_friction_ratio =
-      longitudinal_friction_ratio;
-}
-
-void addPayload(RunConfig& cfg, double kg) {
+void addPayload(TwinDescription& d, double kg) {
   RobotAdjustments payload;
   payload.payload_kg = kg;
-  setRobot(cfg, buildRobotModel(adjustedDescription(cfg.robot.description, payload)));
+  d.robot = buildRobotModel(adjustedDescription(d.robot.description, payload));
 }
 
 }  // namespace amr

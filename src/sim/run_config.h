@@ -1,4 +1,4 @@
-// Everything one run needs, resolved and validated: read-only for every backend.
+// Everything one run needs: the twin's description and the run's settings.
 #pragma once
 
 #include <string>
@@ -34,21 +34,36 @@ struct MissionOptions {
   double max_duration_s = 8 * 3600.0;  // [s] repeat 0: a run ends here if the battery lasts
 };
 
-struct RunConfig {
-  std::string name;
+// The world the robot drives in.
+struct WorldParams {
+  double gravity_m_s2 = 9.81;  // g, along −z of the world
+};
+
+// The twin as resolved from a scenario: the robot, its drivetrain, its battery and the world it
+// drives in. A backend is built from it and never changes it; what is lumped from it (the analytic
+// parameters) is computed where a backend is built (lumpedAnalytic), never stored beside it.
+struct TwinDescription {
   RobotModel robot;
-  DriveTopology drive = DriveTopology::PerWheel;  // robot.drive: per_wheel | per_side (set first)
+  DriveTopology drive = DriveTopology::PerWheel;  // robot.drive: per_wheel | per_side
+  double viscous_N_s_per_m = 0;                   // μv per unit wheel-rim speed (robot.viscous_*)
   FloorParams floor;
+  WorldParams world;
   PhysicsSettings physics;
-  AnalyticParams analytic;  // the plant of the analytic backend (its variant chosen here)
-  Variant feedforward = Variant::Extended;  // the controller's inverse model
-  bool use_feedforward = true;
   MotorParams motor;
   DriverLimits driver;
+  BatteryOptions battery;
+};
+
+// How one run drives the twin: the analytic plant's variant, the controller, the profile from a
+// start pose, the time step, the log and the progress line.
+struct RunSettings {
+  std::string name;
+  Variant variant = Variant::Paper;         // the analytic backend's plant
+  Variant feedforward = Variant::Extended;  // the controller's inverse model
+  bool use_feedforward = true;
   ControllerGains gains;
   bool pose_tracking = false;  // correct the command from the pose error (physics backend)
   PoseTrackingGains tracking;
-  BatteryOptions battery;
   MissionOptions mission;
   bool show_progress = false;  // a progress line on stderr for long runs (a terminal's)
   double paper_torque_constant_Nm_per_A = 0.32;  // converts ∫|τ| into the paper's "current"
@@ -60,14 +75,11 @@ struct RunConfig {
   // The log rows a run holds in memory, for the pictures: a longer log holds every k-th row there
   // and streams every row to a temporary file (BackendResult::full_log), so memory stays flat.
   long max_kept_log_rows = 20000;
-
-  // The analytic parameters with another variant (same robot, same friction).
-  AnalyticParams analyticAs(Variant v) const {
-    AnalyticParams p = analytic;
-    p.variant = v;
-    return p;
-  }
 };
+
+// Everything one run needs, resolved and validated: read-only for every backend. The description
+// and the settings are separate parts, each passed alone where only it is needed.
+struct RunConfig : TwinDescription, RunSettings {};
 
 // The battery is modelled or the run is a mission: SoC, terminal voltage and the battery's own
 // accounting are reported. False for today's single run on an ideal bus.
@@ -80,23 +92,14 @@ inline bool batteryAccounting(const RunConfig& cfg) {
 double plannedDuration(const RunConfig& cfg);
 long plannedMissions(const RunConfig& cfg);
 
-// The analytic parameters lumped from cfg's robot, floor, motor and physics settings: m, Iz, R, L,
-// a, J, the slope, the contact law and, from the wheel-floor pair (model/floor_contact.h), μs and
-// μr; the rest of cfg.analytic (variant, μv, g) as it is. The one place they are derived: setRobot
-// stores them and validate (sim/run_config_check.h) refuses a config whose cfg.analytic differs.
-AnalyticParams lumpedAnalytic(const RunConfig& cfg);
+// The analytic parameters of a variant lumped from the description: m, Iz, R, L, a, J, μv, g,
+// the slope, the contact law, the CoM, the drive and, from the wheel-floor pair
+// (model/floor_contact.h), μs and μr. Computed where a backend or a model is built, never stored:
+// J per wheel holds the wheel's spin inertia and its share of the rotor inertia (a whole rotor
+// per wheel, or per side half of the side's one).
+AnalyticParams lumpedAnalytic(const TwinDescription& d, Variant variant);
 
-// Sets the robot and the analytic parameters lumped from it (lumpedAnalytic): the drive, the
-// floor, the motor and the physics settings must be set first, and each later change of them
-// followed by setRobot. J per wheel holds the wheel's spin inertia and its share of the rotor
-// inertia: a whole rotor per wheel, or per side half of the side's one.
-void setRobot(RunConfig& cfg, RobotModel robot);
-
-// The wheel contact law for the physics backend and the extended variant that models it.
-void setContactLaw(RunConfig& cfg, ContactLaw law, double longitudinal_friction_ratio = 1.0);
-
-// Adds a payload [kg] to the root link, spread like its own mass (inertia scaled in proportion),
-// and re-lumps the model.
-void addPayload(RunConfig& cfg, double payload_kg);
+// Adds a payload [kg] to the root link, spread like its own mass (inertia scaled in proportion).
+void addPayload(TwinDescription& d, double payload_kg);
 
 }  // namespace amr

@@ -35,37 +35,6 @@ class Checker {
   std::string run_;
 };
 
-// The lumped parameters as lumpedAnalytic derives them: equal bit for bit (one function computes
-// both), else cfg.analytic was changed without the robot, floor or motor it stands for.
-void checkLumped(const RunConfig& cfg, const Checker& c) {
-  const AnalyticParams derived = lumpedAnalytic(cfg);
-  const struct {
-    const char* field;
-    double AnalyticParams::*member;
-  } lumped[] = {
-      {"analytic.m_kg", &AnalyticParams::m_kg},
-      {"analytic.Iz_kgm2", &AnalyticParams::Iz_kgm2},
-      {"analytic.R_m", &AnalyticParams::R_m},
-      {"analytic.L_m", &AnalyticParams::L_m},
-      {"analytic.a_m", &AnalyticParams::a_m},
-      {"analytic.wheel_inertia_kgm2", &AnalyticParams::wheel_inertia_kgm2},
-      {"analytic.mu_s", &AnalyticParams::mu_s},
-      {"analytic.mu_r", &AnalyticParams::mu_r},
-      {"analytic.grade_rad", &AnalyticParams::grade_rad},
-      {"analytic.grade_heading_rad", &AnalyticParams::grade_heading_rad},
-      {"analytic.longitudinal_friction_ratio", &AnalyticParams::longitudinal_friction_ratio}};
-  for (const auto& l : lumped)
-    if (!(cfg.analytic.*l.member == derived.*l.member))
-      c.fail(l.field, cfg.analytic.*l.member,
-             showNumber(derived.*l.member) +
-                 " as lumped from the robot, floor, motor and physics settings (change those "
-                 "and call setRobot, not the lumped value)");
-  if (cfg.analytic.contact_law != derived.contact_law)
-    throw InvalidRunConfig("run '" + cfg.name + "': analytic.contact_law " +
-                           contactLawName(cfg.analytic.contact_law) + ": expected physics' " +
-                           contactLawName(derived.contact_law) + " (setContactLaw sets both)");
-}
-
 }  // namespace
 
 void validate(const RunConfig& cfg) {
@@ -80,21 +49,21 @@ void validate(const RunConfig& cfg) {
   c.finite("start.y_m", cfg.start.y_m);
   c.finite("start.theta_rad", cfg.start.theta_rad);
 
-  const AnalyticParams& a = cfg.analytic;
-  c.positive("analytic.m_kg", a.m_kg);
-  c.positive("analytic.Iz_kgm2", a.Iz_kgm2);
-  c.positive("analytic.R_m", a.R_m);
-  c.positive("analytic.L_m", a.L_m);
-  c.nonNegative("analytic.a_m", a.a_m);
-  c.nonNegative("analytic.wheel_inertia_kgm2", a.wheel_inertia_kgm2);
-  c.nonNegative("analytic.mu_s", a.mu_s);
-  c.nonNegative("analytic.mu_r", a.mu_r);
-  c.nonNegative("analytic.mu_v", a.mu_v);
-  c.positive("analytic.g_m_s2", a.g_m_s2);
-  c.positive("analytic.longitudinal_friction_ratio", a.longitudinal_friction_ratio);
-  c.finite("analytic.grade_rad", a.grade_rad);
-  c.finite("analytic.grade_heading_rad", a.grade_heading_rad);
-  checkLumped(cfg, c);
+  // The robot as the analytic model lumps it, each figure named by its source.
+  const AnalyticParams a = lumpedAnalytic(cfg, cfg.variant);
+  c.positive("robot.mass_kg", a.m_kg);
+  c.positive("robot.Iz_kgm2", a.Iz_kgm2);
+  c.positive("robot.wheel_radius_m", a.R_m);
+  c.positive("robot.track_m", a.L_m);
+  c.nonNegative("robot half wheelbase", a.a_m);
+  c.nonNegative("robot wheel and rotor inertia", a.wheel_inertia_kgm2);
+  c.nonNegative("wheel-floor friction", a.mu_s);
+  c.nonNegative("wheel-floor rolling friction", a.mu_r);
+  c.nonNegative("robot.viscous_N_s_per_m", a.mu_v);
+  c.positive("world.gravity_m_s2", a.g_m_s2);
+  c.positive("physics.longitudinal_friction_ratio", a.longitudinal_friction_ratio);
+  c.finite("floor.grade_rad", a.grade_rad);
+  c.finite("floor.grade_heading_rad", a.grade_heading_rad);
 
   const MotorParams& m = cfg.motor;
   c.positive("motor.Ra_ohm", m.Ra_ohm);

@@ -1,6 +1,6 @@
 // The invariants every backend relies on, checked at its entry: a RunConfig built by hand or
-// changed after loading (a sweep case, a test) is refused with the field instead of running into
-// NaN, a division by zero or parameters that no longer describe the robot.
+// changed after loading (a test) is refused with the field instead of running into NaN or a
+// division by zero.
 #pragma once
 
 #include <stdexcept>
@@ -16,9 +16,8 @@ struct InvalidRunConfig : std::invalid_argument {
 
 // Finite values; positive masses, inertias, wheel radius, track, gravity, time step, log
 // interval, motor constants, supply voltage, contact stiffness and damping; a profile of
-// positive duration; fractions within [0, 1]; and cfg.analytic's lumped parameters equal to
-// lumpedAnalytic(cfg), so that they cannot drift from the robot, the floor and the motor.
-// Throws InvalidRunConfig at the first that fails.
+// positive duration; fractions within [0, 1]; the analytic parameters lumped from the description
+// (lumpedAnalytic) among them. Throws InvalidRunConfig at the first that fails.
 void validate(const RunConfig& cfg);
 
 }  // namespace amr

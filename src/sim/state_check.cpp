@@ -30,7 +30,7 @@ std::vector<StepLimit> timeStepLimits(const RunConfig& cfg, bool contact) {
                        " s (wheel " + showNumber(m) + " kg, k = " + showNumber(k) + " N/m) over " +
                        showNumber(kStepsPerContactPeriod) + " steps"});
   }
-  const AnalyticParams& a = cfg.analytic;
+  const AnalyticParams a = lumpedAnalytic(cfg, cfg.variant);
   const MotorParams& mp = cfg.motor;
   // The body's mass or yaw inertia as a motor's wheels feel it, whichever is lighter, and their
   // spin (control/derived_gains.h).
@@ -59,8 +59,8 @@ StateCheck::StateCheck(const RunConfig& cfg, std::string backend, bool contact)
   const double V = cfg.driver.supply_V;
   wheel_speed_max_ = kWheelSpeedMargin * V / m.Ke_V_s_per_rad;
   current_max_ = (V + m.Ke_V_s_per_rad * wheel_speed_max_) / m.Ra_ohm;
-  speed_max_ = wheel_speed_max_ * cfg.analytic.R_m;
-  yaw_rate_max_ = 2 * speed_max_ / cfg.analytic.L_m;
+  speed_max_ = wheel_speed_max_ * cfg.robot.wheel_radius_m;
+  yaw_rate_max_ = 2 * speed_max_ / cfg.robot.track_m;
   double path_m = 0, turn_rad = 0;  // what the profile commands
   for (const ProfilePiece& k : cfg.profile.pieces()) {
     path_m += absIntegral(k.v0_m_s, k.a_m_s2, k.duration_s);

@@ -144,7 +144,6 @@ Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, con
     p.assign(sc, p.kind == ParamKind::Choice ? requireIntegerInRange(c.values[i], swept, index)
                                              : requireInRange(c.values[i], swept, *p.range));
   }
-  setRobot(sc.run, sc.run.robot);  // the model lumped from the case's robot, floor and motor
   try {
     sc.run.profile = drivenProfile(sc.route, sc.limits, sc.run.mission.enabled);
   } catch (const RouteError& e) {

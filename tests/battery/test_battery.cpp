@@ -158,7 +158,7 @@ TEST_CASE("battery: a nearly empty pack saturates the motors where a full one do
                                                 "initial_soc: " +
                                                     std::to_string(soc) + "}\n"));
       RunConfig cfg = sc.run;
-      cfg.analytic.variant = Variant::Extended;
+      cfg.variant = Variant::Extended;
       const BackendResult r = physics ? runPhysics(cfg) : runAnalytic(cfg);
       INFO("physics " << physics << ", SoC " << soc << ", lowest voltage "
                       << r.battery.min_voltage_V);
@@ -193,7 +193,7 @@ TEST_CASE("missions: repeat N counts N, until_soc stops at the first mission bel
                  "battery: {preset: lifepo4_4s2p_a123, capacity_Ah: 0.02}\n"
                  "mission: {until_soc: 0.5, dwell_s: 1, standby_W: 2, max_duration_s: 3600}\n"));
     RunConfig cfg = sc.run;
-    cfg.analytic.variant = Variant::Extended;
+    cfg.variant = Variant::Extended;
     const BackendResult r = runAnalytic(cfg);
     const auto& m = r.battery.missions;
     REQUIRE(m.size() >= 2);
@@ -212,7 +212,7 @@ TEST_CASE("missions: until_empty ends when the pack is empty, mid-mission") {
                "battery: {preset: lifepo4_4s2p_a123, capacity_Ah: 0.02}\n"
                "mission: {repeat: until_empty, standby_W: 2, max_duration_s: 3600}\n"));
   RunConfig cfg = sc.run;
-  cfg.analytic.variant = Variant::Extended;
+  cfg.variant = Variant::Extended;
   const BackendResult r = runAnalytic(cfg);
   CHECK(r.battery.emptied);
   CHECK(r.battery.time_to_empty_s == Approx(r.duration_s));

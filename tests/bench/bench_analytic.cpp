@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   const long steps = std::lround(sc.run.profile.duration() / sc.run.dt_s);
   for (double log_s : {1.0, 0.01})
     for (amr::Variant v : {amr::Variant::Paper, amr::Variant::Extended}) {
-      sc.run.analytic.variant = v;
+      sc.run.variant = v;
       sc.run.log_interval_s = log_s;
       const auto t0 = Clock::now();
       const amr::BackendResult r = amr::runAnalytic(sc.run);

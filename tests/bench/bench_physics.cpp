@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     amr::RunConfig cfg = sc.run;
     for (amr::Variant v : {amr::Variant::Paper, amr::Variant::Extended}) {
-      cfg.analytic.variant = v;
+      cfg.variant = v;
       amr::runAnalytic(cfg);
     }
     const double full = physics + seconds(t0);

@@ -29,8 +29,8 @@ TEST_CASE("calibrate: a rewritten scenario loads from its folder with the fitted
   CHECK(text.find("urdf: ../urdf/amr_skid4.urdf") == std::string::npos);  // rebased ...
   CHECK(std::filesystem::equivalent(sc.urdf_path, base.urdf_path));       // ... the same file
   CHECK(sc.run.physics.contact_law == ContactLaw::Ellipse);
-  CHECK(sc.run.analytic.longitudinal_friction_ratio == 0.6);
-  CHECK(sc.run.analytic.R_m == Approx(1.05 * base.run.analytic.R_m).epsilon(1e-12));
+  CHECK(sc.run.physics.longitudinal_friction_ratio == 0.6);
+  CHECK(sc.run.robot.wheel_radius_m == Approx(1.05 * base.run.robot.wheel_radius_m).epsilon(1e-12));
   CHECK(sc.robot_adjustments.com_offset_x_m == -0.01);
   CHECK(sc.run.robot.com_B_m.x() < base.run.robot.com_B_m.x());
   CHECK(sc.run.motor.efficiency == 0.65);
@@ -46,5 +46,5 @@ TEST_CASE("calibrate: an embedded scenario rewritten still names its embedded fi
       rewrittenScenario(kDefaultScenario, {{"robot.payload_kg", "2.5"}}, dir.path(""), "embedded"));
   const Scenario base = loadScenario(kDefaultScenario), sc = loadScenario(path);
   CHECK(sc.urdf_path == base.urdf_path);
-  CHECK(sc.run.analytic.m_kg == Approx(base.run.analytic.m_kg + 2.5).epsilon(1e-12));
+  CHECK(sc.run.robot.mass_kg == Approx(base.run.robot.mass_kg + 2.5).epsilon(1e-12));
 }

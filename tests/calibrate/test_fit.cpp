@@ -17,7 +17,7 @@ using namespace amr;
 namespace {
 
 ReplayTrace steadyKinematics(const RunConfig& cfg, const LogSegment& seg) {
-  const AnalyticCoeffs c = coefficients(cfg.analyticAs(Variant::Extended));
+  const AnalyticCoeffs c = coefficients(lumpedAnalytic(cfg, Variant::Extended));
   return idealDiffDrive(seg, c.R_m, c.L_m);
 }
 
@@ -106,7 +106,7 @@ TEST_CASE("calibrate: a robot the model cannot represent is a misfit, not a cali
   // Its left wheels 30 % larger than its right: it pulls to one side, which one radius scale and
   // one track cannot give.
   const Scenario& sc = defaultScenario();
-  const double R = sc.run.robot.wheel_radius_m, L = sc.run.analytic.L_m;
+  const double R = sc.run.robot.wheel_radius_m, L = sc.run.robot.track_m;
   const auto segs = test::synthesise(
       [&](const LogSegment& s) {
         LogSegment lopsided = s;
@@ -143,10 +143,10 @@ TEST_CASE("calibrate: a trial applies its values and lumps the model again", "[c
       named({"robot.wheel_radius_scale", "robot.payload_kg", "robot.com_offset_x_m",
              "physics.longitudinal_friction_ratio", "robot.motor_params.gear_efficiency"}),
       {1.1, 5.0, 0.02, 0.5, 0.6});
-  CHECK(cfg.analytic.R_m == Approx(1.1 * sc.run.analytic.R_m).epsilon(1e-12));
-  CHECK(cfg.analytic.m_kg == Approx(sc.run.analytic.m_kg + 5.0).epsilon(1e-12));
+  CHECK(cfg.robot.wheel_radius_m == Approx(1.1 * sc.run.robot.wheel_radius_m).epsilon(1e-12));
+  CHECK(cfg.robot.mass_kg == Approx(sc.run.robot.mass_kg + 5.0).epsilon(1e-12));
   CHECK(cfg.physics.contact_law == ContactLaw::Ellipse);
-  CHECK(cfg.analytic.longitudinal_friction_ratio == 0.5);
+  CHECK(cfg.physics.longitudinal_friction_ratio == 0.5);
   CHECK(cfg.motor.efficiency == 0.6);
   CHECK(cfg.motor.Kt_Nm_per_A() == Approx(sc.run.motor.Kt_Nm_per_A()).epsilon(1e-12));
   // The CoM moves by the root link's share of the mass times the offset.
@@ -158,8 +158,8 @@ TEST_CASE("calibrate: a trial applies its values and lumps the model again", "[c
         Approx(0.02 * root_share).epsilon(1e-9));
   // The scenario's own values change nothing.
   const RunConfig same = trialConfig(sc, named({"robot.wheel_radius_scale"}), {1.0});
-  CHECK(same.analytic.R_m == sc.run.analytic.R_m);
-  CHECK(same.analytic.m_kg == sc.run.analytic.m_kg);
+  CHECK(same.robot.wheel_radius_m == sc.run.robot.wheel_radius_m);
+  CHECK(same.robot.mass_kg == sc.run.robot.mass_kg);
 }
 
 TEST_CASE("calibrate: a held-out split is seeded, deterministic and by segment", "[calibrate]") {

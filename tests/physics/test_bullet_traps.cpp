@@ -29,7 +29,7 @@ TEST_CASE(
   RunConfig c = test::defaultRun();
   c.profile = test::straight(0.3, 0.5, 1.0);
   const BackendResult r = runPhysics(c);
-  const double quarter = c.analytic.m_kg * c.analytic.g_m_s2 / 4;
+  const double quarter = c.robot.mass_kg * c.world.gravity_m_s2 / 4;
   // The base CoM sits on the axle midline: any split beyond a few percent is the solver's.
   for (const auto& w : r.wheel_contact)
     CHECK(w.mean_normal_force_N == Approx(quarter).epsilon(kEvenLoad));
@@ -42,7 +42,7 @@ TEST_CASE("no hidden damping, sphere wheels: cruising costs exactly rolling resi
   // Bullet's default 0.04 link damping would add ~23 % to this torque; cylinder wheels under-apply
   // the rolling friction (measured: 0.0141 instead of 0.0186 N·m, -24 %). Within 2 % of rolling +
   // viscous, neither trap is present.
-  const AnalyticParams& a = c.analytic;
+  const AnalyticParams a = lumpedAnalytic(c, c.variant);
   const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;
   CHECK(mean(r, 0.8, 1.5, [](const LogRow& x) { return x.torque_Nm[0]; }) ==
         Approx(expected).epsilon(kCruiseTorque));

@@ -57,7 +57,7 @@ InPlace turnInPlace(RunConfig c, double heading) {
 RunConfig longRobot() {
   RunConfig c = test::defaultRun();
   const TextFile f = readText(AMRTWIN_SOURCE_DIR "/tests/physics/amr_skid4_long.urdf");
-  setRobot(c, buildRobotModel(loadUrdf(f.text, f.name)));
+  c.robot = buildRobotModel(loadUrdf(f.text, f.name));
   return c;
 }
 }  // namespace
@@ -69,8 +69,8 @@ TEST_CASE(
   // u = ω(b² + k²a²)/b, torque μ_lat·N·R·a/√(b² + k²a²), power μ_lat·N·ω·a·√(b² + k²a²)/b.
   for (const double ratio : {1.0, 1.25}) {
     RunConfig c = test::defaultRun();
-    if (ratio != 1.0) setContactLaw(c, ContactLaw::Ellipse, ratio);
-    const AnalyticParams& p = c.analytic;
+    if (ratio != 1.0) useEllipse(c.physics, ratio);
+    const AnalyticParams p = lumpedAnalytic(c, c.variant);
     const double a = p.a_m, b = p.L_m / 2, R = p.R_m, N = p.m_kg * p.g_m_s2 / 4;
     const double c_bearing = 0.25 * p.mu_v * R * R;  // as the backend applies it [N·m·s]
     const double hyp = std::hypot(b, a / ratio);
@@ -96,12 +96,13 @@ TEST_CASE(
     "circle, in place: the effective track is (a²+b²)/b² times the geometric one, for two "
     "geometries") {
   for (const RunConfig& c : {test::defaultRun(), longRobot()}) {
-    const double a = c.analytic.a_m, b = c.analytic.L_m / 2;
+    const double a = c.robot.halfWheelbase(), b = c.robot.track_m / 2;
     const InPlace t = turnInPlace(c, 0.0);
     // ω = (u_r − u_l)/L_eff, the side speeds' difference over the measured yaw rate.
     const double right = 0.5 * (t.speed_rad_s[kFrontRight] + t.speed_rad_s[kRearRight]);
     const double left = 0.5 * (t.speed_rad_s[kFrontLeft] + t.speed_rad_s[kRearLeft]);
-    const double track_eff = c.analytic.R_m * (right + left) / t.yaw_rad_s;  // left turns backwards
+    const double track_eff =
+        c.robot.wheel_radius_m * (right + left) / t.yaw_rad_s;  // left turns backwards
     INFO("a = " << a << " m, b = " << b << " m");
     CHECK(track_eff / (2 * b) == Approx((a * a + b * b) / (b * b)).epsilon(kInPlaceClosedForm));
   }
@@ -110,7 +111,7 @@ TEST_CASE(
 TEST_CASE("the ellipse with equal coefficients along and across the wheel is the circle") {
   RunConfig circle = test::defaultRun(), ellipse = circle;
   circle.profile = ellipse.profile = test::arc(0.2, 0.3, 0.5, 4.0, 1.0);
-  setContactLaw(ellipse, ContactLaw::Ellipse, 1.0);
+  useEllipse(ellipse.physics, 1.0);
   CHECK(backendJson(runPhysics(ellipse)).dump() == backendJson(runPhysics(circle)).dump());
 }
 
@@ -118,7 +119,7 @@ TEST_CASE(
     "Coulomb: each wheel's resultant friction stays within μN and opposes its slip, while the "
     "pyramid exceeds μN") {
   const RunConfig base = test::defaultRun();
-  const double mu = base.analytic.mu_s;  // the combined wheel × floor friction
+  const double mu = lumpedAnalytic(base, base.variant).mu_s;  // the combined wheel × floor friction
   auto worst = [&](ContactLaw law, double& min_cos) {
     RunConfig c = base;
     c.physics.contact_law = law;

@@ -49,7 +49,7 @@ TEST_CASE("straight line at constant speed: wheel torque = (μr·m·g + μv·v)�
   RunConfig c = test::defaultRun();
   c.profile = test::straight(0.3, 0.5, 4.0);
   const BackendResult r = runPhysics(c);
-  const AnalyticParams& a = c.analytic;
+  const AnalyticParams a = lumpedAnalytic(c, c.variant);
   const double expected = (a.mu_r * a.m_kg * a.g_m_s2 + a.mu_v * 0.3) * a.R_m / 4;  // 0.01856 N·m
   for (int k = 0; k < kWheels; ++k)
     CHECK(wheelTorque(r, 1.5, 4.0, k) == Approx(expected).epsilon(kStraightTorque));
@@ -60,7 +60,7 @@ TEST_CASE("straight line at constant speed: wheel torque = (μr·m·g + μv·v)�
 TEST_CASE("acceleration ramp: wheel torque = (m_eff·a + μr·m·g + μv·v)·R/4, inertias included") {
   RunConfig c = test::defaultRun();
   c.profile = test::straight(0.3, 0.5, 1.0);
-  c.analytic.variant = Variant::Extended;
+  c.variant = Variant::Extended;
   const BackendResult phys = runPhysics(c), model = runAnalytic(c);
   for (int k = 0; k < kWheels; ++k)  // inside the 0.6 s ramp, away from its ends
     CHECK(wheelTorque(phys, 0.1, 0.5, k) ==
@@ -70,9 +70,10 @@ TEST_CASE("acceleration ramp: wheel torque = (m_eff·a + μr·m·g + μv·v)·R/
 TEST_CASE(
     "pyramid, turn in place: per-wheel torque = μ·N·R·a/b + μr·N·R + viscous, at any heading") {
   RunConfig c = test::defaultRun();
-  setContactLaw(c, ContactLaw::Pyramid);  // a pyramid fact: the circle's is in test_contact_law
+  c.physics.contact_law =
+      ContactLaw::Pyramid;  // a pyramid fact: the circle's is in test_contact_law
   c.profile = test::turnInPlace(2.0, 6.0, 3.0);
-  const AnalyticParams& a = c.analytic;
+  const AnalyticParams a = lumpedAnalytic(c, c.variant);
   const double N = a.m_kg * a.g_m_s2 / 4, b = a.L_m / 2;
   const double expected = a.mu_s * N * a.R_m * a.a_m / b + a.mu_r * N * a.R_m +
                           0.25 * a.mu_v * a.R_m * a.R_m * (2.0 * b / a.R_m);  // 0.4389 N·m
@@ -93,7 +94,7 @@ TEST_CASE(
   for (double radius : {0.1, 0.3, 1.0, 5.0}) {
     RunConfig c = test::defaultRun();
     c.profile = test::arc(0.1, radius, 0.5, 4.0, 4.0);
-    c.analytic.variant = Variant::Extended;
+    c.variant = Variant::Extended;
     const BackendResult phys = runPhysics(c), model = runAnalytic(c);
     auto turning = [](const BackendResult& r) {
       return wheelTorque(r, 1.5, 4.0, kFrontRight) + wheelTorque(r, 1.5, 4.0, kRearRight) -
@@ -154,11 +155,11 @@ RunConfig withComAt(double x_c, DriveTopology drive) {
   RunConfig c = test::defaultRun();
   c.drive = drive;
   RobotDescription d = c.robot.description;
-  const double m = c.robot.mass_kg, x0 = c.analytic.com_x_m;
+  const double m = c.robot.mass_kg, x0 = lumpedAnalytic(c, c.variant).com_x_m;
   for (LinkDesc& l : d.links)
     if (l.name == d.root_link) l.inertial_origin.p.x() += (x_c - x0) * m / l.mass_kg;
-  setRobot(c, buildRobotModel(d));
-  c.analytic.variant = Variant::Extended;
+  c.robot = buildRobotModel(d);
+  c.variant = Variant::Extended;
   return c;
 }
 
@@ -209,10 +210,10 @@ TEST_CASE(
   constexpr double kYaw = 1.0;  // [rad/s] the characterize in-place rate
   for (const DriveTopology drive : {DriveTopology::PerSide, DriveTopology::PerWheel})
     for (const double share : {-0.4, 0.4}) {
-      RunConfig c = withComAt(share * test::defaultRun().analytic.a_m, drive);
+      RunConfig c = withComAt(share * test::defaultRun().robot.halfWheelbase(), drive);
       c.profile = test::turnInPlace(kYaw, 4.0, 2.0);  // steady over [0.75, 2.25] s
       const BackendResult phys = runPhysics(c), model = runAnalytic(c);
-      const AnalyticParams& a = c.analytic;
+      const AnalyticParams a = lumpedAnalytic(c, c.variant);
       const AnalyticCoeffs k = coefficients(a);
       const double t0 = 0.75, t1 = 2.25;
       const double track = effectiveTrack(phys, a.R_m, t0, t1);
@@ -241,21 +242,23 @@ TEST_CASE(
     "extended model says") {
   for (const DriveTopology drive : {DriveTopology::PerSide, DriveTopology::PerWheel})
     for (const double share : {-0.4, 0.4}) {
-      RunConfig c = withComAt(share * test::defaultRun().analytic.a_m, drive);
+      RunConfig c = withComAt(share * test::defaultRun().robot.halfWheelbase(), drive);
       c.profile = test::arc(0.1, 1.0, 0.5, 4.0, 3.0);
       const BackendResult phys = runPhysics(c), model = runAnalytic(c);
       const double t0 = 1.0, t1 = 3.0;
       const double w = mean(phys, t0, t1, [](const LogRow& x) { return x.w_rad_s; });
-      INFO(driveName(drive) << ", CoM " << c.analytic.com_x_m << " m: turning torque "
-                            << turningTorque(phys, t0, t1) << " N·m (model "
-                            << turningTorque(model, t0, t1) << "), yaw rate " << w
+      INFO(driveName(drive) << ", CoM " << lumpedAnalytic(c, c.variant).com_x_m
+                            << " m: turning torque " << turningTorque(phys, t0, t1)
+                            << " N·m (model " << turningTorque(model, t0, t1) << "), yaw rate " << w
                             << " rad/s of 0.1, track "
-                            << effectiveTrack(phys, c.analytic.R_m, t0, t1) << " m (model "
-                            << turnFigures(coefficients(c.analytic), 0.1).L_m << ")");
+                            << effectiveTrack(phys, c.robot.wheel_radius_m, t0, t1) << " m (model "
+                            << turnFigures(coefficients(lumpedAnalytic(c, c.variant)), 0.1).L_m
+                            << ")");
       CHECK(turningTorque(phys, t0, t1) ==
             Approx(turningTorque(model, t0, t1)).epsilon(kAxleLoads));
       CHECK(w == Approx(0.1).epsilon(kAxleLoads));
-      CHECK(effectiveTrack(phys, c.analytic.R_m, t0, t1) ==
-            Approx(turnFigures(coefficients(c.analytic), 0.1).L_m).epsilon(kAxleLoads));
+      CHECK(effectiveTrack(phys, c.robot.wheel_radius_m, t0, t1) ==
+            Approx(turnFigures(coefficients(lumpedAnalytic(c, c.variant)), 0.1).L_m)
+                .epsilon(kAxleLoads));
     }
 }

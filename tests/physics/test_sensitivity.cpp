@@ -34,7 +34,6 @@ double slip(const BackendResult& r) {
 RunConfig withFloor(double lateral_friction) {
   RunConfig c = test::defaultRun();
   c.floor.lateral_friction = lateral_friction;
-  setRobot(c, c.robot);  // re-lump μs from the new floor
   return c;
 }
 }  // namespace
@@ -48,7 +47,6 @@ TEST_CASE("a lower floor friction lowers the turning torque and raises the slip"
   const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
   RunConfig a = sc.run, b = sc.run;
   b.floor.lateral_friction = 0.4;
-  setRobot(b, b.robot);
   CHECK(slip(runPhysics(b)) > slip(runPhysics(a)));
 }
 
@@ -56,7 +54,7 @@ TEST_CASE("a payload raises the charge") {
   const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_rounded_corners.yaml");
   RunConfig heavy = sc.run;
   addPayload(heavy, 5.0);
-  CHECK(heavy.analytic.m_kg == Approx(13.0));
+  CHECK(heavy.robot.mass_kg == Approx(13.0));
   CHECK(runPhysics(heavy).charge_Ah > kPayloadChargeAtLeast * runPhysics(sc.run).charge_Ah);
 }
 
@@ -64,13 +62,13 @@ TEST_CASE("a wider track lowers the in-place turning torque as a/√(a²+b²) sa
   RunConfig narrow = test::defaultRun(), wide = narrow;
   RobotDescription d = wide.robot.description;
   for (auto& j : d.joints) j.origin.p.y() *= 0.18 / 0.14;  // b: 0.14 → 0.18 m
-  setRobot(wide, buildRobotModel(d));
+  wide.robot = buildRobotModel(d);
   narrow.profile = wide.profile = test::turnInPlace(2.0, 6.0, 3.0);
   const BackendResult rn = runPhysics(narrow), rw = runPhysics(wide);
   // The sliding part μ·N·R·a/√(a²+b²) falls with b (the pyramid's μ·N·R·a/b would fall faster);
   // rolling resistance μr·N·R does not, and the viscous bearing drag grows with the rim speed
   // ω·(a²+b²)/b.
-  const AnalyticParams& a = narrow.analytic;
+  const AnalyticParams a = lumpedAnalytic(narrow, narrow.variant);
   const double N = a.m_kg * a.g_m_s2 / 4;
   auto predicted = [&](double b) {
     const double h2 = a.a_m * a.a_m + b * b;

@@ -33,7 +33,7 @@ TEST_CASE("skidpad, in place: the effective-track ratio is (a²+b²)/b² for the
   SkidpadOptions o;
   o.radii_m = {};
   const SkidpadResult r = runSkidpad(c, o);
-  const double a = c.analytic.a_m, b = c.analytic.L_m / 2;
+  const double a = c.robot.halfWheelbase(), b = c.robot.track_m / 2;
   REQUIRE(r.circles.size() == 1);
   CHECK(r.circles[0].steady);
   CHECK(r.circles[0].measured.track_ratio ==
@@ -48,7 +48,8 @@ TEST_CASE(
   SkidpadOptions o;
   o.radii_m = {0.1, 0.5, 5};
   const SkidpadResult r = runSkidpad(c, o);
-  const double a = c.analytic.a_m, b = c.analytic.L_m / 2, coulomb = (a * a + b * b) / (b * b);
+  const double a = c.robot.halfWheelbase(), b = c.robot.track_m / 2,
+               coulomb = (a * a + b * b) / (b * b);
   REQUIRE(r.circles.size() == 4);
   for (const SkidpadCircle& k : r.circles) {
     INFO("radius " << k.radius_m << " m: ratio " << k.measured.track_ratio << ", model "

@@ -25,7 +25,6 @@ RunConfig climb(double grade_percent) {
   RunConfig c = test::defaultRun();
   c.floor.grade_rad = std::atan(0.01 * grade_percent);
   c.floor.grade_heading_rad = 0.0;  // uphill along +x, the start heading
-  setRobot(c, c.robot);             // the analytic parameters take the slope from the floor
   c.profile = test::straight(0.2, 0.5, 3.0);
   return c;
 }
@@ -34,7 +33,7 @@ RunConfig climb(double grade_percent) {
 TEST_CASE(
     "slope: straight uphill at constant speed, each wheel's torque is μr·N·R + m·g·sinθ·R/4") {
   const RunConfig c = climb(10.0);
-  const AnalyticParams& p = c.analytic;
+  const AnalyticParams p = lumpedAnalytic(c, c.variant);
   const double th = c.floor.grade_rad, R = p.R_m, v = 0.2;
   const double N = p.m_kg * p.g_m_s2 * std::cos(th) / 4;
   const double bearing_Nm = 0.25 * p.mu_v * R * R * (v / R);  // the backend's bearing drag
@@ -57,8 +56,7 @@ TEST_CASE(
   for (const double heading_deg : {0.0, 180.0}) {  // up, then down the same 10 % slope
     RunConfig c = climb(10.0);
     c.floor.grade_heading_rad = heading_deg * M_PI / 180;
-    setRobot(c, c.robot);
-    c.analytic.variant = Variant::Extended;
+    c.variant = Variant::Extended;
     const BackendResult phys = runPhysics(c), ext = runAnalytic(c);
     INFO("uphill heading " << heading_deg << " deg");
     for (int k : {kFrontLeft, kFrontRight}) {

@@ -55,8 +55,7 @@ constexpr double kFeedforwardSwitchSamples = 0.02;  // of the samples: a few at 
 TEST_CASE("replay of the analytic model's own log reproduces it", "[replay]") {
   const Scenario sc = loadScenario(kRounded);
   RunConfig cfg = sc.run;
-  cfg.analytic.variant = Variant::Extended;
-  setRobot(cfg, cfg.robot);
+  cfg.variant = Variant::Extended;
   const BackendResult run = runAnalytic(cfg);
   const LogSegment seg = logOf(run);
   REQUIRE(seg.size() > 100);

@@ -99,8 +99,8 @@ int checkAgainstDefinition(const YAML::Node& written, const YAML::Node& declared
 SkidpadResult skidpad(const RunConfig& c, bool in_place_usable) {
   SkidpadResult r;
   r.contact_law = "circle";
-  r.track_m = c.analytic.L_m;
-  r.wheel_radius_m = c.analytic.R_m;
+  r.track_m = c.robot.track_m;
+  r.wheel_radius_m = c.robot.wheel_radius_m;
   SkidpadCircle in_place;
   in_place.w_cmd_rad_s = 1.0;
   in_place.steady = true;
@@ -135,7 +135,7 @@ TEST_CASE("diff_drive_controller.yaml: names, types and validation as the contro
   CHECK(params["left_wheel_names"][1].as<std::string>() == c.robot.wheels[kRearLeft].joint);
   CHECK(params["right_wheel_names"][0].as<std::string>() == c.robot.wheels[kFrontRight].joint);
   CHECK(params["right_wheel_names"][1].as<std::string>() == c.robot.wheels[kRearRight].joint);
-  CHECK(params["wheel_separation"].as<double>() == Approx(c.analytic.L_m));
+  CHECK(params["wheel_separation"].as<double>() == Approx(c.robot.track_m));
   CHECK(params["wheel_separation_multiplier"].as<double>() == Approx(1.51));
   CHECK(params["base_frame_id"].as<std::string>() == c.robot.description.root_link);
   CHECK(params["linear"]["x"]["max_velocity"].as<double>() == Approx(0.6));

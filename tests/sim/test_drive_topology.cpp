@@ -68,7 +68,8 @@ TEST_CASE("drive: per_side with a motor of twice the torque is per_wheel in the 
   REQUIRE(side.run.motor.Ra_ohm == 0.5 * wheel.run.motor.Ra_ohm);
   REQUIRE(side.run.motor.Ke_V_s_per_rad == wheel.run.motor.Ke_V_s_per_rad);
   // The plant: per wheel a rotor each, per side one rotor of twice the inertia over two wheels.
-  CHECK(side.run.analytic.wheel_inertia_kgm2 == wheel.run.analytic.wheel_inertia_kgm2);
+  CHECK(lumpedAnalytic(side.run, Variant::Extended).wheel_inertia_kgm2 ==
+        lumpedAnalytic(wheel.run, Variant::Extended).wheel_inertia_kgm2);
   const BackendResult a = runAnalytic(wheel.run), b = runAnalytic(side.run);
   // The same voltages and a side torque of one motor at twice the current: the bus power is the
   // same sum, 2·(V·2i) against 4·(V·i), apart from the rounding of the sum's order (1e-16 a step).
@@ -97,7 +98,6 @@ TEST_CASE("drive: a per_side motor is sized for both wheels of its side, by hand
   // share: compare against the per-wheel figures recomputed with that J.
   RunConfig half_rotor = wheel.run;
   half_rotor.motor.rotor_inertia_kgm2 *= 0.5;
-  setRobot(half_rotor, half_rotor.robot);
   const MotorSizing c = sizeMotors(half_rotor);
   for (size_t i = 0; i < b.cases.size(); ++i) {
     INFO(sizingCaseName(b.cases[i].kind));
@@ -105,13 +105,14 @@ TEST_CASE("drive: a per_side motor is sized for both wheels of its side, by hand
     CHECK(b.cases[i].speed_needed_rad_s == a.cases[i].speed_needed_rad_s);
   }
   // The speed loop's inertia: both wheels' share of the body, both wheel spins, one rotor.
-  const AnalyticParams& p = side.run.analytic;
+  const AnalyticParams p = lumpedAnalytic(side.run, side.run.variant);
   const double R2 = p.R_m * p.R_m;
   const double body = std::min(p.m_kg * R2 / 4, p.Iz_kgm2 * R2 / (p.L_m * p.L_m));
   const double J_side =
       2 * (body + side.run.robot.wheel_spin_inertia_kgm2) + side.run.motor.rotor_inertia_kgm2;
   CHECK(motorLoopInertia_kgm2(p, DriveTopology::PerSide) == Approx(J_side).epsilon(1e-12));
-  CHECK(motorLoopInertia_kgm2(wheel.run.analytic, DriveTopology::PerWheel) ==
+  CHECK(motorLoopInertia_kgm2(lumpedAnalytic(wheel.run, wheel.run.variant),
+                              DriveTopology::PerWheel) ==
         Approx(body + side.run.robot.wheel_spin_inertia_kgm2 + side.run.motor.rotor_inertia_kgm2)
             .epsilon(1e-12));
 }

@@ -1,5 +1,6 @@
-// validate(RunConfig) at the backends' entry: lumped analytic parameters that no longer describe
-// the robot, and values a backend cannot run with, are refused naming the field.
+// The analytic parameters lumped from the description where a backend is built, and
+// validate(RunConfig) at the backends' entry: values a backend cannot run with are refused naming
+// the field.
 #include <catch2/catch.hpp>
 #include <limits>
 
@@ -17,33 +18,38 @@ RunConfig defaultRun() {
 }
 }  // namespace
 
-TEST_CASE("validate: the analytic parameters cannot drift from the robot, floor and motor") {
+TEST_CASE("lumpedAnalytic: the analytic parameters follow the description they are lumped from") {
   const RunConfig base = defaultRun();
   CHECK_NOTHROW(validate(base));
-
-  RunConfig heavy = base;
-  heavy.analytic.m_kg += 5.0;  // the mass alone, the robot unchanged
-  CHECK_THROWS_WITH(runAnalytic(heavy), Contains("analytic.m_kg") && Contains("as lumped from"));
-  CHECK_THROWS_AS(runPhysics(heavy), InvalidRunConfig);
+  const AnalyticParams a = lumpedAnalytic(base, Variant::Extended);
+  CHECK(a.variant == Variant::Extended);
+  CHECK(lumpedAnalytic(base, Variant::Paper).variant == Variant::Paper);
+  CHECK(a.m_kg == base.robot.mass_kg);
+  CHECK(a.g_m_s2 == base.world.gravity_m_s2);
+  CHECK(a.mu_v == base.viscous_N_s_per_m);
 
   RunConfig payload = base;
-  addPayload(payload, 5.0);  // the robot itself heavier: consistent
-  CHECK_NOTHROW(validate(payload));
-  CHECK(payload.analytic.m_kg == Approx(base.analytic.m_kg + 5.0));
+  addPayload(payload, 5.0);  // the robot itself heavier
+  CHECK(lumpedAnalytic(payload, Variant::Extended).m_kg == Approx(a.m_kg + 5.0));
 
   RunConfig slippery = base;
-  slippery.floor.lateral_friction = 0.4;  // the floor changed, μs not re-lumped
-  CHECK_THROWS_WITH(validate(slippery), Contains("analytic.mu_s"));
-  setRobot(slippery, slippery.robot);
-  CHECK_NOTHROW(validate(slippery));
+  slippery.floor.lateral_friction *= 0.4;  // μs is the wheel's times the floor's
+  CHECK(lumpedAnalytic(slippery, Variant::Extended).mu_s == Approx(0.4 * a.mu_s));
 
   RunConfig rotor = base;
-  rotor.motor.rotor_inertia_kgm2 += 1e-4;  // J = wheel spin + reflected rotor
-  CHECK_THROWS_WITH(validate(rotor), Contains("analytic.wheel_inertia_kgm2"));
+  rotor.motor.rotor_inertia_kgm2 += 1e-4;  // J = wheel spin + reflected rotor (a rotor a wheel)
+  CHECK(lumpedAnalytic(rotor, Variant::Extended).wheel_inertia_kgm2 ==
+        Approx(a.wheel_inertia_kgm2 + 1e-4));
 
   RunConfig law = base;
-  law.physics.contact_law = ContactLaw::Pyramid;  // setContactLaw sets both
-  CHECK_THROWS_WITH(validate(law), Contains("analytic.contact_law"));
+  useEllipse(law.physics, 0.5);
+  const AnalyticParams e = lumpedAnalytic(law, Variant::Extended);
+  CHECK(e.contact_law == ContactLaw::Ellipse);
+  CHECK(e.longitudinal_friction_ratio == 0.5);
+
+  RunConfig moon = base;
+  moon.world.gravity_m_s2 = 1.62;
+  CHECK(lumpedAnalytic(moon, Variant::Extended).g_m_s2 == 1.62);
 }
 
 TEST_CASE("validate: values a backend cannot run with are refused with the run and the field") {
@@ -63,8 +69,8 @@ TEST_CASE("validate: values a backend cannot run with are refused with the run a
   c.profile = Profile();
   CHECK_THROWS_WITH(runAnalytic(c), Contains("profile"));
   c = base;
-  c.analytic.g_m_s2 = -9.81;
-  CHECK_THROWS_WITH(validate(c), Contains("analytic.g_m_s2"));
+  c.world.gravity_m_s2 = -9.81;
+  CHECK_THROWS_WITH(validate(c), Contains("world.gravity_m_s2"));
   c = base;
   c.driver.supply_V = 0;
   CHECK_THROWS_WITH(validate(c), Contains("driver.supply_V"));

@@ -120,7 +120,7 @@ TEST_CASE("verdict: saturation after sizing passed names what the plan asked tha
 TEST_CASE("verdict: the sharp square arrives, time and distance beside the commanded",
           "[verdict]") {
   RunConfig cfg = loadScenario(kSharp).run;
-  cfg.analytic.variant = Variant::Extended;
+  cfg.variant = Variant::Extended;
   const BackendResult r = runAnalytic(cfg);
   CHECK(r.warnings.empty());
   CHECK(r.commanded_duration_s == cfg.profile.duration());
@@ -200,7 +200,7 @@ TEST_CASE("verdict: a tiny pack on the shift, until empty against repeat 5", "[v
   // 0.1 Ah of the 5 Ah pack: the extended model draws about 0.04 Ah a mission (0.48 Wh at ~13 V),
   // so the pack empties in the third mission, some 300 s into the run.
   RunConfig cfg = loadScenario(kShift).run;
-  cfg.analytic.variant = Variant::Extended;
+  cfg.variant = Variant::Extended;
   cfg.log_time_series = false;
   cfg.battery.model.capacity_Ah = 0.1;
   const BackendResult until = runAnalytic(cfg);

@@ -30,7 +30,7 @@ RobotModel model(const std::string& xml, const std::string& path, const UrdfOpti
 // g 9.81 m/s², dt 1 ms, start at the origin, no rotor inertia, a motor a wheel.
 RunConfig configOf(const RobotModel& m) {
   RunConfig c;
-  setRobot(c, m);
+  c.robot = m;
   return c;
 }
 
@@ -348,7 +348,7 @@ TEST_CASE("urdf: gazebo mu1/mu2 when no <contact>, and <contact> stiffness and d
   const Scenario s = scenario(urdf, "");
   CHECK(s.run.physics.contact_law == ContactLaw::Ellipse);  // the robot file's ratio
   CHECK(s.run.physics.longitudinal_friction_ratio == Approx(1.5));
-  CHECK(s.run.analytic.mu_s == Approx(0.6));  // times the floor's 1
+  CHECK(lumpedAnalytic(s.run, s.run.variant).mu_s == Approx(0.6));  // times the floor's 1
   CHECK(scenario(urdf, "physics: {contact_law: circle}\n").run.physics.contact_law ==
         ContactLaw::Circle);
 
@@ -466,9 +466,9 @@ TEST_CASE("urdf: a base CoM off the origin, on a slope, in both plants' body sta
       model(test::replaced(f.text, inertial, test::replaced(inertial, "0 0 0.03", "0.04 0 0.03")),
             f.name);
   RunConfig c;
-  c.floor.grade_rad = 0.1;  // [rad] uphill along +x: level and height are the floor's
-  c.analytic.variant = Variant::Extended;  // the variant that models a slope
-  setRobot(c, m);
+  c.floor.grade_rad = 0.1;        // [rad] uphill along +x: level and height are the floor's
+  c.variant = Variant::Extended;  // the variant that models a slope
+  c.robot = m;
   const std::array<double, kWheels> turn{-0.5, -0.5, 0.5, 0.5};  // [N·m] left back, right ahead
   // [rad/s] Turning faster than 1 rad/s, ω × r is over 4 cm/s of the CoM's velocity.
   constexpr double kTurning_rad_s = 1.0;
