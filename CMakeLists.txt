@@ -82,6 +82,7 @@ add_library(amrtwin_core STATIC
   src/sim/analytic_backend.cpp
   src/sim/analytic_plant.cpp
   src/sim/closed_loop.cpp
+  src/sim/loop_control.cpp
   src/sim/wheel_drive.cpp
   src/sim/run_accumulator.cpp
   src/sim/run_config.cpp
@@ -186,6 +187,17 @@ add_library(amrtwin_calibrate STATIC
   src/calibrate/holdout.cpp)
 target_link_libraries(amrtwin_calibrate PUBLIC amrtwin_replay PRIVATE Ceres::ceres)
 
+# The VDA 5050 vehicle: orders over MQTT driven on the twin. libmosquitto (Eclipse Mosquitto's
+# client library) is used only by src/vehicle/mqtt_client.cpp.
+pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)
+add_library(amrtwin_vehicle STATIC
+  src/vehicle/vda_order.cpp
+  src/vehicle/vehicle.cpp
+  src/vehicle/vehicle_messages.cpp
+  src/vehicle/vehicle_twin.cpp
+  src/vehicle/mqtt_client.cpp)
+target_link_libraries(amrtwin_vehicle PUBLIC amrtwin_io amrtwin_physics PRIVATE PkgConfig::MOSQUITTO)
+
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
 # Without pictures only the run folder's data (report/picture_support.h says which build this is).
 set(AMRTWIN_RUN_DATA src/report/summary_json.cpp src/report/params_json.cpp src/report/run_writer.cpp
@@ -210,8 +222,8 @@ target_compile_definitions(amrtwin_report PUBLIC AMRTWIN_PICTURES=$<BOOL:${AMRTW
 
 add_executable(amrtwin src/cli/main.cpp src/cli/sweep_commands.cpp src/cli/characterize_command.cpp
                src/cli/replay_command.cpp src/cli/run_verdicts.cpp src/cli/init_command.cpp
-               src/cli/log_flags.cpp src/cli/calibrate_command.cpp)
-target_link_libraries(amrtwin PRIVATE amrtwin_report amrtwin_calibrate CLI11::CLI11)
+               src/cli/log_flags.cpp src/cli/calibrate_command.cpp src/cli/vehicle_command.cpp)
+target_link_libraries(amrtwin PRIVATE amrtwin_report amrtwin_calibrate amrtwin_vehicle CLI11::CLI11)
 
 add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)
 target_link_libraries(amrtwin_bench PRIVATE amrtwin_io)

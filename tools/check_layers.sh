@@ -3,14 +3,15 @@
 # Layers, lowest first (docs/ARCHITECTURE.md): core (common, model, motor, analytic, battery,
 # control, trajectory, urdf, sim: the closed loop and the Plant seam), adapters (physics, render),
 # inputs (scenario, io: the files read and the output folders), run (and replay: measured logs
-# replayed on the plants), sweep (and calibrate: Ceres fits to a log), report (with the run
+# replayed on the plants), sweep (and calibrate: Ceres fits to a log; vehicle: VDA 5050 over
+# MQTT, the only libmosquitto user), report (with the run
 # folder's data: summary.json, timeseries.csv), cli. A folder may include its own layer and those
 # below. Ceres Solver is included only in src/calibrate/.
 # Usage: tools/check_layers.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 declare -A layer=([common]=0 [model]=0 [motor]=0 [analytic]=0 [battery]=0 [control]=0
-  [trajectory]=0 [urdf]=0 [sim]=0 [physics]=1 [render]=1 [scenario]=2 [io]=2 [run]=3 [replay]=3 [sweep]=4 [calibrate]=4
+  [trajectory]=0 [urdf]=0 [sim]=0 [physics]=1 [render]=1 [scenario]=2 [io]=2 [run]=3 [replay]=3 [sweep]=4 [calibrate]=4 [vehicle]=4
   [report]=5 [cli]=6)
 bad=0
 while IFS=: read -r file line text; do

@@ -9,6 +9,8 @@
 #include "cli/characterize_command.h"
 #include "cli/init_command.h"
 #include "cli/replay_command.h"
+#include "cli/vehicle_command.h"
+#include "vehicle/mqtt_client.h"
 #include "cli/run_verdicts.h"
 #include "cli/sweep_commands.h"
 #include "common/input_error.h"
@@ -306,6 +308,7 @@ int main(int argc, char** argv) {
 
   CLI::App* replay = amr::cli::addReplayCommand(app);
   CLI::App* calibrate = amr::cli::addCalibrateCommand(app);
+  CLI::App* vehicle = amr::cli::addVehicleCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -337,6 +340,7 @@ int main(int argc, char** argv) {
     if (*init) return amr::cli::initCommand(init_args, command);
     if (*replay) return amr::cli::replayCommand(command);
     if (*calibrate) return amr::cli::calibrateCommand(command);
+    if (*vehicle) return amr::cli::vehicleCommand();
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged, command);
     pictures.enabled = !no_pictures;
     checkPictureFlags(pictures);
@@ -353,6 +357,9 @@ int main(int argc, char** argv) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
+    std::cerr << "amrtwin: error: " << e.what() << "\n";
+    return 2;
+  } catch (const amr::MqttError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -127,8 +127,9 @@ std::vector<std::string> notesFrom(const Ignored& ig) {
 
 }  // namespace
 
-RouteFile readVda5050Order(const std::string& path) {
-  const TextFile f = readText(path);
+RouteFile readVda5050Order(const std::string& path) { return readVda5050OrderText(readText(path)); }
+
+RouteFile readVda5050OrderText(const TextFile& f) {
   const JsonDocument doc(f, kKeptDepth);
   const JsonObject order(doc, doc.root(), {"", ""});
   order.onlyKeys({"headerId", "timestamp", "version", "manufacturer", "serialNumber", "orderId",

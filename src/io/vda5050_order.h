@@ -20,6 +20,7 @@
 
 #include <string>
 
+#include "io/embedded.h"
 #include "trajectory/route_file.h"
 
 namespace amr {
@@ -30,5 +31,7 @@ constexpr double kHeadingMatch_rad = 1e-3;
 
 // Throws InputError with the order's file, line and field.
 RouteFile readVda5050Order(const std::string& path);
+// The same for an order received as text (a vehicle's MQTT message): f.name names it in errors.
+RouteFile readVda5050OrderText(const TextFile& f);
 
 }  // namespace amr

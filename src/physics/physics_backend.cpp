@@ -98,15 +98,19 @@ std::unique_ptr<Plant> makeBulletPlant(const RunConfig& cfg) {
   return std::make_unique<BulletPlant>(cfg);
 }
 
-BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe) {
-  const std::unique_ptr<Plant> plant = makeBulletPlant(cfg);
+LoopSetup physicsSetup(const RunConfig& cfg) {
   LoopSetup setup;
   setup.backend = {BackendId::Engine::Physics, cfg.feedforward, cfg.pose_tracking};
   setup.feedforward = cfg.analyticAs(cfg.feedforward);
   setup.slip_targets = cfg.feedforward == Variant::Extended;
   setup.contact = true;
   setup.settle_s = cfg.physics.settle_s;
-  return runClosedLoop(cfg, *plant, setup, observe);
+  return setup;
+}
+
+BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe) {
+  const std::unique_ptr<Plant> plant = makeBulletPlant(cfg);
+  return runClosedLoop(cfg, *plant, physicsSetup(cfg), observe);
 }
 
 }  // namespace amr

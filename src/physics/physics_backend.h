@@ -19,6 +19,10 @@ namespace amr {
 // physics.settle_s). For stepping it with motor torques of one's own; cfg is not validated here.
 std::unique_ptr<Plant> makeBulletPlant(const RunConfig& cfg);
 
+// How the closed loop drives that plant: the scenario's feed-forward variant, slip targets with
+// the extended one, soft contacts settled for physics.settle_s.
+LoopSetup physicsSetup(const RunConfig& cfg);
+
 BackendResult runPhysics(const RunConfig& cfg, const StepObserver& observe = nullptr);
 
 }  // namespace amr

@@ -26,12 +26,16 @@ Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt) {
   return commandedPath(profile, start, dt, std::numeric_limits<long>::max()).back();
 }
 
-BackendResult runAnalytic(const RunConfig& cfg) {
-  AnalyticPlant plant(cfg);
+LoopSetup analyticSetup(const RunConfig& cfg) {
   LoopSetup setup;
   setup.backend = {BackendId::Engine::Analytic, cfg.analytic.variant, cfg.pose_tracking};
   setup.feedforward = cfg.analytic;  // model-matched: each variant inverts itself (16)-(21)
-  return runClosedLoop(cfg, plant, setup);
+  return setup;
+}
+
+BackendResult runAnalytic(const RunConfig& cfg) {
+  AnalyticPlant plant(cfg);
+  return runClosedLoop(cfg, plant, analyticSetup(cfg));
 }
 
 }  // namespace amr

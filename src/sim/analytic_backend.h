@@ -5,10 +5,14 @@
 
 #include <vector>
 
+#include "sim/loop_control.h"
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
 namespace amr {
+
+// How the closed loop drives the analytic plant of cfg.analytic's variant.
+LoopSetup analyticSetup(const RunConfig& cfg);
 
 BackendResult runAnalytic(const RunConfig& cfg);
 

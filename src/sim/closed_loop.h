@@ -9,25 +9,12 @@
 #include <functional>
 #include <string>
 
+#include "sim/loop_control.h"
 #include "sim/plant.h"
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
 namespace amr {
-
-// How the controller drives a plant.
-struct LoopSetup {
-  BackendId backend;
-  // The controller's inverse model (16)-(21) for the feed-forward torques and wheel-speed targets.
-  AnalyticParams feedforward;
-  // Wheel-speed targets carry the side slip the extended model's friction asks (sideSlip,
-  // dynamics.h) instead of the rolling kinematics (4)-(5): for a plant whose wheels slip.
-  bool slip_targets = false;
-  // The plant has soft contacts: the watchdog's contact bounds apply, and it settles for
-  // settle_s [s] under motors holding still before the run (not part of the run).
-  bool contact = false;
-  double settle_s = 0;
-};
 
 // The state at the end of one step, for measurements the run's figures do not hold (the
 // skidpad's steady circles, run/skidpad.h).

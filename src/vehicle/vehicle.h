@@ -1,0 +1,148 @@
+// amrtwin as a VDA 5050 2.0 vehicle, without the broker: messages in (order, instantActions) as
+// text, messages out (connection, state, visualization, factsheet) in an outbox, the twin
+// (vehicle/vehicle_twin.h) stepped to a time the caller gives. The MQTT client
+// (vehicle/mqtt_client.h) and the command line (cli/vehicle_command.cpp) only carry messages and
+// pace the time; everything VDA 5050 says a vehicle does is here, testable with a fake clock.
+//  - Orders: a new orderId is accepted when no order is under way and the robot stands within
+//    the first node's allowedDeviationXY (else orderError, noRouteError); an update (same orderId,
+//    higher orderUpdateId) must begin at the last released node (else orderUpdateError) and
+//    extends the base there; a lower orderUpdateId is refused, the same one ignored. A broken or
+//    schema-invalid message, a version other than 2.x: validationError. Errors stay in the state
+//    until the next accepted order; a refused message changes nothing else.
+//  - The base is driven one plan at a time (trajectory/route.h, the scenario's strategy and
+//    limits) from where the robot stands through the released nodes; the robot stops at the end of
+//    the base if no update has released more by then, and drives on when one does. A node is
+//    reached when the commanded path passes it (its closest approach); the robot farther than
+//    allowedDeviationXY from it then is a nodeMissed error. Node and edge actions take no time
+//    in the twin: they finish when their node is reached (or their edge left).
+//  - Instant actions: cancelOrder (the robot brakes at the limits; the order's unfinished actions
+//    FAILED; noOrderToCancel without one), startPause/stopPause (brake; drive on from where it
+//    stopped), startCharging/stopCharging (only at rest, with a battery model; the charger's
+//    current until full), stateRequest, factsheetRequest, initPosition (x, y, theta, mapId,
+//    lastNodeId; only with no order under way: the twin's frame is placed on the map there).
+//  - A motor at its voltage or current limit while driving is a motorSaturated warning while it
+//    lasts (and kSaturationHold_s after).
+// Intervals are wall-clock seconds; the twin runs time_scale times faster than the wall clock.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "vehicle/vda_order.h"
+#include "vehicle/vehicle_twin.h"
+
+namespace amr {
+
+// A motorSaturated warning stays this long [s, twin time] after the last saturated step: long
+// enough that a motor at its limit for a few steps a corner does not flood the state topic.
+constexpr double kSaturationHold_s = 1.0;
+
+struct VehicleOptions {
+  std::string interface_name = "uagv", manufacturer, serial;
+  TwinBackend backend = TwinBackend::Analytic;
+  double time_scale = 1;                  // twin seconds per wall second, [1, 100]
+  double visualization_interval_s = 0.1;  // [s] wall
+  double state_interval_s = 30;           // [s] wall: a state at least this often
+  std::string map_id = "map";             // agvPosition's mapId before an order names one
+  double charge_current_A = 0;            // the charger's; 0: half the capacity an hour (0.5 C)
+};
+
+struct OutMessage {
+  std::string topic, payload;
+  bool retain = false;
+};
+
+class Vehicle {
+ public:
+  // now_unix_s: the wall clock when the twin's time is 0 (the messages' timestamps).
+  Vehicle(const Scenario& sc, const VehicleOptions& opt, double now_unix_s);
+
+  // The topic <interface>/v2/<manufacturer>/<serial>/<name>.
+  std::string topic(const std::string& name) const;
+  // A message on subtopic "order" or "instantActions" (others are ignored).
+  void receive(const std::string& subtopic, const std::string& payload);
+  // Steps the twin up to twin time t_s [s], publishing what falls due on the way.
+  void advanceTo(double t_s);
+  // After (re)connecting: factsheet and state now (connection ONLINE is the client's).
+  void announce();
+  nlohmann::json connectionMessage(const std::string& state);  // ONLINE, OFFLINE, ...
+  std::vector<OutMessage> takeOutbox();
+
+  const VehicleTwin& twin() const { return twin_; }
+  nlohmann::json state() const;  // the state message as it would be published now
+  double time() const { return twin_.time(); }
+
+ private:
+  struct OrderNode {
+    VdaNode node;
+    LegLimits leg_in;  // the edge that arrives here (the first node's unused)
+    std::optional<WaypointHeading> heading;
+    bool reached = false;
+  };
+  struct ActionState {
+    std::string id, type, status, result;
+  };
+  struct PlanTarget {
+    std::size_t node;  // index in nodes_
+    double at_s;       // plan time of arrival
+  };
+
+  void receiveOrder(const std::string& payload);
+  void receiveInstantActions(const std::string& payload);
+  void instantAction(const VdaAction& a);
+  void acceptNew(VdaOrder o);
+  void acceptUpdate(VdaOrder o);
+  void refuse(VdaError e);
+  void appendNodes(const VdaOrder& o, std::size_t from);
+  bool orderActive() const;   // base nodes left to reach, or the horizon waiting
+  std::size_t released() const;  // base nodes in nodes_
+  void startPlan();           // from the robot to the last released node
+  void reachNode(std::size_t i);
+  void checkProgress();       // after each step
+  void setAction(const std::string& id, const std::string& status, const std::string& result = "");
+  Pose2 mapPose() const;      // the twin's pose on the map
+  double wallTime() const { return twin_.time() / opt_.time_scale; }
+  std::string stamp();        // header fields' timestamp now
+  nlohmann::json header(const std::string& topic);
+  void publish(const std::string& name, const nlohmann::json& body, bool retain = false);
+  void publishState();
+  nlohmann::json factsheet();
+  nlohmann::json position() const;
+  nlohmann::json velocity() const;
+  std::vector<VdaError> errors() const;
+
+  const Scenario& sc_;
+  VehicleOptions opt_;
+  VehicleTwin twin_;
+  double epoch_unix_s_;
+  std::map<std::string, long long> header_ids_;
+  std::vector<OutMessage> outbox_;
+  // The map's frame: map pose = map_from_twin_ ∘ twin pose (initPosition moves it).
+  Pose2 map_from_twin_;
+  std::string map_id_;
+  // The order.
+  std::string order_id_;
+  long long update_id_ = 0;
+  std::vector<OrderNode> nodes_;  // base and horizon, in sequence
+  std::vector<VdaEdge> edges_;    // edges_[i] from nodes_[i] to nodes_[i + 1]
+  std::vector<bool> edge_done_;
+  std::string last_node_id_;
+  long long last_node_sequence_ = 0;
+  double distance_at_last_node_m_ = 0;
+  std::vector<PlanTarget> targets_;  // the plan's nodes not reached yet, first first
+  std::size_t plan_end_ = 0;         // index of the node the plan ends at
+  bool paused_ = false, braking_ = false, cancelled_ = false;
+  std::string pause_action_, cancel_action_;  // running until the brake ends
+  std::vector<ActionState> actions_;
+  std::vector<VdaError> errors_;
+  double saturated_until_s_ = -1;
+  bool saturation_shown_ = false;
+  bool state_due_ = true;
+  double next_visualization_s_ = 0, next_state_s_ = 0;  // twin time
+};
+
+}  // namespace amr

@@ -1,0 +1,317 @@
+// The VDA 5050 vehicle without a broker (vehicle/vehicle.h): orders and instant actions fed as
+// text, the twin stepped on its own clock, the state read back.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scenario/scenario.h"
+#include "sim/analytic_backend.h"
+#include "vehicle/vehicle.h"
+
+using namespace amr;
+using json = nlohmann::json;
+
+namespace {
+
+const std::string kWorlds = AMRTWIN_SOURCE_DIR "/worlds/";
+// The vehicle drives the order with the run's own control step and battery step for step, from
+// rest (standing before the order costs nothing: no current flows at rest): its SoC equals the
+// run's, measured bit for bit; this allows the rounding of the state's percent (x100, /100).
+constexpr double kSameSoc = 1e-12;
+
+const Scenario& scenario() {
+  static const Scenario sc = loadScenario(kWorlds + "vehicle_serpentine.yaml");
+  return sc;
+}
+
+json shippedOrder() {
+  std::ifstream f(kWorlds + "orders/route_serpentine.json");
+  json o = json::parse(f);
+  o["serialNumber"] = "S1";
+  return o;
+}
+
+Vehicle makeVehicle() {
+  VehicleOptions opt;
+  opt.manufacturer = "amrtwin";
+  opt.serial = "S1";
+  opt.time_scale = 1;
+  return Vehicle(scenario(), opt, 1.8e9);
+}
+
+// Steps until the state has nothing left to drive (or a time bound), in 1 s slices.
+void driveOut(Vehicle& v, double max_s = 300) {
+  while (v.time() < max_s) {
+    v.advanceTo(v.time() + 1.0);
+    if (!v.state()["driving"].get<bool>()) break;
+  }
+}
+
+bool hasError(const json& state, const std::string& type) {
+  for (const json& e : state["errors"])
+    if (e["errorType"] == type) return true;
+  return false;
+}
+
+std::string actionStatus(const json& state, const std::string& id) {
+  for (const json& a : state["actionStates"])
+    if (a["actionId"] == id) return a["actionStatus"];
+  return "";
+}
+
+json instant(const std::string& id, const std::string& type, json params = json::array()) {
+  json a{{"actionId", id}, {"actionType", type}, {"blockingType", "HARD"}};
+  if (!params.empty()) a["actionParameters"] = params;
+  return json{{"headerId", 1},
+              {"timestamp", "2026-12-22T06:00:00.000Z"},
+              {"version", "2.0.0"},
+              {"manufacturer", "amrtwin"},
+              {"serialNumber", "S1"},
+              {"actions", {a}}};
+}
+
+// The order with its base cut after `base_nodes` nodes (the rest the horizon).
+json cutBase(json o, int base_nodes) {
+  int seen = 0;
+  long long last_base_seq = 0;
+  for (json& n : o["nodes"]) {
+    n["released"] = seen++ < base_nodes;
+    if (n["released"]) last_base_seq = n["sequenceId"];
+  }
+  for (json& e : o["edges"]) e["released"] = e["sequenceId"].get<long long>() < last_base_seq;
+  return o;
+}
+
+// The update that releases the rest: from the old base's last node on, everything released.
+json releaseFrom(json o, int first_node, long long update_id) {
+  json nodes = json::array(), edges = json::array();
+  const long long from_seq = o["nodes"][first_node]["sequenceId"];
+  for (json n : o["nodes"])
+    if (n["sequenceId"].get<long long>() >= from_seq) nodes.push_back(n);
+  for (json e : o["edges"])
+    if (e["sequenceId"].get<long long>() > from_seq) edges.push_back(e);
+  o["nodes"] = nodes;
+  o["edges"] = edges;
+  o["orderUpdateId"] = update_id;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("the shipped order driven as a vehicle costs what amrtwin run says", "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.advanceTo(0.5);  // standing first: the battery and the twin at rest
+  v.receive("order", shippedOrder().dump());
+  json s = v.state();
+  CHECK(s["orderId"] == "serpentine-1");
+  CHECK(s["lastNodeId"] == "dock");
+  CHECK(s["driving"] == true);
+  CHECK(s["errors"].empty());
+  // Every node's position when it is reached, against its allowedDeviationXY.
+  const json order = shippedOrder();
+  std::string last = "dock";
+  double worst_m = 0;
+  while (v.time() < 300 && v.state()["driving"].get<bool>()) {
+    v.advanceTo(v.time() + 0.01);
+    const json st = v.state();
+    if (st["lastNodeId"] != last) {
+      last = st["lastNodeId"];
+      for (const json& n : order["nodes"])
+        if (n["nodeId"] == last)
+          worst_m = std::max(worst_m, std::hypot(st["agvPosition"]["x"].get<double>() -
+                                                     n["nodePosition"]["x"].get<double>(),
+                                                 st["agvPosition"]["y"].get<double>() -
+                                                     n["nodePosition"]["y"].get<double>()));
+    }
+  }
+  s = v.state();
+  CHECK(s["lastNodeId"] == "pick_station");
+  CHECK(s["lastNodeSequenceId"] == 18);
+  REQUIRE(s["nodeStates"].size() == 1);  // the horizon's node, waiting for an update
+  CHECK(s["nodeStates"][0]["nodeId"] == "outfeed");
+  CHECK(s["errors"].empty());
+  CHECK(worst_m < 0.05);  // the order's allowedDeviationXY
+
+  RunConfig cfg = scenario().run;
+  cfg.log_time_series = false;
+  cfg.analytic.variant = Variant::Extended;
+  const BackendResult run = runAnalytic(cfg);
+  const double soc = s["batteryState"]["batteryCharge"].get<double>() / 100.0;
+  CHECK(soc < scenario().run.battery.model.initial_soc - 1e-4);  // it did drain
+  INFO("vehicle " << soc << " run " << run.battery.soc_end << " t " << v.time() << " run t " << run.duration_s);
+  CHECK(std::abs(soc - run.battery.soc_end) < kSameSoc);
+}
+
+TEST_CASE("a broken, schema-invalid or foreign order changes nothing but the errors",
+          "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.receive("order", "{\"orderId\": \"x\", \"nodes\": [");
+  json s = v.state();
+  CHECK(hasError(s, "validationError"));
+  CHECK(s["orderId"] == "");
+  CHECK(s["driving"] == false);
+
+  json o = shippedOrder();
+  o["version"] = "3.0.0";
+  v.receive("order", o.dump());
+  CHECK(v.state()["orderId"] == "");
+  CHECK(v.state()["errors"].size() == 2);
+
+  o = shippedOrder();
+  o["nodes"][1]["nodePosition"]["z"] = 1;  // a field the schema does not know
+  v.receive("order", o.dump());
+  CHECK(v.state()["errors"].size() == 3);
+
+  o = shippedOrder();
+  o["serialNumber"] = "another";
+  v.receive("order", o.dump());
+  CHECK(v.state()["errors"].size() == 3);  // not ours: ignored
+  CHECK(v.state()["orderId"] == "");
+
+  v.receive("order", shippedOrder().dump());  // a good one clears the errors
+  CHECK(v.state()["orderId"] == "serpentine-1");
+  CHECK(v.state()["errors"].empty());
+}
+
+TEST_CASE("an order is refused where the robot does not stand, or while another runs",
+          "[vehicle]") {
+  Vehicle v = makeVehicle();
+  json o = shippedOrder();
+  o["nodes"][0]["nodePosition"]["x"] = 1.0;
+  o["edges"][0]["maxSpeed"] = 1.0;
+  v.receive("order", o.dump());
+  CHECK(hasError(v.state(), "noRouteError"));
+  CHECK(v.state()["orderId"] == "");
+
+  v.receive("order", shippedOrder().dump());
+  o = shippedOrder();
+  o["orderId"] = "other";
+  v.receive("order", o.dump());
+  CHECK(hasError(v.state(), "orderError"));
+  CHECK(v.state()["orderId"] == "serpentine-1");
+}
+
+TEST_CASE("an order update is stitched at the last released node", "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.receive("order", cutBase(shippedOrder(), 4).dump());
+  driveOut(v);
+  json s = v.state();
+  CHECK(s["lastNodeId"] == "aisle2_west");  // the base's end: stopped, waiting
+  CHECK(s["nodeStates"].size() == 7);
+
+  json bad = releaseFrom(shippedOrder(), 2, 1);  // begins at a node already passed
+  v.receive("order", bad.dump());
+  CHECK(hasError(v.state(), "orderUpdateError"));
+  CHECK(v.state()["orderUpdateId"] == 0);
+
+  v.receive("order", releaseFrom(shippedOrder(), 3, 2).dump());
+  CHECK(v.state()["orderUpdateId"] == 2);
+  CHECK(v.state()["driving"] == true);
+  driveOut(v);
+  s = v.state();
+  CHECK(s["lastNodeId"] == "pick_station");
+
+  v.receive("order", releaseFrom(shippedOrder(), 3, 1).dump());  // older than the one applied
+  CHECK(v.state()["orderUpdateId"] == 2);
+}
+
+TEST_CASE("pause and resume, cancel", "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.receive("order", shippedOrder().dump());
+  v.advanceTo(3.0);
+  v.receive("instantActions", instant("p1", "startPause").dump());
+  v.advanceTo(6.0);
+  json s = v.state();
+  CHECK(s["paused"] == true);
+  CHECK(s["driving"] == false);
+  CHECK(actionStatus(s, "p1") == "FINISHED");
+  const double x = s["agvPosition"]["x"];
+  v.advanceTo(8.0);
+  CHECK(v.state()["agvPosition"]["x"].get<double>() == Approx(x).margin(1e-3));  // stays put
+
+  v.receive("instantActions", instant("p2", "stopPause").dump());
+  CHECK(v.state()["paused"] == false);
+  v.advanceTo(12.0);
+  CHECK(v.state()["driving"] == true);
+  v.receive("instantActions", instant("c1", "cancelOrder").dump());
+  v.advanceTo(16.0);
+  s = v.state();
+  CHECK(actionStatus(s, "c1") == "FINISHED");
+  CHECK(s["nodeStates"].empty());
+  CHECK(s["edgeStates"].empty());
+  CHECK(s["driving"] == false);
+  CHECK(s["orderId"] == "serpentine-1");
+
+  v.receive("instantActions", instant("c2", "cancelOrder").dump());
+  CHECK(actionStatus(v.state(), "c2") == "FAILED");
+  CHECK(hasError(v.state(), "noOrderToCancel"));
+}
+
+TEST_CASE("charging at rest raises the charge; not while driving", "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.receive("order", cutBase(shippedOrder(), 2).dump());
+  v.advanceTo(2.0);
+  v.receive("instantActions", instant("ch0", "startCharging").dump());
+  CHECK(actionStatus(v.state(), "ch0") == "FAILED");
+  driveOut(v);
+  const double before = v.state()["batteryState"]["batteryCharge"];
+  v.receive("instantActions", instant("ch1", "startCharging").dump());
+  CHECK(actionStatus(v.state(), "ch1") == "FINISHED");
+  v.advanceTo(v.time() + 60);
+  json s = v.state();
+  CHECK(s["batteryState"]["charging"] == true);
+  // 0.5 C for 60 s: 60/7200 of the capacity, 0.83 % (the pack's charge efficiency below 1).
+  const double gained = s["batteryState"]["batteryCharge"].get<double>() - before;
+  CHECK(gained > 0.7);
+  CHECK(gained < 0.84);
+  v.receive("instantActions", instant("ch2", "stopCharging").dump());
+  CHECK(v.state()["batteryState"]["charging"] == false);
+}
+
+TEST_CASE("initPosition places the twin on the map; unknown actions fail", "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.receive("instantActions",
+            instant("i1", "initPosition",
+                    {{{"key", "x"}, {"value", 2.0}},
+                     {{"key", "y"}, {"value", -1.0}},
+                     {{"key", "theta"}, {"value", 1.0}},
+                     {{"key", "mapId"}, {"value", "hall"}},
+                     {{"key", "lastNodeId"}, {"value", "n7"}}})
+                .dump());
+  json s = v.state();
+  CHECK(actionStatus(s, "i1") == "FINISHED");
+  CHECK(s["agvPosition"]["x"].get<double>() == Approx(2.0));
+  CHECK(s["agvPosition"]["y"].get<double>() == Approx(-1.0));
+  CHECK(s["agvPosition"]["theta"].get<double>() == Approx(1.0));
+  CHECK(s["agvPosition"]["mapId"] == "hall");
+  CHECK(s["lastNodeId"] == "n7");
+  v.receive("instantActions", instant("u1", "fly").dump());
+  CHECK(actionStatus(v.state(), "u1") == "FAILED");
+  v.receive("instantActions", "[1, 2");
+  CHECK(hasError(v.state(), "validationError"));
+}
+
+TEST_CASE("the vehicle publishes state on events and visualization at its interval",
+          "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.announce();
+  std::vector<OutMessage> out = v.takeOutbox();
+  REQUIRE(out.size() == 2);
+  CHECK(out[0].topic == "uagv/v2/amrtwin/S1/factsheet");
+  CHECK(out[1].topic == "uagv/v2/amrtwin/S1/state");
+  v.advanceTo(1.0);
+  int vis = 0, state = 0;
+  for (const OutMessage& m : v.takeOutbox()) {
+    vis += m.topic == "uagv/v2/amrtwin/S1/visualization";
+    state += m.topic == "uagv/v2/amrtwin/S1/state";
+  }
+  CHECK(vis == 10);   // 10 Hz
+  CHECK(state == 0);  // nothing happened, and 30 s have not passed
+  v.receive("order", shippedOrder().dump());
+  v.advanceTo(1.01);
+  state = 0;
+  for (const OutMessage& m : v.takeOutbox()) state += m.topic == "uagv/v2/amrtwin/S1/state";
+  CHECK(state == 1);
+}
