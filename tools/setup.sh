@@ -23,6 +23,10 @@ packages=(
   plplot-driver-cairo    # PLplot's anti-aliased PNG output
   fonts-dejavu-core      # the charts' font
   slurm-wlm munge        # tools/slurm/ and its test on a single-node Slurm
+  libmosquitto-dev       # amrtwin vehicle: the MQTT client library (src/vehicle/mqtt_client.cpp)
+  mosquitto              # the MQTT broker tests/cli/vehicle_mqtt.sh starts on 127.0.0.1
+  mosquitto-clients      # mosquitto_pub/_sub: that test's scripted master control
+  python3-jsonschema     # that test validates every message against the VDA 5050 schemas
 )
 
 tools/install_packages.sh "${packages[@]}"

@@ -9,10 +9,9 @@
 #include "cli/characterize_command.h"
 #include "cli/init_command.h"
 #include "cli/replay_command.h"
-#include "cli/vehicle_command.h"
-#include "vehicle/mqtt_client.h"
 #include "cli/run_verdicts.h"
 #include "cli/sweep_commands.h"
+#include "cli/vehicle_command.h"
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "common/interrupt.h"
@@ -31,6 +30,7 @@
 #include "sim/inverse_run.h"
 #include "sim/state_check.h"
 #include "urdf/package_paths.h"
+#include "vehicle/mqtt_client.h"
 
 namespace {
 

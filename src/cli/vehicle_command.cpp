@@ -44,7 +44,8 @@ std::string password(const VehicleArgs& a) {
     std::ifstream f(a.password_file);
     std::string line;
     if (!f || !std::getline(f, line))
-      throw InputError({a.password_file, 0, "--password-file"}, "a file whose first line is the password");
+      throw InputError({a.password_file, 0, "--password-file"},
+                       "a file whose first line is the password");
     return line;
   }
   const char* p = std::getenv(kPasswordEnv);

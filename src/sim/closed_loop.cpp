@@ -51,7 +51,8 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
       for (int k = 0; k < kWheels; ++k) {
         x.wheel_speed_rad_s[k] = wheels[k].w_rad_s;
         x.motor_torque_Nm[k] = wheels[k].motor.torque_Nm / loop.drive().wheelsPerMotor();
-        x.electrical_W[k] = wheels[k].command.V * wheels[k].motor.i_mean_A / loop.drive().wheelsPerMotor();
+        x.electrical_W[k] =
+            wheels[k].command.V * wheels[k].motor.i_mean_A / loop.drive().wheelsPerMotor();
       }
       observe(x);
     }

@@ -4,8 +4,8 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 namespace amr {
@@ -19,7 +19,9 @@ void initLibrary() {
 }
 
 // What a libmosquitto return code means (a system error: errno's).
-std::string reason(int rc) { return rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : mosquitto_strerror(rc); }
+std::string reason(int rc) {
+  return rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : mosquitto_strerror(rc);
+}
 
 }  // namespace
 
@@ -118,9 +120,8 @@ MqttClient::MqttClient(const BrokerAddress& broker, const MqttOptions& opt,
   });
   mosquitto_message_callback_set(s.m, [](mosquitto*, void* self, const mosquitto_message* msg) {
     Impl& c = *static_cast<Impl*>(self);
-    c.on_message(msg->topic,
-                 std::string(static_cast<const char*>(msg->payload),
-                             static_cast<std::size_t>(msg->payloadlen)));
+    c.on_message(msg->topic, std::string(static_cast<const char*>(msg->payload),
+                                         static_cast<std::size_t>(msg->payloadlen)));
   });
   s.backoff_s = opt.first_backoff_s;
   for (int attempt = 1;; ++attempt) {
@@ -129,9 +130,8 @@ MqttClient::MqttClient(const BrokerAddress& broker, const MqttOptions& opt,
     const std::string why = reason(rc);
     if (attempt >= opt.connect_attempts) {
       mosquitto_destroy(s.m);
-      throw MqttError("cannot reach the broker " + broker.host + ":" +
-                      std::to_string(broker.port) + " (" + why + ") after " +
-                      std::to_string(attempt) + " attempts");
+      throw MqttError("cannot reach the broker " + broker.host + ":" + std::to_string(broker.port) +
+                      " (" + why + ") after " + std::to_string(attempt) + " attempts");
     }
     s.failed(why);
     std::this_thread::sleep_until(s.next_try);

@@ -30,7 +30,7 @@ struct MqttOptions {
   std::string username, password;  // empty: none
   std::string cafile;              // TLS: the CA certificate file; mqtts:// or a cafile turns it on
   std::string will_topic, will_payload;
-  int keepalive_s = 10;     // the broker sends the will after 1.5 times this without a word
+  int keepalive_s = 10;      // the broker sends the will after 1.5 times this without a word
   int connect_attempts = 5;  // the first connection: this many tries, then MqttError
   double first_backoff_s = 0.25, max_backoff_s = 8;  // doubled from the first after each failure
 };

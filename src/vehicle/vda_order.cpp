@@ -32,7 +32,8 @@ std::string text(const json& o, const char* key, const std::string& where) {
 VdaHeader header(const json& m) {
   VdaHeader h;
   if (m.contains("version") && m["version"].is_string()) h.version = m["version"];
-  if (m.contains("manufacturer") && m["manufacturer"].is_string()) h.manufacturer = m["manufacturer"];
+  if (m.contains("manufacturer") && m["manufacturer"].is_string())
+    h.manufacturer = m["manufacturer"];
   if (m.contains("serialNumber") && m["serialNumber"].is_string()) h.serial = m["serialNumber"];
   return h;
 }
@@ -111,7 +112,9 @@ std::variant<VdaOrder, VdaError> parseOrder(const std::string& payload) {
   } catch (const Invalid& e) {
     return invalid(e.what);
   }
-  const auto bySequence = [](const auto& a, const auto& b) { return a.sequence_id < b.sequence_id; };
+  const auto bySequence = [](const auto& a, const auto& b) {
+    return a.sequence_id < b.sequence_id;
+  };
   std::stable_sort(o.nodes.begin(), o.nodes.end(), bySequence);
   std::stable_sort(o.edges.begin(), o.edges.end(), bySequence);
   return o;

@@ -15,8 +15,9 @@ using json = nlohmann::json;
 // ships (LiFePO4, Li-ion): half the capacity an hour.
 constexpr double kDefaultChargeRate_per_h = 0.5;
 // A commanded path's approach to a node counts within this of its closest [m]: the path of a
-// sharp route stops on its nodes (0 m), a smooth one passes its corner nodes at a few cm.
-constexpr double kApproachSlack_m = 1e-3;
+// sharp route stops on its nodes and stands there turning (its closest approach then repeats to
+// rounding, 1e-12 m), a smooth one passes its corner nodes once, at a few cm.
+constexpr double kApproachSlack_m = 1e-6;
 // The robot within this of the next node when a plan starts has reached it [m]: buildProfile
 // refuses a leg shorter than this.
 constexpr double kAtNode_m = 1e-3;
@@ -28,8 +29,7 @@ double chargeCurrent(const Scenario& sc, double given_A) {
 
 Pose2 compose(const Pose2& a, const Pose2& b) {  // a ∘ b
   const double c = std::cos(a.theta_rad), s = std::sin(a.theta_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m,
-          a.theta_rad + b.theta_rad};
+  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, a.theta_rad + b.theta_rad};
 }
 Pose2 inverse(const Pose2& a) {
   const double c = std::cos(a.theta_rad), s = std::sin(a.theta_rad);
@@ -185,12 +185,12 @@ void Vehicle::acceptUpdate(VdaOrder o) {
   const VdaNode& first = o.nodes.front();
   if (cancelled_ || first.id != stitch.node.id || first.sequence_id != stitch.node.sequence_id)
     return refuse({"orderUpdateError",
-                   cancelled_ ? "order '" + order_id_ + "' was cancelled"
-                              : "the update begins at node '" + first.id + "' (sequenceId " +
-                                    std::to_string(first.sequence_id) +
-                                    "), not at the last released node '" + stitch.node.id +
-                                    "' (sequenceId " + std::to_string(stitch.node.sequence_id) +
-                                    ")",
+                   cancelled_
+                       ? "order '" + order_id_ + "' was cancelled"
+                       : "the update begins at node '" + first.id + "' (sequenceId " +
+                             std::to_string(first.sequence_id) +
+                             "), not at the last released node '" + stitch.node.id +
+                             "' (sequenceId " + std::to_string(stitch.node.sequence_id) + ")",
                    "WARNING",
                    {{"orderId", o.order_id}, {"orderUpdateId", std::to_string(o.update_id)}}});
   // The horizon gives way to the update's nodes and edges after the stitching node.
@@ -199,7 +199,8 @@ void Vehicle::acceptUpdate(VdaOrder o) {
   edge_done_.resize(base - 1);
   appendNodes(o, 1);
   for (std::size_t i = base; i < nodes_.size(); ++i)
-    for (const VdaAction& a : nodes_[i].node.actions) actions_.push_back({a.id, a.type, "WAITING", ""});
+    for (const VdaAction& a : nodes_[i].node.actions)
+      actions_.push_back({a.id, a.type, "WAITING", ""});
   for (std::size_t i = base - 1; i < edges_.size(); ++i)
     for (const VdaAction& a : edges_[i].actions) actions_.push_back({a.id, a.type, "WAITING", ""});
   update_id_ = o.update_id;
@@ -214,8 +215,8 @@ void Vehicle::startPlan() {
   std::size_t next = 0;
   while (next < base && nodes_[next].reached) ++next;
   const Pose2 at = mapPose();
-  while (next < base && std::hypot(*nodes_[next].node.x_m - at.x_m,
-                                   *nodes_[next].node.y_m - at.y_m) <= kAtNode_m)
+  while (next < base &&
+         std::hypot(*nodes_[next].node.x_m - at.x_m, *nodes_[next].node.y_m - at.y_m) <= kAtNode_m)
     reachNode(next++);
   if (next >= base) return;
   // In the twin's frame: from the robot, at its heading, through the released nodes left.
@@ -242,9 +243,11 @@ void Vehicle::startPlan() {
     p = buildProfile(r, sc_.limits);
   } catch (const RouteError& e) {
     const int w = e.waypoint;
-    const std::string node = w >= 1 ? nodes_[next + static_cast<std::size_t>(w) - 1].node.id
-                                    : nodes_[next].node.id;
-    return refuse({"noRouteError", std::string("the twin cannot drive on: ") + e.what(), "WARNING",
+    const std::string node =
+        w >= 1 ? nodes_[next + static_cast<std::size_t>(w) - 1].node.id : nodes_[next].node.id;
+    return refuse({"noRouteError",
+                   std::string("the twin cannot drive on: ") + e.what(),
+                   "WARNING",
                    {{"orderId", order_id_}, {"nodeId", node}}});
   }
   const std::vector<double> at_s = arrivals(p, here, sc_.run.dt_s, points);
@@ -272,12 +275,13 @@ void Vehicle::reachNode(std::size_t i) {
     const Pose2 at = mapPose();
     const double off = std::hypot(*n.node.x_m - at.x_m, *n.node.y_m - at.y_m);
     if (n.node.allowed_deviation_xy_m > 0 && off > n.node.allowed_deviation_xy_m)
-      errors_.push_back({"nodeMissed",
-                         "node '" + n.node.id + "' passed " + showNumber(off) +
-                             " m away, beyond its allowedDeviationXY " +
-                             showNumber(n.node.allowed_deviation_xy_m) + " m",
-                         "WARNING",
-                         {{"nodeId", n.node.id}, {"sequenceId", std::to_string(n.node.sequence_id)}}});
+      errors_.push_back(
+          {"nodeMissed",
+           "node '" + n.node.id + "' passed " + showNumber(off) +
+               " m away, beyond its allowedDeviationXY " +
+               showNumber(n.node.allowed_deviation_xy_m) + " m",
+           "WARNING",
+           {{"nodeId", n.node.id}, {"sequenceId", std::to_string(n.node.sequence_id)}}});
   }
   state_due_ = true;
 }
@@ -298,7 +302,8 @@ void Vehicle::checkProgress() {
     reachNode(targets_.front().node);
     targets_.erase(targets_.begin());
   }
-  if (twin_.saturatedWheel() >= 0 && !twin_.planDone()) saturated_until_s_ = twin_.time() + kSaturationHold_s;
+  if (twin_.saturatedWheel() >= 0 && !twin_.planDone())
+    saturated_until_s_ = twin_.time() + kSaturationHold_s;
   const bool saturated = twin_.time() < saturated_until_s_;
   if (saturated != saturation_shown_) {
     saturation_shown_ = saturated;
@@ -371,8 +376,10 @@ void Vehicle::instantAction(const VdaAction& a) {
   actions_.push_back({a.id, a.type, "RUNNING", ""});
   const auto fail = [&](const std::string& why, const std::string& error_type = "") {
     setAction(a.id, "FAILED", why);
-    errors_.push_back({error_type.empty() ? "actionError" : error_type, a.type + ": " + why,
-                       "WARNING", {{"actionId", a.id}, {"actionType", a.type}}});
+    errors_.push_back({error_type.empty() ? "actionError" : error_type,
+                       a.type + ": " + why,
+                       "WARNING",
+                       {{"actionId", a.id}, {"actionType", a.type}}});
   };
   const bool driving = !twin_.planDone();
   if (a.type == "cancelOrder") {
@@ -396,7 +403,8 @@ void Vehicle::instantAction(const VdaAction& a) {
     if (!twin_.modelledBattery()) return fail("the scenario's battery is ideal: nothing to charge");
     if (driving) return fail("the robot is driving; charge at rest");
     twin_.setCharging(true);
-    setAction(a.id, "FINISHED", "charging at " + showNumber(chargeCurrent(sc_, opt_.charge_current_A)) + " A");
+    setAction(a.id, "FINISHED",
+              "charging at " + showNumber(chargeCurrent(sc_, opt_.charge_current_A)) + " A");
   } else if (a.type == "stopCharging") {
     twin_.setCharging(false);
     setAction(a.id, "FINISHED");

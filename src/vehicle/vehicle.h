@@ -98,15 +98,15 @@ class Vehicle {
   void acceptUpdate(VdaOrder o);
   void refuse(VdaError e);
   void appendNodes(const VdaOrder& o, std::size_t from);
-  bool orderActive() const;   // base nodes left to reach, or the horizon waiting
+  bool orderActive() const;      // base nodes left to reach, or the horizon waiting
   std::size_t released() const;  // base nodes in nodes_
-  void startPlan();           // from the robot to the last released node
+  void startPlan();              // from the robot to the last released node
   void reachNode(std::size_t i);
-  void checkProgress();       // after each step
+  void checkProgress();  // after each step
   void setAction(const std::string& id, const std::string& status, const std::string& result = "");
-  Pose2 mapPose() const;      // the twin's pose on the map
+  Pose2 mapPose() const;  // the twin's pose on the map
   double wallTime() const { return twin_.time() / opt_.time_scale; }
-  std::string stamp();        // header fields' timestamp now
+  std::string stamp();  // header fields' timestamp now
   nlohmann::json header(const std::string& topic);
   void publish(const std::string& name, const nlohmann::json& body, bool retain = false);
   void publishState();

@@ -59,10 +59,13 @@ json Vehicle::connectionMessage(const std::string& state) {
 json Vehicle::position() const {
   const Pose2 p = mapPose();
   // The twin knows where it is: a localisation score of 1 and no deviation.
-  return {{"x", p.x_m},          {"y", p.y_m},
+  return {{"x", p.x_m},
+          {"y", p.y_m},
           {"theta", std::atan2(std::sin(p.theta_rad), std::cos(p.theta_rad))},
-          {"mapId", map_id_},    {"positionInitialized", true},
-          {"localizationScore", 1.0}, {"deviationRange", 0.0}};
+          {"mapId", map_id_},
+          {"positionInitialized", true},
+          {"localizationScore", 1.0},
+          {"deviationRange", 0.0}};
 }
 
 json Vehicle::velocity() const {
@@ -90,7 +93,8 @@ json Vehicle::state() const {
   json nodes = json::array(), edges = json::array();
   for (const OrderNode& n : nodes_) {
     if (n.reached) continue;
-    json j{{"nodeId", n.node.id}, {"sequenceId", n.node.sequence_id}, {"released", n.node.released}};
+    json j{
+        {"nodeId", n.node.id}, {"sequenceId", n.node.sequence_id}, {"released", n.node.released}};
     if (n.node.x_m)
       j["nodePosition"] = {{"x", *n.node.x_m},
                            {"y", *n.node.y_m},
@@ -155,36 +159,36 @@ json Vehicle::factsheet() {
   for (const char* a : {"cancelOrder", "startPause", "stopPause", "startCharging", "stopCharging",
                         "stateRequest", "factsheetRequest", "initPosition"})
     actions.push_back({{"actionType", a}, {"actionScopes", {"INSTANT"}}});
-  return {
-      {"typeSpecification",
-       {{"seriesName", sc_.run.name},
-        {"seriesDescription", "amrtwin's digital twin of a skid-steer robot (" + sc_.urdf_path + ")"},
-        {"agvKinematic", "DIFF"},
-        {"agvClass", "CARRIER"},
-        {"maxLoadMass", 0.0},
-        {"localizationTypes", {"NATURAL"}},
-        {"navigationTypes", {"AUTONOMOUS"}}}},
-      // The scenario's motion limits; the footprint from the wheel centres and radii (the URDF's
-      // body may overhang them).
-      {"physicalParameters",
-       {{"speedMin", 0.0},
-        {"speedMax", lim.v_max_m_s},
-        {"accelerationMax", lim.a_max_m_s2},
-        {"decelerationMax", lim.a_max_m_s2},
-        {"heightMax", 2 * r.wheel_radius_m},
-        {"width", r.track_m},
-        {"length", r.wheelbase_m + 2 * r.wheel_radius_m}}},
-      {"protocolLimits",
-       {{"maxStringLens", json::object()},
-        {"maxArrayLens", json::object()},
-        {"timing",
-         {{"minOrderInterval", 0.0},
-          {"minStateInterval", 0.0},
-          {"defaultStateInterval", opt_.state_interval_s},
-          {"visualizationInterval", opt_.visualization_interval_s}}}}},
-      {"protocolFeatures", {{"optionalParameters", json::array()}, {"agvActions", actions}}},
-      {"agvGeometry", {{"wheelDefinitions", wheels}}},
-      {"loadSpecification", json::object()}};
+  return {{"typeSpecification",
+           {{"seriesName", sc_.run.name},
+            {"seriesDescription",
+             "amrtwin's digital twin of a skid-steer robot (" + sc_.urdf_path + ")"},
+            {"agvKinematic", "DIFF"},
+            {"agvClass", "CARRIER"},
+            {"maxLoadMass", 0.0},
+            {"localizationTypes", {"NATURAL"}},
+            {"navigationTypes", {"AUTONOMOUS"}}}},
+          // The scenario's motion limits; the footprint from the wheel centres and radii (the
+          // URDF's body may overhang them).
+          {"physicalParameters",
+           {{"speedMin", 0.0},
+            {"speedMax", lim.v_max_m_s},
+            {"accelerationMax", lim.a_max_m_s2},
+            {"decelerationMax", lim.a_max_m_s2},
+            {"heightMax", 2 * r.wheel_radius_m},
+            {"width", r.track_m},
+            {"length", r.wheelbase_m + 2 * r.wheel_radius_m}}},
+          {"protocolLimits",
+           {{"maxStringLens", json::object()},
+            {"maxArrayLens", json::object()},
+            {"timing",
+             {{"minOrderInterval", 0.0},
+              {"minStateInterval", 0.0},
+              {"defaultStateInterval", opt_.state_interval_s},
+              {"visualizationInterval", opt_.visualization_interval_s}}}}},
+          {"protocolFeatures", {{"optionalParameters", json::array()}, {"agvActions", actions}}},
+          {"agvGeometry", {{"wheelDefinitions", wheels}}},
+          {"loadSpecification", json::object()}};
 }
 
 }  // namespace amr

@@ -63,7 +63,7 @@ VehicleTwin::VehicleTwin(const RunConfig& cfg, TwinBackend backend, double charg
 void VehicleTwin::follow(Profile p) {
   plan_ = std::move(p);
   cursor_ = ProfileCursor(plan_);
-  plan_start_s_ = time();
+  plan_start_step_ = steps_;
   cmd_pose_ = PoseIntegrator(plant_->pose());
 }
 
@@ -85,10 +85,10 @@ void VehicleTwin::step() {
   DriverLimits driver = cfg_.driver;
   if (modelledBattery()) driver.supply_V = battery_.terminalVoltage();
   const double ref_heading = cmd_pose_.pose().theta_rad;
-  loop_.step(*plant_, driver,
-             cfg_.pose_tracking ? trackPose(cmd, cmd_pose_.pose(), plant_->pose(), cfg_.tracking)
-                                : cmd,
-             cmd, ref_heading);
+  loop_.step(
+      *plant_, driver,
+      cfg_.pose_tracking ? trackPose(cmd, cmd_pose_.pose(), plant_->pose(), cfg_.tracking) : cmd,
+      cmd, ref_heading);
   cmd_pose_.step(mid.v_m_s, mid.w_rad_s, dt);
   double bus_W = 0;
   saturated_wheel_ = -1;
@@ -103,9 +103,10 @@ void VehicleTwin::step() {
   const double P = (refused ? 0.0 : bus_W) + cfg_.mission.standby_W;
   if (charging_ && battery_.soc() >= 1.0) charging_ = false;  // full: the charger stops
   // Charging: the charger's current in, less what the drive and the electronics draw meanwhile.
-  const BatteryStep b = charging_ && modelledBattery()
-                            ? battery_.stepCurrent(P / battery_.terminalVoltage() - charge_current_A_)
-                            : battery_.step(P);
+  const BatteryStep b =
+      charging_ && modelledBattery()
+          ? battery_.stepCurrent(P / battery_.terminalVoltage() - charge_current_A_)
+          : battery_.step(P);
   drawn_As_ += std::max(b.I_A, 0.0) * dt;
   distance_m_ += std::abs(plant_->twist().v_m_s) * dt;
   ++steps_;

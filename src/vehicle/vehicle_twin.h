@@ -24,7 +24,7 @@ class VehicleTwin {
   // for physics.settle_s before time 0. `charge_current_A`: what a charger returns (> 0).
   VehicleTwin(const RunConfig& cfg, TwinBackend backend, double charge_current_A);
 
-  void step();  // one dt
+  void step();                                                             // one dt
   double time() const { return static_cast<double>(steps_) * cfg_.dt_s; }  // [s] since start
 
   // Follows `p` from now on, its commanded pose starting at the robot's pose.
@@ -32,7 +32,8 @@ class VehicleTwin {
   // Ends the plan with a stop from the present command at the limits' accelerations.
   void brake(const MotionLimits& lim);
   // [s] how far into the plan; the plan's commanded pose now.
-  double planTime() const { return time() - plan_start_s_; }
+  // (Counted in steps, as the run's clock: the plan's time is then the run's, bit for bit.)
+  double planTime() const { return static_cast<double>(steps_ - plan_start_step_) * cfg_.dt_s; }
   const Profile& plan() const { return plan_; }
   bool planDone() const { return planTime() >= plan_.duration(); }
   Pose2 commandedPose() const { return cmd_pose_.pose(); }
@@ -61,7 +62,7 @@ class VehicleTwin {
   bool charging_ = false;
   Profile plan_;
   ProfileCursor cursor_;
-  double plan_start_s_ = 0;
+  long plan_start_step_ = 0;
   PoseIntegrator cmd_pose_;
   long steps_ = 0;
   int saturated_wheel_ = -1;

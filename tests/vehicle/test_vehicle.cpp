@@ -64,12 +64,9 @@ std::string actionStatus(const json& state, const std::string& id) {
 json instant(const std::string& id, const std::string& type, json params = json::array()) {
   json a{{"actionId", id}, {"actionType", type}, {"blockingType", "HARD"}};
   if (!params.empty()) a["actionParameters"] = params;
-  return json{{"headerId", 1},
-              {"timestamp", "2026-12-22T06:00:00.000Z"},
-              {"version", "2.0.0"},
-              {"manufacturer", "amrtwin"},
-              {"serialNumber", "S1"},
-              {"actions", {a}}};
+  return json{{"headerId", 1},        {"timestamp", "2026-12-22T06:00:00.000Z"},
+              {"version", "2.0.0"},   {"manufacturer", "amrtwin"},
+              {"serialNumber", "S1"}, {"actions", {a}}};
 }
 
 // The order with its base cut after `base_nodes` nodes (the rest the horizon).
@@ -102,7 +99,7 @@ json releaseFrom(json o, int first_node, long long update_id) {
 
 TEST_CASE("the shipped order driven as a vehicle costs what amrtwin run says", "[vehicle]") {
   Vehicle v = makeVehicle();
-  v.advanceTo(0.5);  // standing first: the battery and the twin at rest
+  v.advanceTo(100.5);  // standing first: the battery and the twin at rest
   v.receive("order", shippedOrder().dump());
   json s = v.state();
   CHECK(s["orderId"] == "serpentine-1");
@@ -140,12 +137,12 @@ TEST_CASE("the shipped order driven as a vehicle costs what amrtwin run says", "
   const BackendResult run = runAnalytic(cfg);
   const double soc = s["batteryState"]["batteryCharge"].get<double>() / 100.0;
   CHECK(soc < scenario().run.battery.model.initial_soc - 1e-4);  // it did drain
-  INFO("vehicle " << soc << " run " << run.battery.soc_end << " t " << v.time() << " run t " << run.duration_s);
+  INFO("vehicle " << soc << " run " << run.battery.soc_end << " t " << v.time() << " run t "
+                  << run.duration_s);
   CHECK(std::abs(soc - run.battery.soc_end) < kSameSoc);
 }
 
-TEST_CASE("a broken, schema-invalid or foreign order changes nothing but the errors",
-          "[vehicle]") {
+TEST_CASE("a broken, schema-invalid or foreign order changes nothing but the errors", "[vehicle]") {
   Vehicle v = makeVehicle();
   v.receive("order", "{\"orderId\": \"x\", \"nodes\": [");
   json s = v.state();
@@ -272,14 +269,13 @@ TEST_CASE("charging at rest raises the charge; not while driving", "[vehicle]") 
 
 TEST_CASE("initPosition places the twin on the map; unknown actions fail", "[vehicle]") {
   Vehicle v = makeVehicle();
-  v.receive("instantActions",
-            instant("i1", "initPosition",
-                    {{{"key", "x"}, {"value", 2.0}},
-                     {{"key", "y"}, {"value", -1.0}},
-                     {{"key", "theta"}, {"value", 1.0}},
-                     {{"key", "mapId"}, {"value", "hall"}},
-                     {{"key", "lastNodeId"}, {"value", "n7"}}})
-                .dump());
+  v.receive("instantActions", instant("i1", "initPosition",
+                                      {{{"key", "x"}, {"value", 2.0}},
+                                       {{"key", "y"}, {"value", -1.0}},
+                                       {{"key", "theta"}, {"value", 1.0}},
+                                       {{"key", "mapId"}, {"value", "hall"}},
+                                       {{"key", "lastNodeId"}, {"value", "n7"}}})
+                                  .dump());
   json s = v.state();
   CHECK(actionStatus(s, "i1") == "FINISHED");
   CHECK(s["agvPosition"]["x"].get<double>() == Approx(2.0));
@@ -293,8 +289,7 @@ TEST_CASE("initPosition places the twin on the map; unknown actions fail", "[veh
   CHECK(hasError(v.state(), "validationError"));
 }
 
-TEST_CASE("the vehicle publishes state on events and visualization at its interval",
-          "[vehicle]") {
+TEST_CASE("the vehicle publishes state on events and visualization at its interval", "[vehicle]") {
   Vehicle v = makeVehicle();
   v.announce();
   std::vector<OutMessage> out = v.takeOutbox();
