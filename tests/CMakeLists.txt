@@ -43,8 +43,9 @@ add_executable(amrtwin_tests
   replay/test_replay.cpp
   io/test_drive_log.cpp
   calibrate/test_fit.cpp
-  calibrate/test_calibrated_yaml.cpp)
-target_link_libraries(amrtwin_tests PRIVATE amrtwin_report amrtwin_replay amrtwin_calibrate
+  calibrate/test_calibrated_yaml.cpp
+  vehicle/test_vehicle.cpp)
+target_link_libraries(amrtwin_tests PRIVATE amrtwin_report amrtwin_replay amrtwin_calibrate amrtwin_vehicle
                       Catch2::Catch2WithMain PkgConfig::BULLET yaml-cpp)
 target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(AMRTWIN_PICTURES)
@@ -81,6 +82,9 @@ else()  # what the build without pictures says and refuses (tools/check_no_pictu
 endif()
 add_test(NAME cli.replay COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.vehicle_mqtt COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/vehicle_mqtt.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.vehicle_mqtt PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME cli.sizing_strict COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sizing_strict.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.urdf_package COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/urdf_package.sh

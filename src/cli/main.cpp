@@ -11,6 +11,7 @@
 #include "cli/replay_command.h"
 #include "cli/run_verdicts.h"
 #include "cli/sweep_commands.h"
+#include "cli/vehicle_command.h"
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "common/interrupt.h"
@@ -29,6 +30,7 @@
 #include "sim/inverse_run.h"
 #include "sim/state_check.h"
 #include "urdf/package_paths.h"
+#include "vehicle/mqtt_client.h"
 
 namespace {
 
@@ -307,6 +309,7 @@ int main(int argc, char** argv) {
 
   CLI::App* replay = amr::cli::addReplayCommand(app);
   CLI::App* calibrate = amr::cli::addCalibrateCommand(app);
+  CLI::App* vehicle = amr::cli::addVehicleCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -338,6 +341,7 @@ int main(int argc, char** argv) {
     if (*init) return amr::cli::initCommand(init_args, command);
     if (*replay) return amr::cli::replayCommand(command);
     if (*calibrate) return amr::cli::calibrateCommand(command);
+    if (*vehicle) return amr::cli::vehicleCommand();
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged, command);
     pictures.enabled = !no_pictures;
     checkPictureFlags(pictures);
@@ -354,6 +358,9 @@ int main(int argc, char** argv) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
+    std::cerr << "amrtwin: error: " << e.what() << "\n";
+    return 2;
+  } catch (const amr::MqttError& e) {
     std::cerr << "amrtwin: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -6,10 +6,14 @@
 
 #include <vector>
 
+#include "sim/loop_control.h"
 #include "sim/run_config.h"
 #include "sim/run_result.h"
 
 namespace amr {
+
+// How the closed loop drives the analytic plant of cfg.variant.
+LoopSetup analyticSetup(const RunConfig& cfg);
 
 BackendResult runAnalytic(const RunConfig& cfg);
 
