@@ -42,7 +42,8 @@ add_executable(amrtwin_tests
   replay/test_replay.cpp
   io/test_drive_log.cpp
   calibrate/test_fit.cpp
-  calibrate/test_calibrated_yaml.cpp)
+  calibrate/test_calibrated_yaml.cpp
+  calibrate/test_physics_truth.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_report amrtwin_replay amrtwin_calibrate
                       Catch2::Catch2WithMain PkgConfig::BULLET yaml-cpp)
 target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

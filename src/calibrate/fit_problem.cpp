@@ -203,10 +203,15 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
     p.costs.push_back(functor);
     p.blocks.push_back(p.problem.AddResidualBlock(cost, nullptr, blocks));
   }
+  // The bounds, moved inside the range by the differencing step: Ceres' central differences at a
+  // value on a bound would ask for a trial outside it, which the registry refuses, and a Jacobian
+  // that cannot be evaluated ends the solve (Ceres steps by kRelativeStep·|x|, kRelativeStep at 0).
+  const auto inside = [](double b) { return kRelativeStep * (std::abs(b) + 1); };
   for (int i = 0; i < n; ++i) {
     const Range& r = params[i]->range();
-    p.problem.SetParameterLowerBound(&p.x[i], 0, r.min / params[i]->typical);
-    p.problem.SetParameterUpperBound(&p.x[i], 0, r.max / params[i]->typical);
+    const double lo = r.min / params[i]->typical, hi = r.max / params[i]->typical;
+    p.problem.SetParameterLowerBound(&p.x[i], 0, lo + inside(lo));
+    p.problem.SetParameterUpperBound(&p.x[i], 0, hi - inside(hi));
   }
   const ResidualStats before = residualStats(p, segments);
   double samples = 0;  // per segment, on average
@@ -231,6 +236,9 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
     if (free_params.empty()) break;
     summary = solve(p, settings);
     rep.iterations += int(summary.iterations.size()) - 1;
+    // A solve Ceres gave up on (a trial's replay refused near a bound: the CoM off the
+    // footprint) leaves no Jacobian to judge the parameters by: not converged, Ceres' message.
+    if (summary.termination_type == ceres::FAILURE) break;
     const Eigen::MatrixXd H = normalMatrix(p, free_params);
     settled = true;
     for (const auto& [k, reason] : unresolved(H)) {
