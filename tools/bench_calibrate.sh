@@ -6,20 +6,22 @@
 # 0.01 rad of noise, seeded) calibrated on worlds/husky_square.yaml on 2 threads. Prints the fit's
 # wall seconds (Ceres, every replay on the extended model), the whole command's wall and CPU
 # seconds (CPU/2 is the wall time of a quiet 2-core machine), and the recovered values.
-# Usage: tools/bench_calibrate.sh [build dir]    (the issue's bound: the fit under 60 s)
+# Usage: tools/bench_calibrate.sh [build dir] [minutes of log, default 60]
+#        (the issue's bound: an hour under 60 s; a shorter log for profiling, e.g. under callgrind)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
+minutes=${2:-60}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-python3 - "$work/hour.csv" <<'PY'
+python3 - "$work/hour.csv" "$minutes" <<'PY'
 import math, random, sys
 random.seed(21)
 R, L = 0.165 * 0.9, 0.55 * 2.5  # the truth: radius scale 0.9, effective track 2.5 x 0.55 m
 dt = 0.01
 with open(sys.argv[1], "w") as f:
     f.write("segment,t_s,wheel_left_rad_s,wheel_right_rad_s,x_m,y_m,yaw_rad\n")
-    for seg in range(1800):
+    for seg in range(int(30 * float(sys.argv[2]))):  # 30 windows of 2 s a minute
         x = y = th = 0.0
         wl, wr = random.uniform(-5, 5), random.uniform(-5, 5)  # within the 24 V motor's 7 rad/s
         for i in range(200):

@@ -6,18 +6,57 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <memory>
+#include <mutex>
 
 #include "calibrate/log_residuals.h"
+#include "sim/state_check.h"
 
 namespace amr {
 
 namespace {
 
+// The run configurations of the trials, each built once: Ceres evaluates every segment's block at
+// the same points (the current one and its central-difference neighbours, then the step's
+// candidate), and trialConfig lumps the robot again (the extended model's Coulomb tables), which
+// costs more than replaying a short segment. The last few points are kept (2n + 1 are in use at
+// a time, n parameters); a point the robot cannot be is kept as refused. Shared by the threads.
+class TrialConfigs {
+ public:
+  TrialConfigs(const Scenario& sc, const std::vector<const FitParameter*>& params)
+      : sc_(sc), params_(params), capacity_(4 * params.size() + 4) {}
+
+  // nullptr when trialConfig refuses the values.
+  std::shared_ptr<const RunConfig> at(const std::vector<double>& values) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& [v, cfg] : kept_)
+        if (v == values) return cfg;
+    }
+    std::shared_ptr<const RunConfig> cfg;
+    try {
+      cfg = std::make_shared<const RunConfig>(trialConfig(sc_, params_, values));
+    } catch (const std::exception&) {  // a trial the robot cannot be (its CoM off the footprint)
+    }
+    const std::lock_guard<std::mutex> lock(mutex_);
+    kept_.emplace_back(values, cfg);
+    if (kept_.size() > capacity_) kept_.pop_front();
+    return cfg;
+  }
+
+ private:
+  const Scenario& sc_;
+  const std::vector<const FitParameter*>& params_;
+  const size_t capacity_;
+  std::mutex mutex_;
+  std::deque<std::pair<std::vector<double>, std::shared_ptr<const RunConfig>>> kept_;
+};
+
 struct Setup {
-  const Scenario& sc;
   const std::vector<const FitParameter*>& params;
   const SegmentReplay& replay;
+  TrialConfigs& trials;
 };
 
 // One segment's residuals at scaled values x[i][0] = θ_i/typical_i.
@@ -28,10 +67,12 @@ class SegmentCost {
   bool operator()(double const* const* x, double* residuals) const {
     std::vector<double> v(s_.params.size());
     for (size_t i = 0; i < v.size(); ++i) v[i] = x[i][0] * s_.params[i]->typical;
+    const std::shared_ptr<const RunConfig> cfg = s_.trials.at(v);
+    if (!cfg) return false;  // a trial the robot cannot be: step refused
     try {
-      return writeResiduals(seg_, s_.replay(trialConfig(s_.sc, s_.params, v), seg_), q_, residuals);
+      return writeResiduals(seg_, s_.replay(*cfg, seg_), q_, residuals);
     } catch (const std::exception&) {
-      return false;  // a trial the robot cannot be (its CoM off the footprint): step refused
+      return false;  // the model has no answer there (its Coulomb solution failed): step refused
     }
   }
   int count() const { return int(q_.size() * seg_.size()); }
@@ -50,6 +91,19 @@ class Progress : public ceres::IterationCallback {
     return ceres::SOLVER_CONTINUE;
   }
 };
+
+// Stops the solve at the first accepted step that lowered χ² by under kNegligibleChiSquareDrop.
+class NegligibleDrop : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+    const bool negligible =
+        it.iteration > 0 && it.step_is_successful && 2 * it.cost_change < kNegligibleChiSquareDrop;
+    return negligible ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+};
+const std::string kNegligibleDropMessage =
+    "chi-square fell by under " + showNumber(kNegligibleChiSquareDrop) +
+    " in an iteration: the parameters moved by under a third of their standard error";
 
 struct Problem {
   ceres::Problem problem;
@@ -159,6 +213,8 @@ ceres::Solver::Summary solve(Problem& p, const FitSettings& settings) {
   o.max_num_iterations = settings.max_iterations;
   o.logging_type = ceres::SILENT;
   Progress progress;
+  NegligibleDrop negligible;
+  o.callbacks.push_back(&negligible);
   if (settings.show_progress) {
     o.callbacks.push_back(&progress);
     o.update_state_every_iteration = false;
@@ -171,13 +227,20 @@ ceres::Solver::Summary solve(Problem& p, const FitSettings& settings) {
 
 }  // namespace
 
+double fitStep(const RunConfig& cfg) {
+  double dt = kFitStep_s;
+  for (const StepLimit& l : timeStepLimits(cfg, false)) dt = std::min(dt, l.dt_max_s);
+  return std::max(dt, cfg.dt_s);
+}
+
 FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segments,
                       const FitSettings& settings, const SegmentReplay& replay) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<const FitParameter*>& params = settings.params;
   const int n = int(params.size());
   FitReport rep;
-  Setup setup{sc, params, replay};
+  TrialConfigs trials(sc, params);
+  Setup setup{params, replay, trials};
   Problem p;
   p.x.resize(n);
   std::vector<double> initial(n);
@@ -301,9 +364,11 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
                               q.sigma * std::sqrt(before.sum_sq[k] / c),
                               q.sigma * std::sqrt(after.sum_sq[k] / c)});
   }
-  rep.converged = free_params.empty() || summary.termination_type == ceres::CONVERGENCE;
-  rep.termination =
-      free_params.empty() ? "nothing the log can determine: no solve" : summary.message;
+  const bool stopped = summary.termination_type == ceres::USER_SUCCESS;
+  rep.converged = free_params.empty() || summary.termination_type == ceres::CONVERGENCE || stopped;
+  rep.termination = free_params.empty() ? "nothing the log can determine: no solve"
+                    : stopped           ? kNegligibleDropMessage
+                                        : summary.message;
   rep.misfit = rep.converged && rep.reduced_chi_square > kMisfitChiSquare;
   for (int i = 0; i < n; ++i) {
     ParameterEstimate e;

@@ -42,6 +42,23 @@ constexpr double kMaxRelativeStdError = 0.5;
 // cannot represent the log: reported as a misfit, not a calibration.
 constexpr double kMisfitChiSquare = 9.0;
 
+// [s] The step the fit's replays take on the model: twice the scenarios' 1 ms. Measured on
+// tools/bench_calibrate.sh's log (6 minutes, `amrtwin replay` at 1 and 2 ms): the poses differ by
+// 0.08 mm RMS (1 mm at most) and the headings by 2.6e-4 rad RMS, under 1.3 % of the residuals'
+// noise scales (log_residuals.cpp), and the fitted values by under a tenth of their standard
+// errors (README, Speed); the replay's cost is its steps.
+constexpr double kFitStep_s = 0.002;
+// The step a fit replays cfg at: kFitStep_s, or finer when the model's own dynamics need it
+// (sim/state_check.h's limits without contact), never finer than cfg's own.
+double fitStep(const RunConfig& cfg);
+
+// The solve stops when an iteration lowers χ² (2·cost, residuals in noise units) by less than
+// this: a step of Δχ² = δ moves the parameters by about √δ of their standard error (before the
+// inflation for misfit and correlated samples, which only widens it), so 0.1 is under a third of
+// one: no statistically meaningful improvement is left. On an hour of log Ceres' own relative
+// tolerances (10⁻⁶ of a cost of 3·10⁵) spend most iterations on such steps.
+constexpr double kNegligibleChiSquareDrop = 0.1;
+
 struct FitSettings {
   std::vector<const FitParameter*> params;
   int threads = 2;

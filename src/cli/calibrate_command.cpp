@@ -167,9 +167,12 @@ int calibrateCommand(const std::string& command) {
   fs.show_progress = ::isatty(2);
   std::fprintf(stderr, "calibrate: %zu parameter(s) on %zu segment(s), %zu held out\n",
                fs.params.size(), split.fit.size(), split.held_out.size());
-  const FitReport r = fitSegments(sc, split.fit, fs, [](const RunConfig& cfg, const LogSegment& s) {
-    return replaySegment(cfg, s, kModel, ReplayInput::Wheels);
-  });
+  Scenario coarse = sc;  // the fit's replays at their own step; the check below at the scenario's
+  coarse.run.dt_s = fitStep(sc.run);
+  const FitReport r =
+      fitSegments(coarse, split.fit, fs, [](const RunConfig& cfg, const LogSegment& s) {
+        return replaySegment(cfg, s, kModel, ReplayInput::Wheels);
+      });
 
   std::vector<const FitParameter*> fitted;
   std::vector<double> values;
