@@ -249,3 +249,27 @@ TEST_CASE(
     CHECK(std::abs(coarse - fine) < 1e-3 * std::abs(coarse));  // and smoothly: 0.1 % agreement
   }
 }
+
+TEST_CASE("calibrate: the fit's coarser replay step moves the replay by little of the noise",
+          "[calibrate]") {
+  // The Husky-size scenario the benchmark fits (1 ms), replayed at the fit's step: 4 windows of
+  // 2 s at 100 Hz turning at up to ±5 rad/s. The poses and headings must agree to a twentieth of
+  // the noise scales the residuals are divided by (measured: 1 mm and 3e-3 rad at most).
+  const Scenario sc = loadScenario(std::string(AMRTWIN_SOURCE_DIR) + "/worlds/husky_square.yaml");
+  RunConfig coarse = sc.run;
+  coarse.dt_s = fitStep(sc.run);
+  REQUIRE(coarse.dt_s == kFitStep_s);
+  const BackendId model{BackendId::Engine::Analytic, Variant::Extended, false};
+  const auto segs = test::synthesise(
+      [&](const LogSegment& s) { return replaySegment(sc.run, s, model, ReplayInput::Wheels); }, 4,
+      5.0, false, {}, 43, 2.0, 100.0);
+  constexpr double kShare = 0.05;  // of the noise scale: 1 mm of 2 cm, 1e-3 rad of 0.02
+  for (const LogSegment& s : segs) {
+    const ReplayTrace fine = replaySegment(sc.run, s, model, ReplayInput::Wheels),
+                      rough = replaySegment(coarse, s, model, ReplayInput::Wheels);
+    for (size_t i = 0; i < s.size(); ++i) {
+      CHECK(std::hypot(rough.x_m[i] - fine.x_m[i], rough.y_m[i] - fine.y_m[i]) < kShare * 0.02);
+      CHECK(std::abs(rough.yaw_rad[i] - fine.yaw_rad[i]) < kShare * 0.02);
+    }
+  }
+}
