@@ -66,7 +66,7 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend,
   if (scenarios.empty()) scenarios = kDefaultSuite;
   std::vector<amr::Scenario> loaded;  // every input is read and checked before anything runs
   for (const auto& s : scenarios) loaded.push_back(amr::loadScenario(s, load));
-  amr::printRobotFiles(loaded, std::cerr);
+  amr::printInputNotes(loaded, std::cerr);
   for (auto& sc : loaded) sc.run.show_progress = ::isatty(2);
   if (loaded.size() > 1) requireUniqueNames(loaded);
   if (amr::cli::undersizedRefusal(loaded, checks.allow_undersized, stderr)) return 2;
@@ -145,10 +145,11 @@ int cmdInverse(const std::string& profile_path, const std::string& scenario, con
   target.inputs.push_back(profile_path);
   amr::OutputFile file(target, {amr::inverseCsvHeader(), overwrite});  // checked before the work
   file.write(amr::inverseCsvHeader() + "\n");
-  amr::InverseStream block(
-      sc.run.analyticAs(variant == "paper" ? amr::Variant::Paper : amr::Variant::Extended),
-      sc.run.motor, sc.run.driver, sc.run.drive, sc.run.paper_torque_constant_Nm_per_A,
-      [&](const amr::InverseRow& r) { file.write(amr::inverseCsvLine(r)); });
+  amr::InverseStream block(amr::lumpedAnalytic(sc.run, variant == "paper" ? amr::Variant::Paper
+                                                                          : amr::Variant::Extended),
+                           sc.run.motor, sc.run.driver, sc.run.drive,
+                           sc.run.paper_torque_constant_Nm_per_A,
+                           [&](const amr::InverseRow& r) { file.write(amr::inverseCsvLine(r)); });
   // Streamed: a row is read, computed and written while the next is read; none is held.
   amr::streamProfileCsv(profile_path,
                         [&](double t, double v, double w) { block.addSampled(t, v, w); });
