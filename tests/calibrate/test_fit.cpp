@@ -8,35 +8,19 @@
 
 #include "calibrate/fit_problem.h"
 #include "calibrate/holdout.h"
+#include "fit_test_helpers.h"
 #include "replay/replay.h"
 #include "replay/replay_score.h"
 #include "synthetic_log.h"
 
 using namespace amr;
+using namespace amr::test;
 
 namespace {
 
 ReplayTrace steadyKinematics(const RunConfig& cfg, const LogSegment& seg) {
   const AnalyticCoeffs c = coefficients(lumpedAnalytic(cfg, Variant::Extended));
   return idealDiffDrive(seg, c.R_m, c.L_m);
-}
-
-const Scenario& defaultScenario() {
-  static const Scenario sc = loadScenario(kDefaultScenario);
-  return sc;
-}
-
-std::vector<const FitParameter*> named(std::initializer_list<const char*> names) {
-  std::vector<const FitParameter*> out;
-  for (const char* n : names) out.push_back(&fitParameter(n, {"test", 0, "fit"}));
-  return out;
-}
-
-const ParameterEstimate& estimate(const FitReport& r, const std::string& name) {
-  for (const auto& p : r.params)
-    if (p.name == name) return p;
-  FAIL("no estimate of " << name);
-  return r.params.front();
 }
 
 const std::vector<const FitParameter*>& turningParams() {
@@ -51,10 +35,6 @@ std::vector<LogSegment> knownRobotLog(int n, bool straight, unsigned seed) {
   return test::synthesise([&](const LogSegment& s) { return steadyKinematics(truth, s); }, n, 10.0,
                           straight, {}, seed);
 }
-
-// A recovered value lies within this many of its standard errors of the truth: a correctly
-// stated error covers it 99.7 % of the time, and the seeds are fixed (deterministic).
-constexpr double kCoverage = 3.0;
 
 }  // namespace
 

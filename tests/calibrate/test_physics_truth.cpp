@@ -10,30 +10,14 @@
 #include <random>
 
 #include "calibrate/fit_problem.h"
+#include "fit_test_helpers.h"
 #include "replay/replay.h"
 #include "synthetic_log.h"
 
 using namespace amr;
+using namespace amr::test;
 
 namespace {
-
-const Scenario& defaultScenario() {
-  static const Scenario sc = loadScenario(kDefaultScenario);
-  return sc;
-}
-
-std::vector<const FitParameter*> named(std::initializer_list<const char*> names) {
-  std::vector<const FitParameter*> out;
-  for (const char* n : names) out.push_back(&fitParameter(n, {"test", 0, "fit"}));
-  return out;
-}
-
-const ParameterEstimate& estimate(const FitReport& r, const std::string& name) {
-  for (const auto& p : r.params)
-    if (p.name == name) return p;
-  FAIL("no estimate of " << name);
-  return r.params.front();
-}
 
 const BackendId kModel{BackendId::Engine::Analytic, Variant::Extended, false};
 const BackendId kPhysics{BackendId::Engine::Physics, Variant::Extended, false};
@@ -42,9 +26,6 @@ ReplayTrace onModel(const RunConfig& cfg, const LogSegment& s) {
   return replaySegment(cfg, s, kModel, ReplayInput::Wheels);
 }
 
-// A value within this many standard errors of the truth: a correctly stated error covers it
-// 99.7 % of the time (the seeds are fixed: deterministic).
-constexpr double kCoverage = 3.0;
 // The extended model against physics in effective track, skid moment and yaw rate, for CoM
 // offsets to ±0.4·a and both drives (issue 22, tests/physics/test_engine_vs_model.cpp's
 // kAxleLoads). A parameter the fit reads from the yaw rate is off by up to this in the yaw rate,
