@@ -8,35 +8,19 @@
 
 #include "calibrate/fit_problem.h"
 #include "calibrate/holdout.h"
+#include "fit_test_helpers.h"
 #include "replay/replay.h"
 #include "replay/replay_score.h"
 #include "synthetic_log.h"
 
 using namespace amr;
+using namespace amr::test;
 
 namespace {
 
 ReplayTrace steadyKinematics(const RunConfig& cfg, const LogSegment& seg) {
   const AnalyticCoeffs c = coefficients(lumpedAnalytic(cfg, Variant::Extended));
   return idealDiffDrive(seg, c.R_m, c.L_m);
-}
-
-const Scenario& defaultScenario() {
-  static const Scenario sc = loadScenario(kDefaultScenario);
-  return sc;
-}
-
-std::vector<const FitParameter*> named(std::initializer_list<const char*> names) {
-  std::vector<const FitParameter*> out;
-  for (const char* n : names) out.push_back(&fitParameter(n, {"test", 0, "fit"}));
-  return out;
-}
-
-const ParameterEstimate& estimate(const FitReport& r, const std::string& name) {
-  for (const auto& p : r.params)
-    if (p.name == name) return p;
-  FAIL("no estimate of " << name);
-  return r.params.front();
 }
 
 const std::vector<const FitParameter*>& turningParams() {
@@ -51,10 +35,6 @@ std::vector<LogSegment> knownRobotLog(int n, bool straight, unsigned seed) {
   return test::synthesise([&](const LogSegment& s) { return steadyKinematics(truth, s); }, n, 10.0,
                           straight, {}, seed);
 }
-
-// A recovered value lies within this many of its standard errors of the truth: a correctly
-// stated error covers it 99.7 % of the time, and the seeds are fixed (deterministic).
-constexpr double kCoverage = 3.0;
 
 }  // namespace
 
@@ -247,5 +227,29 @@ TEST_CASE(
     INFO(p->name() << ": d(yaw_end)/d(x) " << coarse << " at the step, " << fine << " at a tenth");
     CHECK(std::abs(coarse) > 1e-3);                            // it does move the heading
     CHECK(std::abs(coarse - fine) < 1e-3 * std::abs(coarse));  // and smoothly: 0.1 % agreement
+  }
+}
+
+TEST_CASE("calibrate: the fit's coarser replay step moves the replay by little of the noise",
+          "[calibrate]") {
+  // The Husky-size scenario the benchmark fits (1 ms), replayed at the fit's step: 4 windows of
+  // 2 s at 100 Hz turning at up to ±5 rad/s. The poses and headings must agree to a twentieth of
+  // the noise scales the residuals are divided by (measured: 1 mm and 3e-3 rad at most).
+  const Scenario sc = loadScenario(std::string(AMRTWIN_SOURCE_DIR) + "/worlds/husky_square.yaml");
+  RunConfig coarse = sc.run;
+  coarse.dt_s = fitStep(sc.run);
+  REQUIRE(coarse.dt_s == kFitStep_s);
+  const BackendId model{BackendId::Engine::Analytic, Variant::Extended, false};
+  const auto segs = test::synthesise(
+      [&](const LogSegment& s) { return replaySegment(sc.run, s, model, ReplayInput::Wheels); }, 4,
+      5.0, false, {}, 43, 2.0, 100.0);
+  constexpr double kShare = 0.05;  // of the noise scale: 1 mm of 2 cm, 1e-3 rad of 0.02
+  for (const LogSegment& s : segs) {
+    const ReplayTrace fine = replaySegment(sc.run, s, model, ReplayInput::Wheels),
+                      rough = replaySegment(coarse, s, model, ReplayInput::Wheels);
+    for (size_t i = 0; i < s.size(); ++i) {
+      CHECK(std::hypot(rough.x_m[i] - fine.x_m[i], rough.y_m[i] - fine.y_m[i]) < kShare * 0.02);
+      CHECK(std::abs(rough.yaw_rad[i] - fine.yaw_rad[i]) < kShare * 0.02);
+    }
   }
 }
