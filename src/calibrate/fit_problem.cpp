@@ -18,14 +18,14 @@ namespace amr {
 namespace {
 
 // The run configurations of the trials, each built once: Ceres evaluates every segment's block at
-// the same points (the current one and its central-difference neighbours, then the step's
+// the same points (the current one and its forward-difference neighbours, then the step's
 // candidate), and trialConfig lumps the robot again (the extended model's Coulomb tables), which
-// costs more than replaying a short segment. The last few points are kept (2n + 1 are in use at
+// costs more than replaying a short segment. The last few points are kept (n + 1 are in use at
 // a time, n parameters); a point the robot cannot be is kept as refused. Shared by the threads.
 class TrialConfigs {
  public:
   TrialConfigs(const Scenario& sc, const std::vector<const FitParameter*>& params)
-      : sc_(sc), params_(params), capacity_(4 * params.size() + 4) {}
+      : sc_(sc), params_(params), capacity_(2 * params.size() + 4) {}
 
   // nullptr when trialConfig refuses the values.
   std::shared_ptr<const RunConfig> at(const std::vector<double>& values) {
@@ -258,7 +258,7 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
     const ReplayTrace first = replay(initial_cfg, seg);
     rep.saturated_segments += first.saturated;
     auto* functor = new SegmentCost(setup, seg, comparedQuantities(seg, first));
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::CENTRAL>(
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::FORWARD>(
         functor, ceres::TAKE_OWNERSHIP, nd);
     for (int i = 0; i < n; ++i) cost->AddParameterBlock(1);
     cost->SetNumResiduals(functor->count());
@@ -266,14 +266,16 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
     p.costs.push_back(functor);
     p.blocks.push_back(p.problem.AddResidualBlock(cost, nullptr, blocks));
   }
-  // The bounds, moved inside the range by the differencing step: Ceres' central differences at a
-  // value on a bound would ask for a trial outside it, which the registry refuses, and a Jacobian
-  // that cannot be evaluated ends the solve (Ceres steps by kRelativeStep·|x|, kRelativeStep at 0).
+  // The upper bound, moved inside the range by the differencing step: Ceres' forward differences
+  // at a value on it would ask for a trial above it, which the registry refuses, and a Jacobian
+  // that cannot be evaluated ends the solve (Ceres steps up by kRelativeStep·|x|, kRelativeStep at
+  // 0). Forward differences never step below the value: the lower bound is the range's own, moved
+  // inside only when the range excludes it.
   const auto inside = [](double b) { return kRelativeStep * (std::abs(b) + 1); };
   for (int i = 0; i < n; ++i) {
     const Range& r = params[i]->range();
     const double lo = r.min / params[i]->typical, hi = r.max / params[i]->typical;
-    p.problem.SetParameterLowerBound(&p.x[i], 0, lo + inside(lo));
+    p.problem.SetParameterLowerBound(&p.x[i], 0, r.min_excluded ? lo + inside(lo) : lo);
     p.problem.SetParameterUpperBound(&p.x[i], 0, hi - inside(hi));
   }
   const ResidualStats before = residualStats(p, segments);

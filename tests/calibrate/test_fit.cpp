@@ -206,8 +206,12 @@ TEST_CASE(
     "differencing step",
     "[calibrate]") {
   // The replay's Coulomb terms switch (stick-slip, the rolling sign): central differences at
-  // kRelativeStep and at a tenth of it must agree, or the Jacobian Ceres uses is noise. One
-  // segment of 1 s turning at 50 Hz; a few milliseconds.
+  // kRelativeStep and at a tenth of it must agree, or the Jacobian is noise. The fit's own forward
+  // differences at kRelativeStep must agree with them to kForwardAgreement: their error is the
+  // curvature's h/2, and a Jacobian off by a fraction ε moves the standard errors by about ε and
+  // the solution by ε of a standard error (its residuals are noise, uncorrelated with the error).
+  // One segment of 1 s turning at 50 Hz; a few milliseconds.
+  constexpr double kForwardAgreement = 0.01;
   const Scenario& sc = defaultScenario();
   const BackendId model{BackendId::Engine::Analytic, Variant::Extended, false};
   const auto segs = test::synthesise(
@@ -224,9 +228,12 @@ TEST_CASE(
       return (yawEnd(x0 + h * p->typical) - yawEnd(x0 - h * p->typical)) / (2 * h);
     };
     const double coarse = slope(kRelativeStep), fine = slope(0.1 * kRelativeStep);
-    INFO(p->name() << ": d(yaw_end)/d(x) " << coarse << " at the step, " << fine << " at a tenth");
+    const double forward = (yawEnd(x0 + kRelativeStep * p->typical) - yawEnd(x0)) / kRelativeStep;
+    INFO(p->name() << ": d(yaw_end)/d(x) " << coarse << " at the step, " << fine << " at a tenth, "
+                   << forward << " forward");
     CHECK(std::abs(coarse) > 1e-3);                            // it does move the heading
     CHECK(std::abs(coarse - fine) < 1e-3 * std::abs(coarse));  // and smoothly: 0.1 % agreement
+    CHECK(std::abs(forward - fine) < kForwardAgreement * std::abs(fine));
   }
 }
 
