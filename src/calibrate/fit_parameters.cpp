@@ -12,6 +12,7 @@ struct FitRow {
   double typical;    // [the entry's unit]
   unsigned needs;
   const char* why;
+  bool mirrored = false;
 };
 
 const FitRow kRows[] = {
@@ -28,7 +29,7 @@ const FitRow kRows[] = {
      "the CoM ahead of the URDF's: the axle loads, so where the robot pivots and the effective "
      "track the wheel speeds turn it with (analytic/skid_solution.h)"},
     {"robot.com_offset_y_m", 0.05, kMotion,
-     "the CoM to the left of the URDF's: the side loads, so the pivot's sideways shift"},
+     "the CoM to the left of the URDF's: the side loads, so the pivot's sideways shift", true},
     {"robot.payload_kg", 10.0, kCurrents, "mass and inertia: the torque to accelerate and to turn"},
     {"robot.motor_params.gear_efficiency", 0.7, kCurrents,
      "the torque per ampere (Kt held: Ke = Kt/eta)"},
@@ -48,7 +49,7 @@ std::vector<FitParameter> build() {
     if (!e.fittable || !e.assign || !e.value || !e.range)
       throw std::logic_error(std::string("calibrate: '") + r.name +
                              "' is not a fittable number of the parameter registry");
-    out.push_back({&e, r.typical, r.needs, r.why});
+    out.push_back({&e, r.typical, r.needs, r.why, r.mirrored});
   }
   for (const ParamEntry& e : paramRegistry())
     if (e.fittable &&

@@ -30,6 +30,10 @@ struct FitParameter {
   double typical;   // [unit] the search runs in θ/typical: a step of 1 is a change of this size
   unsigned needs;   // Evidence bits, all required
   const char* why;  // what it changes in a replay, and why it needs what it needs
+  // The robot at −θ is the mirror image of the robot at θ (a sideways CoM offset): a log of a
+  // symmetric robot leaves θ = 0 a stationary point, where a one-sided difference's error
+  // (h/2 of the curvature) would be the whole slope. The fit differences it centrally.
+  bool mirrored;
   const std::string& name() const { return entry->name; }
   const std::string& unit() const { return entry->unit; }
   const Range& range() const { return *entry->range; }

@@ -21,7 +21,8 @@ namespace {
 // the same points (the current one and its forward-difference neighbours, then the step's
 // candidate), and trialConfig lumps the robot again (the extended model's Coulomb tables), which
 // costs more than replaying a short segment. The last few points are kept (n + 1 are in use at
-// a time, n parameters); a point the robot cannot be is kept as refused. Shared by the threads.
+// a time, n parameters, one more per mirrored one); a point the robot cannot be is kept as refused.
+// Shared by the threads.
 class TrialConfigs {
  public:
   TrialConfigs(const Scenario& sc, const std::vector<const FitParameter*>& params)
@@ -59,14 +60,44 @@ struct Setup {
   TrialConfigs& trials;
 };
 
-// One segment's residuals at scaled values x[i][0] = θ_i/typical_i.
-class SegmentCost {
+// One segment's residuals at scaled values x[i][0] = θ_i/typical_i, and their derivatives by
+// differences at kRelativeStep·|x| (kRelativeStep at 0), as Ceres' numeric differences step:
+// forward, one replay of the segment per parameter; central for a mirrored parameter.
+class SegmentCost : public ceres::DynamicCostFunction {
  public:
   SegmentCost(const Setup& s, const LogSegment& seg, std::vector<const LogQuantity*> q)
-      : s_(s), seg_(seg), q_(std::move(q)) {}
-  bool operator()(double const* const* x, double* residuals) const {
-    std::vector<double> v(s_.params.size());
-    for (size_t i = 0; i < v.size(); ++i) v[i] = x[i][0] * s_.params[i]->typical;
+      : s_(s), seg_(seg), q_(std::move(q)) {
+    for (size_t i = 0; i < s_.params.size(); ++i) AddParameterBlock(1);
+    SetNumResiduals(count());
+  }
+  bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
+    std::vector<double> at(s_.params.size());
+    for (size_t i = 0; i < at.size(); ++i) at[i] = x[i][0];
+    if (!residualsAt(at, residuals)) return false;
+    if (!jacobians) return true;
+    std::vector<double> up(static_cast<size_t>(count())), down(up.size());
+    for (size_t i = 0; i < at.size(); ++i) {
+      if (!jacobians[i]) continue;
+      const double h = at[i] == 0 ? kRelativeStep : kRelativeStep * std::abs(at[i]);
+      const bool central = s_.params[i]->mirrored;
+      std::vector<double> shifted = at;
+      shifted[i] = at[i] + h;
+      if (!residualsAt(shifted, up.data())) return false;
+      shifted[i] = at[i] - h;
+      if (central && !residualsAt(shifted, down.data())) return false;
+      const double* low = central ? down.data() : residuals;
+      const double span = central ? 2 * h : h;
+      for (int r = 0; r < count(); ++r) jacobians[i][r] = (up[size_t(r)] - low[r]) / span;
+    }
+    return true;
+  }
+  int count() const { return int(q_.size() * seg_.size()); }
+  const std::vector<const LogQuantity*>& quantities() const { return q_; }
+
+ private:
+  bool residualsAt(const std::vector<double>& x, double* residuals) const {
+    std::vector<double> v(x.size());
+    for (size_t i = 0; i < v.size(); ++i) v[i] = x[i] * s_.params[i]->typical;
     const std::shared_ptr<const RunConfig> cfg = s_.trials.at(v);
     if (!cfg) return false;  // a trial the robot cannot be: step refused
     try {
@@ -75,10 +106,7 @@ class SegmentCost {
       return false;  // the model has no answer there (its Coulomb solution failed): step refused
     }
   }
-  int count() const { return int(q_.size() * seg_.size()); }
-  const std::vector<const LogQuantity*>& quantities() const { return q_; }
 
- private:
   const Setup& s_;
   const LogSegment& seg_;
   std::vector<const LogQuantity*> q_;
@@ -252,30 +280,25 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
   const RunConfig initial_cfg = trialConfig(sc, params, initial);
   std::vector<double*> blocks;
   for (double& xi : p.x) blocks.push_back(&xi);
-  ceres::NumericDiffOptions nd;
-  nd.relative_step_size = kRelativeStep;
   for (const LogSegment& seg : segments) {
     const ReplayTrace first = replay(initial_cfg, seg);
     rep.saturated_segments += first.saturated;
-    auto* functor = new SegmentCost(setup, seg, comparedQuantities(seg, first));
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::FORWARD>(
-        functor, ceres::TAKE_OWNERSHIP, nd);
-    for (int i = 0; i < n; ++i) cost->AddParameterBlock(1);
-    cost->SetNumResiduals(functor->count());
-    rep.residuals += functor->count();
-    p.costs.push_back(functor);
+    auto* cost = new SegmentCost(setup, seg, comparedQuantities(seg, first));
+    rep.residuals += cost->count();
+    p.costs.push_back(cost);
     p.blocks.push_back(p.problem.AddResidualBlock(cost, nullptr, blocks));
   }
-  // The upper bound, moved inside the range by the differencing step: Ceres' forward differences
-  // at a value on it would ask for a trial above it, which the registry refuses, and a Jacobian
-  // that cannot be evaluated ends the solve (Ceres steps up by kRelativeStep·|x|, kRelativeStep at
-  // 0). Forward differences never step below the value: the lower bound is the range's own, moved
-  // inside only when the range excludes it.
+  // The bounds, moved inside the range by the differencing step: a difference at a value on a
+  // bound would ask for a trial outside it, which the registry refuses, and a Jacobian that
+  // cannot be evaluated ends the solve (SegmentCost steps by kRelativeStep·|x|, kRelativeStep at
+  // 0). Forward differences never step below the value: the lower bound is the range's own,
+  // moved inside only for a mirrored parameter or a range that excludes it.
   const auto inside = [](double b) { return kRelativeStep * (std::abs(b) + 1); };
   for (int i = 0; i < n; ++i) {
     const Range& r = params[i]->range();
     const double lo = r.min / params[i]->typical, hi = r.max / params[i]->typical;
-    p.problem.SetParameterLowerBound(&p.x[i], 0, r.min_excluded ? lo + inside(lo) : lo);
+    const bool below = params[i]->mirrored || r.min_excluded;
+    p.problem.SetParameterLowerBound(&p.x[i], 0, below ? lo + inside(lo) : lo);
     p.problem.SetParameterUpperBound(&p.x[i], 0, hi - inside(hi));
   }
   const ResidualStats before = residualStats(p, segments);

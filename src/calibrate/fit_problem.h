@@ -1,9 +1,9 @@
 // The calibration's least-squares problem: the scenario's run configuration with trial values of
 // the chosen parameters (fit_parameters.h), each log segment replayed on it, the residuals
 // (log_residuals.h) minimised by Ceres Solver. One residual block per segment (Ceres evaluates
-// them on its threads), derivatives by forward differences in the scaled parameters, bounds from
-// the parameters' ranges. After the solve: which parameters the log determines, their standard
-// errors (ceres::Covariance) and correlations.
+// them on its threads), derivatives by forward differences in the scaled parameters (central for a
+// mirrored one), bounds from the parameters' ranges. After the solve: which parameters the log
+// determines, their standard errors (ceres::Covariance) and correlations.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,7 +26,8 @@ using SegmentReplay = std::function<ReplayTrace(const RunConfig&, const LogSegme
 // the replay's stick-slip switches are smoothed by the wheel-speed loop, so a step this size
 // crosses none of them in a steady window (tests/calibrate/test_fit.cpp: central differences at
 // this step and a tenth of it agree to 0.1 %, forward differences at this step with them to 1 %).
-// Forward, not central: n + 1 replays of the log per Jacobian instead of 2n + 1.
+// Forward, not central: n + 1 replays of the log per Jacobian instead of 2n + 1 (central only
+// for a mirrored parameter, fit_parameters.h, where the forward error is the whole slope).
 constexpr double kRelativeStep = 1e-3;
 // A parameter whose whole-log sensitivity |∂r/∂(θ/typical)| is below this (in noise units) moves
 // no residual by a thousandth of its noise when it changes by its typical size: the log does not
