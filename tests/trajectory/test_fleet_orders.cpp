@@ -3,34 +3,20 @@
 // their type.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "../io/temp_dir.h"
 #include "common/input_error.h"
 #include "io/vda5050_order.h"
+#include "route_test_files.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
 #include "trajectory/mission_profile.h"
 
 using namespace amr;
+using namespace amr::test;
 
 namespace {
-const std::string kWorlds = AMRTWIN_SOURCE_DIR "/worlds/";
-const std::string kOrder = kWorlds + "orders/route_serpentine.json";
-// Midpoint integration of (1)-(3) at 0.1 ms along an exact piecewise profile (as test_route.cpp).
-constexpr double kClosure_m = 1e-6;
-constexpr double kHeadingClosure_rad = 1e-7;
-// Times of a profile built from closed forms: rounding only.
-constexpr double kClosedForm = 1e-12;
 const MotionLimits kLimits{0.3, 0.3, 2.7, 4.0};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 double headingError(double a, double b) { return std::remainder(a - b, 2 * M_PI); }
 

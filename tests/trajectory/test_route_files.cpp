@@ -2,36 +2,19 @@
 // limits, headings at waypoints, and bad orders refused with the field named.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "../io/temp_dir.h"
 #include "common/input_error.h"
 #include "io/vda5050_order.h"
 #include "io/waypoint_csv.h"
+#include "route_test_files.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
 
 using namespace amr;
+using namespace amr::test;
 
 namespace {
-const std::string kWorlds = AMRTWIN_SOURCE_DIR "/worlds/";
-const std::string kOrder = kWorlds + "orders/route_serpentine.json";
-// Midpoint integration of (1)-(3) at 0.1 ms along an exact piecewise profile (as test_route.cpp).
-constexpr double kClosure_m = 1e-6;
-// The same integration's heading: the midpoint rule errs by up to α·dt²/8 (5e-9 rad at 4 rad/s²,
-// 0.1 ms) at each piece boundary inside a step; about 20 boundaries.
-constexpr double kHeadingClosure_rad = 1e-7;
-// Speeds and times of a profile built from closed forms (d/v + v/a, √(a·d)): rounding only.
-constexpr double kClosedForm = 1e-12;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Bit-identical: every piece, every event.
 void requireSameProfile(const Profile& a, const Profile& b) {
   REQUIRE(a.pieces().size() == b.pieces().size());
