@@ -146,6 +146,7 @@ endif()
 
 add_library(amrtwin_io STATIC
   src/scenario/scenario_loader.cpp
+  src/scenario/scenario_resolve.cpp
   src/scenario/run_checks.cpp
   src/scenario/scenario_inputs.cpp
   src/scenario/param_registry.cpp

@@ -36,6 +36,7 @@ add_executable(amrtwin_tests
   physics/test_physics_accuracy.cpp
   physics/test_multibody_mobility.cpp
   sweep/test_sweep.cpp
+  scenario/test_resolve.cpp
   experiments/test_paper_experiments.cpp
   battery/test_battery.cpp
   report/test_diff_drive_yaml.cpp

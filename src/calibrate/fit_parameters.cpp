@@ -108,9 +108,10 @@ std::string notApplicable(const Scenario& sc, const FitParameter& p) {
 
 RunConfig trialConfig(const Scenario& sc, const std::vector<const FitParameter*>& params,
                       const std::vector<double>& values) {
-  Scenario t = sc;
+  // The trial's values in the scenario's spec, resolved again as the loader resolves it.
+  ScenarioSpec t = caseSpec(sc);
   for (size_t i = 0; i < params.size(); ++i) params[i]->entry->assign(t, values[i]);
-  return std::move(t.run);
+  return resolve(t).run;
 }
 
 }  // namespace amr

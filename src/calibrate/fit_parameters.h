@@ -3,8 +3,8 @@
 // written back into a scenario, calibrated.yaml), its unit, its range, what the scenario must have
 // for it and how a value is set with everything derived from it. What a fit adds is kept here,
 // keyed by the registry name: the size that scales its search and what a log must measure for it
-// to change the replay at all. A trial sets its values on a copy of the scenario through the
-// registry (the robot's adjustments lumped again, as the loader does).
+// to change the replay at all. A trial sets its values in a copy of the scenario's spec through
+// the registry and resolves it, as the loader does.
 #pragma once
 
 #include <string>
@@ -53,7 +53,8 @@ double scenarioValue(const Scenario& sc, const FitParameter& p);
 // ellipse law).
 std::string notApplicable(const Scenario& sc, const FitParameter& p);
 
-// The run configuration with `values[i]` for `params[i]`, lumped again.
+// The run configuration with `values[i]` for `params[i]`: set in the scenario's spec through the
+// registry entries and resolved again, as a sweep case is (scenario/scenario.h: caseSpec).
 RunConfig trialConfig(const Scenario& sc, const std::vector<const FitParameter*>& params,
                       const std::vector<double>& values);
 

@@ -17,8 +17,8 @@ namespace {
 
 using Get = double (*)(const Scenario&);
 using Name = std::string (*)(const Scenario&);
-using Set = void (*)(Scenario&, double);
-using Has = bool (*)(const Scenario&);
+using Set = void (*)(ScenarioSpec&, double);
+using Has = bool (*)(const ScenarioSpec&);
 
 // An entry under construction: each step returns the entry with one more property.
 struct Entry {
@@ -120,25 +120,15 @@ std::vector<std::string> batteryChoices() {
 }
 
 // A sweep's battery.preset value is the preset's index in batteryPresetNames(): the pack is
-// loaded whole, at the scenario's initial state of charge, and is the driver's supply.
-void assignPreset(Scenario& sc, double index) {
+// loaded whole, at the scenario's initial state of charge.
+void assignPreset(ScenarioSpec& sc, double index) {
+  BatteryParams& battery = sc.given_run.battery.model;
   const auto names = batteryPresetNames();
-  const double soc = sc.run.battery.model.ideal ? 1.0 : sc.run.battery.model.initial_soc;
+  const double soc = battery.ideal ? 1.0 : battery.initial_soc;
   sc.battery_path = batteryPresetPath(names[static_cast<size_t>(index)]);
-  sc.run.battery.model = loadBatteryFile(sc.battery_path);
-  sc.run.battery.model.initial_soc = soc;
-  sc.run.driver.supply_V = sc.run.battery.model.ocv(soc);
+  battery = loadBatteryFile(sc.battery_path);
+  battery.initial_soc = soc;
 }
-
-// A robot adjustment (model/robot_adjustments.h) set, and the robot built again from the URDF's
-// description as the loader builds it.
-void adjustRobot(Scenario& sc, double& field, double x) {
-  field = x;
-  sc.run.robot = buildRobotModel(adjustedDescription(sc.urdf_description, sc.robot_adjustments));
-}
-
-// Kt = η·Ke at the output shaft: a torque constant set with η kept.
-void setTorqueConstant(MotorParams& m, double kt) { m.Ke_V_s_per_rad = kt / m.efficiency; }
 
 std::vector<ParamEntry> build() {
   const std::string kDerivedGain = "derived from the motor and the wheel (control/derived_gains.h)";
@@ -160,55 +150,46 @@ std::vector<ParamEntry> build() {
           "robot.payload_kg", limits::kPayload_kg,
           [](const Scenario& s) { return s.robot_adjustments.payload_kg; },
           "a load on the root link, spread like its own mass")
-          .sweep({"payload"},
-                 [](Scenario& s, double x) { adjustRobot(s, s.robot_adjustments.payload_kg, x); })
+          .sweep({"payload"}, [](ScenarioSpec& s, double x) { s.robot_adjustments.payload_kg = x; })
           .fit(),
       number(
           "robot.com_offset_x_m", limits::kComOffset_m,
           [](const Scenario& s) { return s.robot_adjustments.com_offset_x_m; },
           "the root link's CoM moved forward of the URDF's")
-          .fit(
-              [](Scenario& s, double x) { adjustRobot(s, s.robot_adjustments.com_offset_x_m, x); }),
+          .fit([](ScenarioSpec& s, double x) { s.robot_adjustments.com_offset_x_m = x; }),
       number(
           "robot.com_offset_y_m", limits::kComOffset_m,
           [](const Scenario& s) { return s.robot_adjustments.com_offset_y_m; },
           "the root link's CoM moved left of the URDF's")
-          .fit(
-              [](Scenario& s, double x) { adjustRobot(s, s.robot_adjustments.com_offset_y_m, x); }),
+          .fit([](ScenarioSpec& s, double x) { s.robot_adjustments.com_offset_y_m = x; }),
       number(
           "robot.wheel_radius_scale", limits::kWheelRadiusScale,
           [](const Scenario& s) { return s.robot_adjustments.wheel_radius_scale; },
           "every wheel's collision radius times this (the rolling radius)")
-          .fit([](Scenario& s, double x) {
-            adjustRobot(s, s.robot_adjustments.wheel_radius_scale, x);
-          }),
+          .fit([](ScenarioSpec& s, double x) { s.robot_adjustments.wheel_radius_scale = x; }),
       // robot.motor_params: replacing what the motor datasheet's derivation gives
       number(
           "robot.motor_params.winding_resistance_ohm", limits::kArmatureResistance_ohm,
           [](const Scenario& s) { return s.run.motor.Ra_ohm; }, "armature resistance")
-          .fit([](Scenario& s, double x) { s.run.motor.Ra_ohm = x; })
+          .fit([](ScenarioSpec& s, double x) { s.motor_params.Ra_ohm = x; })
           .unless(kDatasheet),
       number(
           "robot.motor_params.torque_constant_Nm_per_A", limits::kTorqueConstant_Nm_per_A,
           [](const Scenario& s) { return s.run.motor.Kt_Nm_per_A(); },
           "torque constant at the output shaft (η·Ke; a fit keeps η, sets Ke)")
-          .fit([](Scenario& s, double x) { setTorqueConstant(s.run.motor, x); })
+          .fit([](ScenarioSpec& s, double x) { s.motor_params.torque_constant_Nm_per_A = x; })
           .unless(kDatasheet),
       number(
           "robot.motor_params.gear_efficiency", limits::kGearboxEfficiency,
           [](const Scenario& s) { return s.run.motor.efficiency; },
           "the gearbox's efficiency η (a fit keeps Kt: Ke = Kt/η)")
-          .fit([](Scenario& s, double x) {
-            const double kt = s.run.motor.Kt_Nm_per_A();
-            s.run.motor.efficiency = x;
-            setTorqueConstant(s.run.motor, kt);
-          })
+          .fit([](ScenarioSpec& s, double x) { s.motor_params.gear_efficiency = x; })
           .unless(kDatasheet),
       number(
           "robot.motor_params.friction_torque_Nm", limits::kFrictionTorque_Nm,
           [](const Scenario& s) { return s.run.motor.friction_torque_Nm; },
           "no-load friction at the output shaft (Kt·I0)")
-          .fit([](Scenario& s, double x) { s.run.motor.friction_torque_Nm = x; })
+          .fit([](ScenarioSpec& s, double x) { s.motor_params.friction_torque_Nm = x; })
           .unless(kDatasheet),
       list("robot.wheel_joints", "", nullptr, "the wheels' joint names",
            "found by their round collisions"),
@@ -220,13 +201,13 @@ std::vector<ParamEntry> build() {
           [](const Scenario& s) { return s.run.floor.lateral_friction; },
           "the floor's Coulomb coefficient (a factor of each link's pair)")
           .sweep({"floor_friction"},
-                 [](Scenario& s, double x) { s.run.floor.lateral_friction = x; })
+                 [](ScenarioSpec& s, double x) { s.given_run.floor.lateral_friction = x; })
           .fit(),
       number(
           "floor.rolling_friction_m", limits::kFrictionLength_m,
           [](const Scenario& s) { return s.run.floor.rolling_friction_m; },
           "rolling resistance as a length (μr·R), scaled by the link's μ")
-          .fit([](Scenario& s, double x) { s.run.floor.rolling_friction_m = x; }),
+          .fit([](ScenarioSpec& s, double x) { s.given_run.floor.rolling_friction_m = x; }),
       number(
           "floor.grade_percent", limits::kGrade_percent,
           [](const Scenario& s) { return 100 * std::tan(s.run.floor.grade_rad); },
@@ -250,15 +231,15 @@ std::vector<ParamEntry> build() {
           "route.corner_radius_m", limits::kCornerRadius_m,
           [](const Scenario& s) { return s.route.corner_radius_m; },
           "the radius of a smooth corner's arc")
-          .sweep({"corner_radius"}, [](Scenario& s, double x) { s.route.corner_radius_m = x; })
-          .needs([](const Scenario& s) { return s.route.strategy == Strategy::Smooth; },
+          .sweep({"corner_radius"}, [](ScenarioSpec& s, double x) { s.route.corner_radius_m = x; })
+          .needs([](const ScenarioSpec& s) { return s.route.strategy == Strategy::Smooth; },
                  "route.strategy", "a smooth route to sweep the corner radius"),
       // limits
       number(
           "limits.v_max_m_s", limits::kSpeed_m_s,
           [](const Scenario& s) { return s.limits.v_max_m_s; }, "the cruise speed")
           .sweep({"cruise_speed", "cruise_speed_m_s"},
-                 [](Scenario& s, double x) { s.limits.v_max_m_s = x; }),
+                 [](ScenarioSpec& s, double x) { s.limits.v_max_m_s = x; }),
       number(
           "limits.a_max_m_s2", limits::kAcceleration_m_s2,
           [](const Scenario& s) { return s.limits.a_max_m_s2; }, "the acceleration"),
@@ -299,9 +280,9 @@ std::vector<ParamEntry> build() {
           [](const Scenario& s) { return s.run.battery.model.capacity_Ah; },
           "the pack's capacity, its resistances kept")
           .sweep({"battery_capacity", "battery_capacity_Ah"},
-                 [](Scenario& s, double x) { s.run.battery.model.capacity_Ah = x; })
+                 [](ScenarioSpec& s, double x) { s.given_run.battery.model.capacity_Ah = x; })
           .fit()
-          .needs([](const Scenario& s) { return !s.run.battery.model.ideal; }, "battery",
+          .needs([](const ScenarioSpec& s) { return !s.given_run.battery.model.ideal; }, "battery",
                  "a battery model (battery: PRESET)")
           .unless(kFromPreset),
       number(
@@ -321,8 +302,8 @@ std::vector<ParamEntry> build() {
           "battery.R0_ohm", limits::kPackResistance_ohm,
           [](const Scenario& s) { return s.run.battery.model.R0_ohm; },
           "the pack's series resistance")
-          .fit([](Scenario& s, double x) { s.run.battery.model.R0_ohm = x; })
-          .needs([](const Scenario& s) { return !s.run.battery.model.ideal; }, "battery",
+          .fit([](ScenarioSpec& s, double x) { s.given_run.battery.model.R0_ohm = x; })
+          .needs([](const ScenarioSpec& s) { return !s.given_run.battery.model.ideal; }, "battery",
                  "a battery model (battery: PRESET)")
           .unless(kFromPreset),
       number(
@@ -347,8 +328,8 @@ std::vector<ParamEntry> build() {
           [](const Scenario& s) { return s.run.mission.standby_W; },
           "the electronics, drawn all the time")
           .sweep({"standby", "standby_W"},
-                 [](Scenario& s, double x) { s.run.mission.standby_W = x; })
-          .needs([](const Scenario& s) { return s.run.mission.enabled; }, "mission",
+                 [](ScenarioSpec& s, double x) { s.given_run.mission.standby_W = x; })
+          .needs([](const ScenarioSpec& s) { return s.given_run.mission.enabled; }, "mission",
                  "a mission: section to sweep standby_W"),
       number(
           "mission.max_duration_s", limits::kShift_s,
@@ -403,9 +384,15 @@ std::vector<ParamEntry> build() {
           "physics.longitudinal_friction_ratio", limits::kLongitudinalFrictionRatio,
           [](const Scenario& s) { return s.run.physics.longitudinal_friction_ratio; },
           "ellipse only: μ_long/μ_lat")
-          .fit([](Scenario& s, double x) { useEllipse(s.run.physics, x); })
-          .needs([](const Scenario& s) { return s.run.physics.contact_law != ContactLaw::Pyramid; },
-                 "physics.contact_law", "circle or ellipse (the pyramid law grips alike both ways)")
+          .fit([](ScenarioSpec& s, double x) {
+            useEllipse(s.given_run.physics, x);
+            s.given.contact_law = true;  // the fit's, not the URDF's μ1/μ2
+          })
+          .needs(
+              [](const ScenarioSpec& s) {
+                return s.given_run.physics.contact_law != ContactLaw::Pyramid;
+              },
+              "physics.contact_law", "circle or ellipse (the pyramid law grips alike both ways)")
           .except("the URDF's gazebo mu1/mu2"),
       number(
           "physics.contact_stiffness_N_per_m", limits::kContactStiffness_N_per_m,

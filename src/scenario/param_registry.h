@@ -15,6 +15,7 @@
 namespace amr {
 
 struct Scenario;
+struct ScenarioSpec;
 
 enum class ParamKind {
   Number,   // a real number in `unit`
@@ -43,11 +44,12 @@ struct ParamEntry {
   // Choice, Flag: the name a scenario holds.
   std::string (*text)(const Scenario&) = nullptr;
   // Sweepable or fittable: sets the value (in the YAML's unit, checked against `range` first by
-  // the caller) with everything derived from it; nullptr for the rest.
-  void (*assign)(Scenario&, double) = nullptr;
+  // the caller) in a scenario's spec, which resolve() then derives the rest from
+  // (scenario/scenario.h); nullptr for the rest.
+  void (*assign)(ScenarioSpec&, double) = nullptr;
   // A sweep or fit needs the scenario to have this: `requires_field` names the scenario key that
   // provides it and `requires_what` what it must be; `requirement(sc)` false refuses the value.
-  bool (*requirement)(const Scenario&) = nullptr;
+  bool (*requirement)(const ScenarioSpec&) = nullptr;
   std::string requires_field, requires_what;
   std::vector<std::string> aliases;  // other names --param accepts (today's short names)
   bool sweepable = false;            // amrtwin sweep --param

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/yaml_reader.h"
-#include "sim/run_config.h"
+#include "scenario/scenario_spec.h"
 #include "urdf/urdf_loader.h"
 
 namespace amr {
@@ -15,7 +15,8 @@ namespace amr {
 UrdfOptions urdfOptions(const YamlMap& robot, const std::string& scenario_file);
 
 // The wheels' <contact> stiffness and damping (when both given) and gazebo's μ1/μ2 ratio (as the
-// ellipse law) for the settings `physics` does not set; a note in the robot's description each.
-void applyRobotContact(RobotModel& robot, const YamlMap& physics, RunConfig& run);
+// ellipse law) for the settings the scenario does not give; a note in the robot's description
+// each.
+void applyRobotContact(RobotModel& robot, const GivenKeys& given, PhysicsSettings& physics);
 
 }  // namespace amr

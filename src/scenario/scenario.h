@@ -36,38 +36,29 @@
 #include <vector>
 
 #include "io/embedded.h"
-#include "model/robot_adjustments.h"
 #include "motor/datasheet.h"
-#include "scenario/picture_options.h"
-#include "sim/run_config.h"
-#include "trajectory/route.h"
+#include "scenario/scenario_spec.h"
 
 namespace amr {
 
-// How a scenario is read: the command line's say over the checks.
-struct LoadOptions {
-  bool allow_large = false;  // --allow-large: work bounds limits::kLargeWorkFactor times larger
-};
-
-struct Scenario {
-  std::string source;  // the file
-  std::string urdf_path, motor_path;
-  std::string battery_path;  // the battery preset or file ("" for the ideal battery)
-  RunConfig run;
-  Route route;
-  MotionLimits limits;
-  MotorDatasheet datasheet;
+// A scenario resolved from its spec (scenario/scenario_spec.h, the values as the file gives them
+// and where they came from) into everything a run needs.
+struct Scenario : ScenarioSpec {
+  RunConfig run;  // resolved: the robot, the motor, the supply, the gains, the profile, the start
   MotorDerivation motor_derivation;
-  // The robot as its URDF describes it and what the scenario changes of it (run.robot is the
-  // result): a calibration applies its trial values to these (src/calibrate/).
-  RobotDescription urdf_description;
-  RobotAdjustments robot_adjustments;
-  PictureOptions pictures;
-  LoadOptions options;  // what it was read under; a sweep checks its cases under the same
   // Values the scenario left out that were derived rather than defaulted (for the summary):
   // driver.supply_V from the motor's rated voltage, the wheel PI gains (control/derived_gains.h).
   std::vector<std::string> derived_defaults;
 };
+
+// The one resolver: the spec's derived values computed and the load-time checks run
+// (scenario/run_checks.h) at the spec's sites. Throws InputError.
+Scenario resolve(const ScenarioSpec& spec);
+// The file's keys read and range-checked, and the files it names read, at their lines.
+ScenarioSpec readScenarioSpec(const TextFile& f, const LoadOptions& options = {});
+// The spec a sweep case or a calibration trial edits and resolves again: the scenario's own, with
+// its controller's gains as resolved (a case varies the robot, not its controller's tuning).
+ScenarioSpec caseSpec(const Scenario& base);
 
 // The file shipped inside the binary that a bare `amrtwin run` uses, and the default robot.
 constexpr const char* kDefaultScenario = "<embedded>/worlds/square_sharp_corners.yaml";

@@ -50,14 +50,13 @@ UrdfOptions urdfOptions(const YamlMap& robot, const std::string& scenario_file) 
   return o;
 }
 
-void applyRobotContact(RobotModel& robot, const YamlMap& physics, RunConfig& run) {
+void applyRobotContact(RobotModel& robot, const GivenKeys& given, PhysicsSettings& physics) {
   const ContactParams& c = robot.wheel_contact;
   std::vector<std::string>& notes = robot.description.notes;
   if (c.stiffness_N_per_m > 0 && c.damping_N_s_per_m > 0) {
-    const bool k_set = physics.has("contact_stiffness_N_per_m"),
-               c_set = physics.has("contact_damping_N_s_per_m");
-    if (!k_set) run.physics.contact_stiffness_N_per_m = c.stiffness_N_per_m;
-    if (!c_set) run.physics.contact_damping_N_s_per_m = c.damping_N_s_per_m;
+    const bool k_set = given.contact_stiffness, c_set = given.contact_damping;
+    if (!k_set) physics.contact_stiffness_N_per_m = c.stiffness_N_per_m;
+    if (!c_set) physics.contact_damping_N_s_per_m = c.damping_N_s_per_m;
     notes.push_back(
         std::string("wheel contact stiffness and damping: ") +
         (k_set || c_set ? "the scenario's physics section overrides the URDF's " : "the URDF's ") +
@@ -66,13 +65,13 @@ void applyRobotContact(RobotModel& robot, const YamlMap& physics, RunConfig& run
   }
   if (c.longitudinal_friction_ratio != 1.0) {
     const std::string ratio = "gazebo mu1/mu2 = " + showNumber(c.longitudinal_friction_ratio);
-    if (physics.has("contact_law")) {
+    if (given.contact_law) {
       notes.push_back(ratio + " not used: the scenario sets physics.contact_law");
     } else {
       requireInRange(c.longitudinal_friction_ratio,
                      {robot.description.source, 0, "gazebo <mu1>/<mu2>"},
                      limits::kLongitudinalFrictionRatio);
-      useEllipse(run.physics, c.longitudinal_friction_ratio);
+      useEllipse(physics, c.longitudinal_friction_ratio);
       notes.push_back(ratio + ": the ellipse contact law with longitudinal_friction_ratio " +
                       showNumber(c.longitudinal_friction_ratio) + " (mu1 along the wheel)");
     }

@@ -85,18 +85,6 @@ const char* wheelName(int wheel) {
   return kNames[wheel];
 }
 
-double commandedDistance_m(const Profile& profile) {
-  double d = 0;
-  for (const ProfilePiece& p : profile.pieces()) {
-    const double v1 = p.v0_m_s + p.a_m_s2 * p.duration_s;
-    if (p.v0_m_s * v1 >= 0)
-      d += 0.5 * std::abs(p.v0_m_s + v1) * p.duration_s;
-    else  // v changes sign inside the piece: two triangles
-      d += 0.5 * (p.v0_m_s * p.v0_m_s + v1 * v1) / std::abs(p.a_m_s2);
-  }
-  return d;
-}
-
 // For a run that saturated although motor sizing passed: what the plan asked when it first did,
 // and which of it the sizing cases (one peak at a time, the extended model's steady torques) did
 // not see. "" when sizing found the motor undersized (the run was warned of it before it ran).

@@ -60,9 +60,6 @@ struct RunWarning {
 
 const char* wheelName(int wheel);  // "front_left", ... (robot_model.h's order)
 
-// [m] ∫|v| dt of the commanded profile, exact for its constant-acceleration pieces.
-double commandedDistance_m(const Profile& profile);
-
 // Fills r.commanded_*, and r.warnings and r.notes from r's saturation, battery, end pose, end
 // speeds and arrival.
 void judgeRun(const RunConfig& cfg, BackendResult& r);

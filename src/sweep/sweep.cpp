@@ -133,26 +133,24 @@ Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, con
     values +=
         (i ? ", " : "") + axes[i].param->name + " = " + axisValueText(*axes[i].param, c.values[i]);
   const InputLocation swept{"--values", 0, "case " + std::to_string(c.index) + " (" + values + ")"};
-  // Each value through its registry entry: the scenario's requirement, the key's range.
-  Scenario sc = base;
+  // Each value through its registry entry (the scenario's requirement, the key's range) into the
+  // scenario's spec, resolved again: the load-time checks at the swept values.
+  ScenarioSpec spec = caseSpec(base);
   for (size_t i = 0; i < axes.size(); ++i) {
     const ParamEntry& p = *axes[i].param;
-    if (p.requirement && !p.requirement(sc))
+    if (p.requirement && !p.requirement(spec))
       throw InputError({base.source, 0, p.requires_field}, p.requires_what);
     const Range index{0, static_cast<double>(p.choices.size()) - 1, "",
                       "the index of one of the choices"};
-    p.assign(sc, p.kind == ParamKind::Choice ? requireIntegerInRange(c.values[i], swept, index)
-                                             : requireInRange(c.values[i], swept, *p.range));
+    p.assign(spec, p.kind == ParamKind::Choice ? requireIntegerInRange(c.values[i], swept, index)
+                                               : requireInRange(c.values[i], swept, *p.range));
   }
-  try {
-    sc.run.profile = drivenProfile(sc.route, sc.limits, sc.run.mission.enabled);
-  } catch (const RouteError& e) {
-    throw InputError(swept, "a route the swept limits can drive", e.what());
-  }
-  // The case's profile and robot differ from the scenario's: the load-time checks again.
-  checkRun(sc.run, {swept, swept, swept, swept, swept, swept, swept}, base.options.allow_large);
-  sc.run.name = base.run.name + "#" + std::to_string(c.index);
-  return sc;
+  spec.at = {{swept, swept, swept, swept, swept, swept, swept},
+             swept,
+             {},
+             "a route the swept limits can drive"};
+  spec.given_run.name = base.run.name + "#" + std::to_string(c.index);
+  return resolve(spec);
 }
 
 namespace {
@@ -164,10 +162,7 @@ std::vector<Variant> analyticVariants(const SweepBackends& b) {
 SweepRow runCase(const Scenario& base, const std::vector<SweepAxis>& axes, const SweepCase& c,
                  const SweepBackends& b) {
   const Scenario sc = applyCase(base, axes, c);
-  SweepRow row{c, {}, 0};
-  for (const auto& p : sc.run.profile.pieces())
-    row.path_length_m +=
-        std::abs(p.v0_m_s * p.duration_s + 0.5 * p.a_m_s2 * p.duration_s * p.duration_s);
+  SweepRow row{c, {}, commandedDistance_m(sc.run.profile)};
   RunOptions opt;
   opt.analytic_variants = analyticVariants(b);
   opt.physics = b.physics;

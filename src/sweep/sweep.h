@@ -48,9 +48,9 @@ struct SweepRow {
 std::vector<SweepCase> sweepCases(const std::vector<SweepAxis>& axes);
 std::vector<SweepCase> shardOf(const std::vector<SweepCase>& all, int k, int n);
 
-// The scenario with a case's values applied through their registry entries (each checked
-// against its range and requirement; profile rebuilt, model re-lumped). Throws InputError for a
-// value the scenario cannot take (a corner radius on a sharp route, ...).
+// The scenario with a case's values set in its spec through their registry entries (each checked
+// against its range and requirement) and resolved again (scenario/scenario.h: caseSpec, resolve).
+// Throws InputError for a value the scenario cannot take (a corner radius on a sharp route, ...).
 Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, const SweepCase& c);
 
 struct SweepBackends {

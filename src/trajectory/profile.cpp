@@ -1,6 +1,7 @@
 #include "trajectory/profile.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace amr {
 namespace {
@@ -31,6 +32,18 @@ Command ProfileCursor::at(double t) {
   while (k_ + 1 < ps.size() && t >= ps[k_ + 1].t0_s) ++k_;
   while (k_ > 0 && t < ps[k_].t0_s) --k_;
   return evaluate(ps[k_], t);
+}
+
+double commandedDistance_m(const Profile& profile) {
+  double d = 0;
+  for (const ProfilePiece& p : profile.pieces()) {
+    const double v1 = p.v0_m_s + p.a_m_s2 * p.duration_s;
+    if (p.v0_m_s * v1 >= 0)
+      d += 0.5 * std::abs(p.v0_m_s + v1) * p.duration_s;
+    else  // v changes sign inside the piece: two triangles
+      d += 0.5 * (p.v0_m_s * p.v0_m_s + v1 * v1) / std::abs(p.a_m_s2);
+  }
+  return d;
 }
 
 }  // namespace amr

@@ -42,6 +42,10 @@ class Profile {
   double end_s_ = 0;
 };
 
+// [m] ∫|v| dt of the commanded profile, exact for its constant-acceleration pieces: the path
+// length a run reports and a sweep's table shows.
+double commandedDistance_m(const Profile& profile);
+
 // Walks a profile forward in time in O(1) per call: for the simulation loop.
 class ProfileCursor {
  public:
