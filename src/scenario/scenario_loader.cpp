@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "common/input_limits.h"
 #include "control/derived_gains.h"
@@ -68,6 +70,28 @@ RouteFile routeGeometry(const YamlMap& route, const std::string& scenario_file) 
                     order ? readVda5050Order : readWaypointCsv);
 }
 
+// route.action_durations_s: each action's time at rest by its type; a blocking action whose
+// type is not given takes none, and a note says so.
+void applyActionDurations(const YamlMap& durations, Route& route) {
+  std::map<std::string, double> by_type;
+  for (const std::string& type : durations.keys())
+    by_type[type] = durations.number(type, paramRange("route.action_durations_s"));
+  durations.finish();
+  std::set<std::string> timeless;
+  for (RouteAction& a : route.actions) {
+    const auto it = by_type.find(a.type);
+    if (it != by_type.end())
+      a.duration_s = it->second;
+    else if (a.blocking != ActionBlocking::None)
+      timeless.insert(a.type);
+  }
+  for (const std::string& type : timeless)
+    route.notes.push_back("action '" + type +
+                          "' blocks the robot but is given no time: it takes 0 s here (set "
+                          "route.action_durations_s." +
+                          type + ")");
+}
+
 // robot.motor_params: the datasheet's derived values replaced where given.
 MotorOverrides motorOverrides(const YamlMap& m) {
   MotorOverrides o;
@@ -118,6 +142,9 @@ void readRoute(const YamlMap& y, ScenarioSpec& spec) {
   spec.route = file.route;
   spec.route.strategy = paramEnum(route, "strategy", spec.route.strategy, strategyName);
   spec.route.corner_radius_m = paramNumber(route, "corner_radius_m", spec.route.corner_radius_m);
+  if (route.has("start_heading_deg"))
+    spec.route.start_heading_rad = paramNumber(route, "start_heading_deg") * M_PI / 180;
+  applyActionDurations(route.map("action_durations_s"), spec.route);
   const char* key = route.has("vda5050_order")   ? "vda5050_order"
                     : route.has("waypoints_csv") ? "waypoints_csv"
                                                  : "waypoints_m";

@@ -127,11 +127,13 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
   }
   // A pack that empties before the missions asked are done missed its goal; emptying on a shift
   // asked to run until empty is what was asked (0.1 Ah empties in the third mission).
-  Scenario shift = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/shift_route_sharp.yaml");
+  // A sweep resolves each case from the scenario's spec: the repeat count is set there.
+  ScenarioSpec spec = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/shift_route_sharp.yaml");
   const std::vector<SweepAxis> tiny{{sweepParam("battery_capacity"), {0.1}}};
   for (const int repeat : {0, 5}) {
     INFO("mission.repeat " << repeat);
-    shift.run.mission.repeat = repeat;
+    spec.given_run.mission.repeat = repeat;
+    const Scenario shift = resolve(spec);
     const SweepTable t = sweepTable(
         tiny, runSweep(shift, tiny, sweepCases(tiny), SweepBackends{true, false}, 1, nullptr));
     const int col = t.column("analytic:extended.goal_missed");
@@ -140,7 +142,8 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
     CHECK(t.rows[0][col] == (repeat > 0 ? 1 : 0));
   }
   // A pack too small for one mission: its Wh per metre of a part-mission is no figure to rank.
-  shift.run.mission.repeat = 0;
+  spec.given_run.mission.repeat = 0;
+  const Scenario shift = resolve(spec);
   const std::vector<SweepAxis> none{{sweepParam("battery_capacity"), {0.001}}};
   const SweepTable t = sweepTable(
       none, runSweep(shift, none, sweepCases(none), SweepBackends{true, false}, 1, nullptr));
@@ -151,4 +154,29 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
       "4,2,0,"
       "0\n";
   CHECK(optimumRow(parseSweepCsv(csv, "c"), "x") == 1);  // the lower Wh of case 0 missed its goal
+}
+
+TEST_CASE("an optimum whose lead is below the models' disagreement is within noise") {
+  // Three speeds; physics ranks 0.8 lowest by 0.02 Wh/m over 0.6, but the extended model and
+  // physics differ by 0.05 Wh/m at 0.6: the two cases cannot be told apart. At 1.0 the lead is
+  // 1 Wh/m against a spread of 0.01: distinct.
+  const std::string head =
+      "case,limits.v_max_m_s,path_length_m,analytic:extended.Wh_per_m,physics.Wh_per_m\n";
+  const SweepTable close = parseSweepCsv(head + "0,0.6,4,1.07,1.02\n1,0.8,4,1.0,1.0\n", "c");
+  const OptimumMargin m = optimumMargin(close, "physics");
+  CHECK(m.best == 1);
+  CHECK(m.runner_up == 0);
+  CHECK(m.lead_Wh_per_m == Approx(0.02));
+  CHECK(m.spread_Wh_per_m == Approx(0.05));
+  CHECK(m.compared);
+  CHECK(m.within_noise);
+  const SweepTable clear = parseSweepCsv(head + "0,0.6,4,2.01,2.0\n1,0.8,4,1.0,1.0\n", "d");
+  CHECK_FALSE(optimumMargin(clear, "physics").within_noise);
+  // One backend: nothing to compare with, so no claim either way.
+  const SweepTable alone = parseSweepCsv(
+      "case,limits.v_max_m_s,path_length_m,physics.Wh_per_m\n0,0.6,4,1.02\n1,0.8,4,1\n", "e");
+  CHECK_FALSE(optimumMargin(alone, "physics").compared);
+  CHECK_FALSE(optimumMargin(alone, "physics").within_noise);
+  // A single valid case has no runner-up.
+  CHECK(optimumMargin(parseSweepCsv(head + "0,0.6,4,1,1\n", "f"), "physics").runner_up == -1);
 }
