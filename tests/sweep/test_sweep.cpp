@@ -127,11 +127,13 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
   }
   // A pack that empties before the missions asked are done missed its goal; emptying on a shift
   // asked to run until empty is what was asked (0.1 Ah empties in the third mission).
-  Scenario shift = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/shift_route_sharp.yaml");
+  // A sweep resolves each case from the scenario's spec: the repeat count is set there.
+  ScenarioSpec spec = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/shift_route_sharp.yaml");
   const std::vector<SweepAxis> tiny{{sweepParam("battery_capacity"), {0.1}}};
   for (const int repeat : {0, 5}) {
     INFO("mission.repeat " << repeat);
-    shift.run.mission.repeat = repeat;
+    spec.given_run.mission.repeat = repeat;
+    const Scenario shift = resolve(spec);
     const SweepTable t = sweepTable(
         tiny, runSweep(shift, tiny, sweepCases(tiny), SweepBackends{true, false}, 1, nullptr));
     const int col = t.column("analytic:extended.goal_missed");
@@ -140,7 +142,8 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
     CHECK(t.rows[0][col] == (repeat > 0 ? 1 : 0));
   }
   // A pack too small for one mission: its Wh per metre of a part-mission is no figure to rank.
-  shift.run.mission.repeat = 0;
+  spec.given_run.mission.repeat = 0;
+  const Scenario shift = resolve(spec);
   const std::vector<SweepAxis> none{{sweepParam("battery_capacity"), {0.001}}};
   const SweepTable t = sweepTable(
       none, runSweep(shift, none, sweepCases(none), SweepBackends{true, false}, 1, nullptr));
