@@ -226,6 +226,7 @@ void Vehicle::startPlan() {
   r.corner_radius_m = sc_.route.corner_radius_m;
   const Pose2 here = twin_.pose();
   r.waypoints_m.emplace_back(here.x_m, here.y_m);
+  r.start_heading_rad = here.theta_rad;
   r.headings.push_back(WaypointHeading{here.theta_rad, kHeadingMatch_rad});
   std::vector<Eigen::Vector2d> points;
   for (std::size_t i = next; i < base; ++i) {
