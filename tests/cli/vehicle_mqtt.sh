@@ -59,6 +59,7 @@ matches() {  # file, "a&&b&&c": a line holding every part
 }
 wait_for() {
   local file=$1 what=$2 limit=$3 i
+  [ -z "${VEHICLE_TEST_TRACE:-}" ] || echo "$(date +%T.%N | cut -c1-12) waiting for $what"
   for i in $(seq $((limit * 20))); do
     if matches "$file" "$what"; then return 0; fi
     sleep 0.05
@@ -227,12 +228,12 @@ assert conn[-1] == "OFFLINE" and conn.count("ONLINE") >= 2, conn
 PY
 
 # A broker that is not there: a clear error after the bounded retries, exit 2.
+kill "$broker"
+wait "$broker" 2>/dev/null || true
 status=0
 "$amrtwin" vehicle "$src/worlds/vehicle_serpentine.yaml" --broker "mqtt://127.0.0.1:$port" \
-  --manufacturer amrtwin --serial T2 --connect-attempts 2 >/dev/null 2>"$work/none.err" &
-pids+=("$!")
-kill "$broker"; wait "$broker" 2>/dev/null || true
-wait "${pids[-1]}" || status=$?
+  --manufacturer amrtwin --serial T2 --connect-attempts 2 --duration 5 >/dev/null \
+  2>"$work/none.err" || status=$?
 [ "$status" = 2 ] || { echo "no broker: exit $status, not 2: $(cat "$work/none.err")"; exit 1; }
 grep -q "cannot reach the broker" "$work/none.err" || { echo "no clear error: $(cat "$work/none.err")"; exit 1; }
 echo "vehicle over MQTT: ok"
