@@ -19,7 +19,7 @@ RunConfig twinConfig(RunConfig cfg, TwinBackend backend) {
   cfg.pose_tracking = backend == TwinBackend::Physics;
   // The analytic twin is the extended model (wheel slip, the contact law): the paper's variant
   // turns without lateral friction cost.
-  cfg.analytic.variant = Variant::Extended;
+  cfg.variant = Variant::Extended;
   validate(cfg);
   return cfg;
 }

@@ -133,7 +133,7 @@ TEST_CASE("the shipped order driven as a vehicle costs what amrtwin run says", "
 
   RunConfig cfg = scenario().run;
   cfg.log_time_series = false;
-  cfg.analytic.variant = Variant::Extended;
+  cfg.variant = Variant::Extended;
   const BackendResult run = runAnalytic(cfg);
   const double soc = s["batteryState"]["batteryCharge"].get<double>() / 100.0;
   CHECK(soc < scenario().run.battery.model.initial_soc - 1e-4);  // it did drain
