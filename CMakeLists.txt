@@ -114,9 +114,10 @@ target_link_libraries(amrtwin_replay PUBLIC amrtwin_physics amrtwin_io)
 add_library(amrtwin_skidpad STATIC src/run/skidpad.cpp)
 target_link_libraries(amrtwin_skidpad PUBLIC amrtwin_physics)
 
-# Pictures (snapshots, charts, the HTML report) and mesh files. OFF builds and tests the simulator
-# without OSMesa, PLplot and Assimp: runs write their data only, a mesh collision is refused.
-option(AMRTWIN_PICTURES "snapshots (OSMesa), charts (PLplot) and mesh files (Assimp)" ON)
+# Pictures (snapshots, videos, charts, the HTML report) and mesh files. OFF builds and tests the
+# simulator without OSMesa, FFmpeg, PLplot and Assimp: runs write their data only, a mesh collision
+# is refused.
+option(AMRTWIN_PICTURES "snapshots (OSMesa), videos (FFmpeg), charts (PLplot), meshes (Assimp)" ON)
 
 # Triangle meshes through Assimp: visuals for the renderer, convex hulls of mesh collisions.
 if(AMRTWIN_PICTURES)
@@ -140,8 +141,13 @@ if(AMRTWIN_PICTURES)
   add_library(amrtwin_render STATIC
     src/render/camera.cpp
     src/render/offscreen_renderer.cpp
-    src/render/png_writer.cpp)
+    src/render/png_writer.cpp
+    src/render/bitmap_text.cpp)
   target_link_libraries(amrtwin_render PUBLIC amrtwin_core amrtwin_mesh PRIVATE PkgConfig::OSMESA PNG::PNG)
+  # Videos: FFmpeg's libraries encode the rendered frames (H.264 in MP4, else VP9 in WebM).
+  pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+  add_library(amrtwin_video STATIC src/video/video_encoder.cpp)
+  target_link_libraries(amrtwin_video PUBLIC amrtwin_core PRIVATE PkgConfig::LIBAV)
 endif()
 
 add_library(amrtwin_io STATIC
@@ -199,8 +205,11 @@ if(AMRTWIN_PICTURES)
     src/report/run_folder.cpp
     src/report/sweep_chart.cpp
     src/report/skidpad_chart.cpp
-    src/report/replay_chart.cpp)
-  target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render amrtwin_skidpad
+    src/report/replay_chart.cpp
+    src/report/run_scene.cpp
+    src/report/log_playback.cpp
+    src/report/run_video.cpp)
+  target_link_libraries(amrtwin_report PUBLIC amrtwin_sweep amrtwin_render amrtwin_video amrtwin_skidpad
                         amrtwin_replay PRIVATE PkgConfig::PLPLOT)
 else()
   add_library(amrtwin_report STATIC ${AMRTWIN_RUN_DATA} src/report/run_folder.cpp)

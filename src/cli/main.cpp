@@ -204,6 +204,8 @@ int main(int argc, char** argv) {
   run->add_flag("--no-feasibility", no_feasibility,
                 "skip the search for the fastest limits the motors can follow");
   run->add_flag("--no-pictures", no_pictures, "write data only: no snapshots, charts or report");
+  bool no_video = false;
+  run->add_flag("--no-video", no_video, "pictures without the videos (pictures.video false)");
   RunChecks checks;
   run->add_flag("--strict", checks.strict,
                 "exit status 3 when a run saturates a motor, misses its goal or times out");
@@ -339,6 +341,7 @@ int main(int argc, char** argv) {
     if (*calibrate) return amr::cli::calibrateCommand(command);
     if (*merge) return amr::cli::mergeSweepsCommand(shard_files, merged, command);
     pictures.enabled = !no_pictures;
+    pictures.video = !no_video;
     checkPictureFlags(pictures);
     return cmdRun(scenarios, backend, variant, tracking, out, pictures, !no_feasibility, load,
                   command, checks);  // `run`, or none

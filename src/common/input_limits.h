@@ -132,5 +132,7 @@ constexpr Range kCameraDistance_m{0.01, 1e3, "m", "a camera in front of a robot-
 constexpr Range kCameraElevation_deg{1, 89, "deg", "above the floor, not straight overhead"};
 constexpr Range kCameraAzimuth_deg{-360, 360, "deg", "a direction about +z"};
 constexpr Range kFieldOfView_deg{5, 160, "deg", "a pinhole camera; beyond 160 it degenerates"};
+// Seconds of the run a second of video: from 100x slow motion to a day in 15 minutes.
+constexpr Range kVideoSpeed{0.01, 1e2, "", "slow motion to a fast replay (a long run is faster)"};
 
 }  // namespace amr::limits

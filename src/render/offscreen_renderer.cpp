@@ -1,5 +1,6 @@
 #include "render/offscreen_renderer.h"
 
+#define GL_GLEXT_PROTOTYPES  // glWindowPos (GL 1.4), which libOSMesa exports
 #include <GL/osmesa.h>
 
 #include <Eigen/Geometry>
@@ -114,7 +115,9 @@ Eigen::Isometry3d isometry(const Pose& p) {
   return X;
 }
 
-void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes) {
+// A solid robot in its visuals' colours, or a ghost: every shape in `tint` (RGBA).
+void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes,
+               const Eigen::Vector4d* tint = nullptr) {
   const RobotDescription& d = robot.description;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() =
@@ -128,13 +131,14 @@ void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes
     for (const Shape& s : l.visuals) {
       glPushMatrix();
       multiply(X_WL * isometry(s.origin));
-      glColor4d(s.rgba[0], s.rgba[1], s.rgba[2], s.rgba[3]);
+      const Eigen::Vector4d rgba = tint ? *tint : s.rgba;
+      glColor4d(rgba[0], rgba[1], rgba[2], rgba[3]);
       switch (s.type) {
         case ShapeType::Box:
           box(s.box_size_m);
           break;
         case ShapeType::Cylinder:
-          cylinder(s.radius_m, s.length_m, s.rgba);
+          cylinder(s.radius_m, s.length_m, rgba);
           break;
         case ShapeType::Sphere:
           sphere(s.radius_m);
@@ -151,13 +155,16 @@ void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes
 void drawFloor(const Scene& scene, double ss) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& w : scene.waypoints_m) c += w / static_cast<double>(scene.waypoints_m.size());
+  if (scene.floor_centre_m) c = *scene.floor_centre_m;
   const double tile = kFloorTile_m, e = scene.floor_extent_m;
   const int n = static_cast<int>(std::ceil(e / tile));
+  // A square's shade by its world grid indices: the same wherever the floor is centred.
+  const int parity = static_cast<int>(std::floor(c.x() / tile) + std::floor(c.y() / tile)) & 1;
   glNormal3d(0, 0, 1);
   glBegin(GL_QUADS);
   for (int i = -n; i < n; ++i)
     for (int j = -n; j < n; ++j) {
-      const double g = ((i + j) & 1) ? 0.80 : 0.86;
+      const double g = ((i + j + parity) & 1) ? 0.80 : 0.86;
       glColor3d(g, g, g * 1.02);
       const double x = std::floor(c.x() / tile) * tile + i * tile,
                    y = std::floor(c.y() / tile) * tile + j * tile;
@@ -257,9 +264,35 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
                 GL_TRUE);  // meshes wound either way are lit on their visible side
   glShadeModel(GL_SMOOTH);
 
-  drawFloor(scene, ss);
-  if (scene.robot)
+  if (!scene.backdrop) {
+    drawFloor(scene, ss);
+  } else {
+    const Image& b = *scene.backdrop;
+    if (b.width != W || b.height != H)
+      throw RenderError("a backdrop of " + std::to_string(b.width) + "x" +
+                        std::to_string(b.height) + " behind a " + std::to_string(W) + "x" +
+                        std::to_string(H) + " frame");
+    glDisable(GL_DEPTH_TEST);  // behind everything, and no depth written
+    glWindowPos2i(0, H);       // the image's rows top down from the buffer's top
+    glPixelZoom(1.0f, -1.0f);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_BYTE, b.rgb.data());
+    glPixelZoom(1.0f, 1.0f);
+    glEnable(GL_DEPTH_TEST);
+  }
+  if (scene.robot) {
     for (const RobotPose& r : scene.robots) drawRobot(*scene.robot, r, impl_->meshes);
+    // Ghosts after the solids, blended over them and the floor, hiding nothing behind them.
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (const GhostRobot& g : scene.ghosts) {
+      const Eigen::Vector4d tint(g.rgb[0], g.rgb[1], g.rgb[2], g.opacity);
+      drawRobot(*scene.robot, g.pose, impl_->meshes, &tint);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
   glFinish();
 
   // Box filter ss×ss blocks, row by row over contiguous memory; GL rows run bottom-up, image rows
@@ -268,6 +301,15 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   img.height = cam.height_px;
   img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
   const size_t src_stride = static_cast<size_t>(W) * 4;
+  if (ss == 1) {  // no filter: each row's RGB of its RGBA
+    for (int y = 0; y < img.height; ++y) {
+      const unsigned char* src = &impl_->buffer[static_cast<size_t>(H - 1 - y) * src_stride];
+      unsigned char* dst = &img.rgb[static_cast<size_t>(y) * img.width * 3];
+      for (int x = 0; x < img.width; ++x)
+        for (int c = 0; c < 3; ++c) dst[3 * x + c] = src[4 * x + c];
+    }
+    return;
+  }
   if (ss == 2) {  // the default: a straight 2×2 average the compiler vectorises
     for (int y = 0; y < img.height; ++y) {
       const unsigned char* r0 = &impl_->buffer[static_cast<size_t>(H - 1 - 2 * y) * src_stride];

@@ -4,10 +4,12 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "model/robot_model.h"
+#include "render/image.h"
 
 namespace amr {
 
@@ -26,12 +28,28 @@ struct RobotPose {
   std::array<double, kWheels> wheel_angle_rad{};  // spin about each axle
 };
 
+// A copy of the robot drawn see-through in one colour, over the solid ones (another backend's
+// robot beside the one shown solid).
+struct GhostRobot {
+  RobotPose pose;
+  Eigen::Vector3d rgb{0.5, 0.5, 0.5};
+  double opacity = 0.35;
+};
+
 struct Scene {
   const RobotModel* robot = nullptr;  // not owned
   std::vector<RobotPose> robots;      // one or more copies of the robot
+  std::vector<GhostRobot> ghosts;
   std::vector<Eigen::Vector2d> waypoints_m;
   std::vector<Polyline> paths;
-  double floor_extent_m = 3.0;  // the floor square's half size around the waypoints' centre
+  double floor_extent_m = 3.0;  // the floor square's half size around its centre
+  // The floor square's centre; unset, the waypoints' centre. Its squares lie on the same grid
+  // wherever it is centred, so a camera that follows the robot can draw only the floor it sees.
+  std::optional<Eigen::Vector2d> floor_centre_m;
+  // Drawn in place of the floor, the paths and the waypoints: a picture of them from the same
+  // camera at the renderer's full (supersampled) size; not owned. A fixed camera's frames then
+  // draw only the robots: the floor of a long route is thousands of squares.
+  const Image* backdrop = nullptr;
 };
 
 }  // namespace amr

@@ -6,71 +6,15 @@
 
 #include "common/interrupt.h"
 #include "render/offscreen_renderer.h"
+#include "report/log_playback.h"
 #include "report/plot.h"
-#include "sim/analytic_backend.h"
-#include "sim/run_accumulator.h"
+#include "report/run_scene.h"
 
 namespace amr {
 namespace {
 
-// The overviews' free border: 0.35 m around the framed points from above (a robot's half-width
-// more than the paths, which are drawn at the robot's centre); 8 % of each half-side in
-// perspective.
-constexpr double kOverviewMargin_m = 0.35;
+// The perspective overview's free border: 8 % of each half-side.
 constexpr double kOverviewMarginFraction = 0.08;
-// A close-up shows the robot's bounding sphere across half the image's shorter half-side: the
-// robot and the floor about a robot length around it (the default robot, r = 0.234 m: 1.15 m).
-constexpr double kCloseUpFill = 0.5;
-
-// The backend whose robot the snapshots show: contact physics if it ran.
-const BackendResult& shownBackend(const ScenarioRun& run) {
-  for (const auto& r : run.results)
-    if (r.id.physics() && !r.id.tracked) return r;
-  return run.results.front();
-}
-
-std::vector<Eigen::Vector2d> pathOf(const BackendResult& r) {
-  std::vector<Eigen::Vector2d> p;
-  for (const auto& row : r.log) p.emplace_back(row.pose.x_m, row.pose.y_m);
-  return p;
-}
-
-std::vector<Eigen::Vector2d> commandedPath(const ScenarioRun& run) {
-  const RunConfig& c = run.scenario->run;
-  std::vector<Eigen::Vector2d> p;
-  const LogSpacing s = logSpacing(c);  // as often as the kept log rows: bounded for any length
-  for (const Pose2& q :
-       amr::commandedPath(c.profile, c.start, c.dt_s, s.log_every_steps * s.keep_every_rows))
-    p.emplace_back(q.x_m, q.y_m);
-  return p;
-}
-
-Eigen::Vector3d rgbUnit(const std::string& backend) {
-  return backendColour(backend).cast<double>() / 255.0;
-}
-
-// The robot's pose at time t from a log, wheel angles integrated from the logged wheel speeds.
-RobotPose poseAt(const BackendResult& r, double t) {
-  RobotPose p;
-  if (r.log.empty()) return p;
-  double prev_t = 0;
-  for (const LogRow& row : r.log) {
-    if (row.t_s > t + 1e-9) break;
-    for (int k = 0; k < kWheels; ++k)
-      p.wheel_angle_rad[k] += row.wheel_speed_rad_s[k] * (row.t_s - prev_t);
-    prev_t = row.t_s;
-    p.x_m = row.pose.x_m;
-    p.y_m = row.pose.y_m;
-    p.yaw_rad = row.pose.theta_rad;
-  }
-  if (t < r.log.front().t_s) {
-    const Pose2& s = r.log.front().pose;
-    p.x_m = s.x_m;
-    p.y_m = s.y_m;
-    p.yaw_rad = s.theta_rad;
-  }
-  return p;
-}
 
 std::string slug(std::string s) {
   for (char& c : s)
@@ -84,37 +28,8 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
                                    const std::string& dir, const std::string& rel) {
   const Scenario& sc = *run.scenario;
   const BackendResult& shown = shownBackend(run);
-  Scene scene;
-  scene.robot = &sc.run.robot;
-  scene.waypoints_m = sc.route.waypoints_m;
-  scene.paths.push_back({commandedPath(run), rgbUnit("command"), 1.5});
-  for (const auto& r : run.results) scene.paths.push_back({pathOf(r), rgbUnit(r.backend), 2.0});
-  // What the overviews frame: the waypoints, every path, the robot's sphere where it ended.
-  const double robot_r = robotBoundingRadius(sc.run.robot.description);
-  const RobotPose end = poseAt(shown, sc.run.profile.duration());
-  std::vector<Eigen::Vector3d> framed;
-  for (const auto& w : sc.route.waypoints_m) framed.emplace_back(w.x(), w.y(), 0.0);
-  for (const Polyline& path : scene.paths)
-    for (const auto& p : path.points_m) framed.emplace_back(p.x(), p.y(), 0.0);
-  for (int k = 0; k < 8; ++k) {
-    const double a = k * M_PI / 4;
-    for (double z : {0.0, robot_r})
-      framed.emplace_back(end.x_m + robot_r * std::cos(a), end.y_m + robot_r * std::sin(a), z);
-  }
-  Eigen::Vector2d lo = framed.front().head<2>(), hi = lo;
-  for (const auto& p : framed) {
-    lo = lo.cwiseMin(p.head<2>());
-    hi = hi.cwiseMax(p.head<2>());
-  }
-  // The floor is centred on the waypoints (the renderer's rule) and reaches past every framed
-  // point.
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  for (const auto& w : sc.route.waypoints_m)
-    centre += w / static_cast<double>(sc.route.waypoints_m.size());
-  double reach = 0;
-  for (const auto& p : framed)
-    reach = std::max(reach, (p.head<2>() - centre).cwiseAbs().maxCoeff());
-  scene.floor_extent_m = reach + 2.5;
+  RunScene rs = runScene(run);
+  Scene& scene = rs.scene;
 
   OffscreenRenderer renderer;
   Image img;
@@ -127,22 +42,21 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
   };
 
   // Overviews: every path, the robot where it ended.
-  scene.robots = {end};
-  shoot(topDownFraming(lo, hi, opt.width_px, opt.height_px, kOverviewMargin_m), "overview_top.png",
+  scene.robots = {rs.end};
+  shoot(topDownFraming(rs.lo, rs.hi, opt.width_px, opt.height_px, kOverviewMargin_m), "overview_top.png",
         "From above: commanded path (grey) and the driven paths; the " + shown.backend +
             " robot at the end");
-  shoot(obliqueFraming(framed, opt.width_px, opt.height_px, opt.elevation_deg, opt.azimuth_deg,
+  shoot(obliqueFraming(rs.framed, opt.width_px, opt.height_px, opt.elevation_deg, opt.azimuth_deg,
                        opt.fov_y_deg, kOverviewMarginFraction),
         "overview_perspective.png", "Perspective overview");
-  const double close_up_m = opt.chase_distance_m.value_or(framingDistance(
-      robot_r, opt.fov_y_deg, static_cast<double>(opt.width_px) / opt.height_px, kCloseUpFill));
+  const double close_up_m = closeUpDistance(rs, opt, static_cast<double>(opt.width_px) / opt.height_px);
 
   std::vector<ProfileEvent> moments = sc.run.profile.events();
   for (double t : opt.extra_times_s) moments.push_back({t, "t = " + std::to_string(t) + " s"});
   int k = 0;
   for (const auto& e : moments) {
     throwIfInterrupted();
-    const RobotPose p = poseAt(shown, e.t_s);
+    const RobotPose p = LogPlayback(shown).poseAt(e.t_s);  // event times are not in order
     scene.robots = {p};
     char name[64];
     std::snprintf(name, sizeof name, "event_%02d_%s.png", k++, slug(e.label).c_str());

@@ -49,13 +49,21 @@ void figureGrid(std::ostringstream& h, const std::vector<Figure>& figs, const ch
   h << "</div>\n";
 }
 
+// The run's video, playable offline: <video> with the poster frame, the file by relative path.
+void videoFigure(std::ostringstream& h, const VideoFigure& v) {
+  h << "<figure class=\"video\"><video controls preload=\"metadata\" poster=\"" << esc(v.poster)
+    << "\"><source src=\"" << esc(v.file) << "\" type=\"" << esc(v.mime) << "\"><a href=\""
+    << esc(v.file) << "\">" << esc(v.file) << "</a></video><figcaption>" << esc(v.caption)
+    << "</figcaption></figure>\n";
+}
+
 const char* kStyle =
     R"(body{font-family:system-ui,-apple-system,'DejaVu Sans',sans-serif;margin:2em auto;max-width:1250px;color:#222;padding:0 1em}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
 table{border-collapse:collapse;font-size:.8em;margin:1em 0;max-width:100%}td,th{border:1px solid #ccc;padding:.25em .35em;text-align:right}
 th{background:#f2f4f7}td:first-child,td:nth-child(2),th:first-child{text-align:left}
 tr.best td{background:#eefaf0}.charts,.snaps{display:grid;gap:1em}.charts{grid-template-columns:repeat(auto-fill,minmax(560px,1fr))}
-.snaps{grid-template-columns:repeat(auto-fill,minmax(300px,1fr))}figure{margin:0}img{width:100%;border:1px solid #ddd}
+.snaps{grid-template-columns:repeat(auto-fill,minmax(300px,1fr))}figure{margin:0}img,video{width:100%;border:1px solid #ddd}.video{max-width:960px;margin:1em 0}
 figcaption{font-size:.85em;color:#555}.note{color:#555;font-size:.9em}pre{background:#f6f8fa;padding:1em;overflow:auto;font-size:.8em}
 .sat{color:#b00;font-weight:bold}.key{margin-right:1em;white-space:nowrap}.key span{display:inline-block;width:1.6em;height:.4em;margin:0 .3em .15em 0;vertical-align:middle})";
 
@@ -263,6 +271,7 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
       }
     figureGrid(h, s.charts, "charts");
     if (!s.snapshots.empty()) snapshotKey(h, *s.run);
+    if (s.video) videoFigure(h, *s.video);
     figureGrid(h, s.snapshots, "snaps");
     h << "<details><summary>Resolved parameters</summary><pre>"
       << esc(paramsJson(*s.run->scenario, s.paths_from).dump(2)) << "</pre></details>\n";

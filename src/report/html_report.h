@@ -5,8 +5,11 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "report/figures.h"
 #include "report/replay_report.h"
+#include "report/run_video.h"
 
 namespace amr {
 
@@ -14,6 +17,7 @@ struct ReportSection {
   const ScenarioRun* run;
   std::vector<Figure> charts, snapshots;  // paths relative to the report's folder
   std::string paths_from;  // input paths are shown relative to it (summary_json.h: shownPath)
+  std::optional<VideoFigure> video;  // paths relative to the report's folder
 };
 
 // The energy ledger of one scenario, a column per backend: the electrical input, every sink the

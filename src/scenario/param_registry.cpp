@@ -455,6 +455,15 @@ std::vector<ParamEntry> build() {
           "pictures.fov_deg", limits::kFieldOfView_deg,
           [](const Scenario& s) { return s.pictures.fov_y_deg; }, "vertical field of view")
           .flag("--fov"),
+      flagValue(
+          "pictures.video",
+          [](const Scenario& s) -> std::string { return s.pictures.video ? "true" : "false"; },
+          "a video of the run in the report")
+          .flag("--no-video"),
+      number(
+          "pictures.video_speed", limits::kVideoSpeed,
+          [](const Scenario& s) { return s.pictures.video_speed; },
+          "seconds of the run a second of video (1: real time)"),
       // sim
       number(
           "sim.dt_s", limits::kTimeStep_s, [](const Scenario& s) { return s.run.dt_s; },

@@ -16,11 +16,14 @@ struct PictureOptions {
   double elevation_deg = 31.0;  // event and overview views: camera height angle
   double azimuth_deg = -130.0;  // ... and the direction it looks from (0: from +x)
   double fov_y_deg = 45.0;
+  bool video = true;         // a video of the run beside the snapshots (report/run_video.h)
+  double video_speed = 1.0;  // seconds of the run a second of video: 1 is real time
 };
 
 // Command-line settings: each given one replaces the scenario's.
 struct PictureOverrides {
   bool enabled = true;
+  bool video = true;  // false: no video whatever the scenario says (--no-video)
   std::optional<int> width_px, height_px;
   std::optional<double> chase_distance_m, elevation_deg, azimuth_deg, fov_y_deg;
   std::vector<double> extra_times_s;  // added to the scenario's
@@ -32,6 +35,7 @@ struct PictureOverrides {
     if (elevation_deg) o.elevation_deg = *elevation_deg;
     if (azimuth_deg) o.azimuth_deg = *azimuth_deg;
     if (fov_y_deg) o.fov_y_deg = *fov_y_deg;
+    o.video = o.video && video;
     o.extra_times_s.insert(o.extra_times_s.end(), extra_times_s.begin(), extra_times_s.end());
     return o;
   }

@@ -220,6 +220,8 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   sc.pictures.elevation_deg = paramNumber(pic, "camera_elevation_deg", sc.pictures.elevation_deg);
   sc.pictures.azimuth_deg = paramNumber(pic, "camera_azimuth_deg", sc.pictures.azimuth_deg);
   sc.pictures.fov_y_deg = paramNumber(pic, "fov_deg", sc.pictures.fov_y_deg);
+  sc.pictures.video = pic.flag("video", sc.pictures.video);
+  sc.pictures.video_speed = paramNumber(pic, "video_speed", sc.pictures.video_speed);
   pic.finish();
 
   const YamlMap sim = y.map("sim");
