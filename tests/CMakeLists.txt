@@ -49,7 +49,9 @@ target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOU
 if(AMRTWIN_PICTURES)
   # The HTML report (its ledger table included) is built with the pictures.
   target_sources(amrtwin_tests PRIVATE render/test_renderer.cpp render/test_mesh_visuals.cpp
-                                       render/test_camera_framing.cpp report/test_ledger_table.cpp)
+                                       render/test_camera_framing.cpp report/test_ledger_table.cpp
+                                       render/test_bitmap_text.cpp video/test_run_video.cpp)
+  target_link_libraries(amrtwin_tests PRIVATE PkgConfig::LIBAV)  # video/decoded_video.h
   catch_discover_tests(amrtwin_tests)
 else()  # cases tagged [assimp] read mesh files
   catch_discover_tests(amrtwin_tests TEST_SPEC "~[assimp]")
@@ -73,6 +75,9 @@ if(AMRTWIN_PICTURES)  # these check the pictures too
   add_test(NAME cli.sweep_shards COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_shards.sh
            $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
   add_test(NAME cli.characterize COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/characterize.sh
+           $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+  # The report's video in headless Chromium (setup.sh installs it): its metadata, its duration.
+  add_test(NAME cli.video_in_browser COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_in_browser.sh
            $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 else()  # what the build without pictures says and refuses (tools/check_no_pictures.sh)
   add_test(NAME cli.no_pictures COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_pictures.sh

@@ -19,6 +19,8 @@ packages=(
   libpng-dev             # PNG encoding
   libassimp-dev          # mesh visuals in URDFs (STL, OBJ, DAE)
   libplplot-dev          # charts
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # the runs' videos (src/video/ only; libx264 H.264)
+  chromium               # tests/cli/video_in_browser.sh: the report's video loads in a browser
   libceres-dev           # calibrate: nonlinear least squares (src/calibrate/ only)
   plplot-driver-cairo    # PLplot's anti-aliased PNG output
   fonts-dejavu-core      # the charts' font

@@ -102,8 +102,7 @@ void drawText(Image& img, int x, int y, const std::string& text, int scale,
   }
 }
 
-void fillRect(Image& img, int x, int y, int w, int h, const Eigen::Vector3i& rgb,
-              double opacity) {
+void fillRect(Image& img, int x, int y, int w, int h, const Eigen::Vector3i& rgb, double opacity) {
   const int x1 = std::min(img.width, x + w), y1 = std::min(img.height, y + h);
   for (int py = std::max(0, y); py < y1; ++py)
     for (int px = std::max(0, x); px < x1; ++px) {

@@ -23,7 +23,6 @@ void drawText(Image& img, int x, int y, const std::string& text, int scale,
 
 // Fills the rectangle [x, x + w) × [y, y + h), clipped, blending `rgb` over the image by
 // `opacity` (0..1): a panel under text that keeps the picture faintly visible.
-void fillRect(Image& img, int x, int y, int w, int h, const Eigen::Vector3i& rgb,
-              double opacity);
+void fillRect(Image& img, int x, int y, int w, int h, const Eigen::Vector3i& rgb, double opacity);
 
 }  // namespace amr

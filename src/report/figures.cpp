@@ -43,13 +43,15 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
 
   // Overviews: every path, the robot where it ended.
   scene.robots = {rs.end};
-  shoot(topDownFraming(rs.lo, rs.hi, opt.width_px, opt.height_px, kOverviewMargin_m), "overview_top.png",
+  shoot(topDownFraming(rs.lo, rs.hi, opt.width_px, opt.height_px, kOverviewMargin_m),
+        "overview_top.png",
         "From above: commanded path (grey) and the driven paths; the " + shown.backend +
             " robot at the end");
   shoot(obliqueFraming(rs.framed, opt.width_px, opt.height_px, opt.elevation_deg, opt.azimuth_deg,
                        opt.fov_y_deg, kOverviewMarginFraction),
         "overview_perspective.png", "Perspective overview");
-  const double close_up_m = closeUpDistance(rs, opt, static_cast<double>(opt.width_px) / opt.height_px);
+  const double close_up_m =
+      closeUpDistance(rs, opt, static_cast<double>(opt.width_px) / opt.height_px);
 
   std::vector<ProfileEvent> moments = sc.run.profile.events();
   for (double t : opt.extra_times_s) moments.push_back({t, "t = " + std::to_string(t) + " s"});

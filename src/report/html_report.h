@@ -2,10 +2,9 @@
 // one self-contained page (images by relative path, no scripts, no network).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "report/figures.h"
 #include "report/replay_report.h"

@@ -89,10 +89,10 @@ void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& ou
         const std::string dir = scenarioFolder(runs, r);
         throwIfInterrupted();
         if (progress) std::fprintf(progress, "pictures: %s\n", r.scenario->run.name.c_str());
-        sections.push_back({&r, writeScenarioCharts(r, out.path(dir + "charts"), dir + "charts/"),
-                            writeSnapshots(r, options[i], out.path(dir + "snapshots"),
-                                           dir + "snapshots/"),
-                            out.destination().string(), std::nullopt});
+        sections.push_back(
+            {&r, writeScenarioCharts(r, out.path(dir + "charts"), dir + "charts/"),
+             writeSnapshots(r, options[i], out.path(dir + "snapshots"), dir + "snapshots/"),
+             out.destination().string(), std::nullopt});
       }
       if (runs.size() > 1) {
         comparison = writeComparisonCharts(runs, out.path("charts"));

@@ -8,7 +8,6 @@
 
 #include "render/scene.h"
 #include "run/scenario_run.h"
-
 #include "scenario/picture_options.h"
 
 namespace amr {

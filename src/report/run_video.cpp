@@ -79,20 +79,20 @@ VideoPlan videoPlan(const ScenarioRun& run, const PictureOptions& opt) {
   plan.speed = std::max(opt.video_speed, run_s * kVideoFps / (kMaxVideoFrames - 1));
   plan.frames = static_cast<int>(std::floor(run_s * kVideoFps / plan.speed + kFrameRounding)) + 1;
   const RunScene rs = runScene(run);
-  plan.overview = topDownFraming(rs.lo, rs.hi, kVideoViewWidth_px, kVideoViewHeight_px,
-                                 kOverviewMargin_m);
+  plan.overview =
+      topDownFraming(rs.lo, rs.hi, kVideoViewWidth_px, kVideoViewHeight_px, kOverviewMargin_m);
   return plan;
 }
 
-VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt,
-                          const std::string& dir, const std::string& rel) {
+VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, const std::string& dir,
+                          const std::string& rel) {
   const VideoPlan plan = videoPlan(run, opt);
   RunScene rs = runScene(run);
   Scene& scene = rs.scene;
   scene.paths.resize(1);  // the commanded path: the driven ones would show where a robot goes
   scene.paths[0].points_m = decimated(scene.paths[0].points_m);
-  const double chase_m = closeUpDistance(
-      rs, opt, static_cast<double>(kVideoViewWidth_px) / kVideoViewHeight_px);
+  const double chase_m =
+      closeUpDistance(rs, opt, static_cast<double>(kVideoViewWidth_px) / kVideoViewHeight_px);
   const BackendResult& shown = shownBackend(run);
   if (shown.log.empty()) throw std::logic_error("a run's video needs its log (time series on)");
   std::vector<LogPlayback> ghosts;
@@ -132,11 +132,11 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt,
     place(view, frame, 0);
 
     scene.floor_centre_m = Eigen::Vector2d(p.x_m, p.y_m);
-    renderer.render(scene,
-                    obliqueView({p.x_m, p.y_m, 0.05}, chase_m, kVideoViewWidth_px,
-                                kVideoViewHeight_px, opt.elevation_deg, opt.azimuth_deg,
-                                opt.fov_y_deg),
-                    view);
+    renderer.render(
+        scene,
+        obliqueView({p.x_m, p.y_m, 0.05}, chase_m, kVideoViewWidth_px, kVideoViewHeight_px,
+                    opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
+        view);
     label(view, "following the robot");
     place(view, frame, kVideoViewWidth_px);
 

@@ -38,7 +38,7 @@ struct VideoFigure {
 };
 
 // Writes `dir`/run.<mp4|webm> and `dir`/poster.png; `rel` prefixes the returned paths.
-VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt,
-                          const std::string& dir, const std::string& rel);
+VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, const std::string& dir,
+                          const std::string& rel);
 
 }  // namespace amr

@@ -70,6 +70,7 @@ struct VideoEncoder::Impl {
       const int r = avcodec_receive_packet(enc, packet);
       if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
       check(r, "encoding a frame");
+      packet->duration = 1;  // a frame's time: else MP4 gives the last frame none, drops it
       av_packet_rescale_ts(packet, enc->time_base, stream->time_base);
       packet->stream_index = stream->index;
       check(av_interleaved_write_frame(fmt, packet), "writing a frame");
@@ -104,7 +105,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width_px, int height_px,
   m.enc = avcodec_alloc_context3(c);
   m.frame = av_frame_alloc();
   m.packet = av_packet_alloc();
-  if (!m.stream || !m.enc || !m.frame || !m.packet) throw VideoError("'" + path + "': out of memory");
+  if (!m.stream || !m.enc || !m.frame || !m.packet)
+    throw VideoError("'" + path + "': out of memory");
   m.enc->width = width_px;
   m.enc->height = height_px;
   m.enc->time_base = AVRational{1, fps};
@@ -125,8 +127,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width_px, int height_px,
   m.frame->height = height_px;
   m.check(av_frame_get_buffer(m.frame, 0), "allocating a frame");
   m.sws = sws_getContext(width_px, height_px, AV_PIX_FMT_RGB24, width_px, height_px,
-                         AV_PIX_FMT_YUV420P, SWS_POINT, nullptr, nullptr,
-                         nullptr);
+                         AV_PIX_FMT_YUV420P, SWS_POINT, nullptr, nullptr, nullptr);
   if (!m.sws) throw VideoError("'" + path + "': no RGB to YUV conversion");
   m.check(avio_open(&m.fmt->pb, path.c_str(), AVIO_FLAG_WRITE), "opening the file");
   m.file_open = true;

@@ -11,9 +11,6 @@
 int main(int argc, char** argv) {
   setenv("LP_NUM_THREADS", "1", 1);
   const int frames = argc > 1 ? std::atoi(argv[1]) : 200;
-  const int W = argc > 2 ? std::atoi(argv[2]) : 640, H = argc > 3 ? std::atoi(argv[3]) : 480;
-  const int SS = argc > 4 ? std::atoi(argv[4]) : 2;
-  const bool png = argc > 5 ? std::atoi(argv[5]) : 1;
   const amr::Scenario sc = amr::loadScenario(amr::kDefaultScenario);
   amr::Scene scene;
   scene.robot = &sc.run.robot;
@@ -21,11 +18,11 @@ int main(int argc, char** argv) {
   amr::Polyline path;
   path.points_m = sc.route.waypoints_m;
   scene.paths.push_back(path);
-  amr::OffscreenRenderer renderer(SS);
+  amr::OffscreenRenderer renderer;
   amr::Image img;
   const char* out = "/tmp/amrtwin_bench_render.png";
   for (int k = 0; k < 5; ++k)
-    renderer.render(scene, amr::obliqueView({0.5, 0.5, 0}, 1.5, W, H), img);  // JIT warm-up
+    renderer.render(scene, amr::obliqueView({0.5, 0.5, 0}, 1.5, 640, 480), img);  // JIT warm-up
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < frames; ++k) {
     const double s = k * 4.0 / frames;
@@ -34,9 +31,9 @@ int main(int argc, char** argv) {
                      0.3 * k,
                      {0.1 * k, 0.1 * k, 0.1 * k, 0.1 * k}}};
     renderer.render(
-        scene, amr::obliqueView({scene.robots[0].x_m, scene.robots[0].y_m, 0.05}, 1.1, W, H),
+        scene, amr::obliqueView({scene.robots[0].x_m, scene.robots[0].y_m, 0.05}, 1.1, 640, 480),
         img);
-    if (png) amr::writePng(img, out);
+    amr::writePng(img, out);
   }
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(

@@ -47,6 +47,8 @@ scenario 's/^robot:/robot:\n  wheel_radius_scale: 3/' wheel-scale "'robot.wheel_
 scenario 's/^robot:/robot:\n  com_offset_x_m: 2/' com-offset "'robot.com_offset_x_m': expected a value in [-1, 1] m"
 scenario 's/^robot:/robot:\n  motor_params:\n    gear_efficiency: 0/' motor-efficiency "'robot.motor_params.gear_efficiency': expected a value in (0, 1]"
 scenario 's/^robot:/robot:\n  motor_params:\n    winding_ohm: 1/' motor-key "'robot.motor_params.winding_ohm'"
+scenario 's/^sim:/pictures:\n  video_speed: 0\nsim:/' video-speed "'pictures.video_speed': expected a value in [0.01, 100]"
+scenario 's/^sim:/pictures:\n  video: sometimes\nsim:/' video-flag "'pictures.video'"
 { for i in $(seq 1 9); do printf 'l%d: &a%d [' "$i" "$i"; for _ in $(seq 10); do printf '*a%d,' $((i - 1)); done; printf '0]\n'; done; } |
   sed 's/\*a0,/0,/g' >"$work/bomb-head.yaml"
 cat "$work/bomb-head.yaml" "$work/good.yaml" >"$work/bomb.yaml"

@@ -15,15 +15,21 @@ for s in square_sharp_corners square_rounded_corners; do
   done
 done
 grep -q "analytic:paper" "$work/stdout"
-# Pictures: the report and every image it shows exist; snapshots and charts are PNG.
+# Pictures: the report and every image it shows exist; snapshots, charts and the videos' posters
+# are PNG; each experiment's video is there (MP4: 'ftyp' at byte 4; WebM: EBML's 1a 45 df a3).
 for page in "$work/out/report.html" "$work/out"/*/report.html; do
   test -s "$page"
   dir=$(dirname "$page")
-  grep -o 'src="[^"]*"' "$page" | sed 's/src="//; s/"$//' | while read -r img; do
+  grep -oE '<img src="[^"]*"|poster="[^"]*"' "$page" | sed 's/.*="//; s/"$//' | while read -r img; do
     test -s "$dir/$img" || { echo "missing $img in $page"; exit 1; }
     head -c 8 "$dir/$img" | grep -q PNG || { echo "$img is not a PNG"; exit 1; }
   done
+  grep -o '<source src="[^"]*"' "$page" | sed 's/.*src="//; s/"$//' | while read -r video; do
+    magic=$(head -c 8 "$dir/$video" | od -An -tx1 | tr -d ' \n')
+    [[ ${magic:8:8} == 66747970 || $magic == 1a45dfa3* ]] || { echo "$video is not a video"; exit 1; }
+  done
 done
+test "$(grep -c '<video controls' "$work/out/report.html")" -eq 4
 test "$(ls "$work/out/square_sharp_corners/snapshots" | wc -l)" -ge 6
 # Same inputs, same bytes (the marker records the command line, which names the other folder).
 # One experiment run again alone writes the folder the default run wrote for it: its data, charts,
