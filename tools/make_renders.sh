@@ -20,6 +20,7 @@ cp "$work/run/route_sharp_turns/snapshots/overview_perspective.png" renders/rout
 cp "$work/run/route_smooth_turns/charts/xy_paths.png" renders/route_smooth_xy_paths.png
 cp "$work/run/square_sharp_corners/charts/energy_ledger.png" renders/square_sharp_energy_ledger.png
 cp "$work/run/square_rounded_corners/charts/wheel_torques.png" renders/square_rounded_wheel_torques.png
+cp "$work/run/square_sharp_corners/video/poster.png" renders/square_sharp_video_frame.png
 cp "$work/sweep/sweep.png" renders/sweep_route_sharp_cruise_speed.png
 cp "$work/radius/sweep.png" renders/sweep_square_corner_radius.png
 echo "renders/ updated"

@@ -286,10 +286,12 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
+    glDepthFunc(GL_LEQUAL);  // a ghost where the solid robot is tints it, not hides behind it
     for (const GhostRobot& g : scene.ghosts) {
       const Eigen::Vector4d tint(g.rgb[0], g.rgb[1], g.rgb[2], g.opacity);
       drawRobot(*scene.robot, g.pose, impl_->meshes, &tint);
     }
+    glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
