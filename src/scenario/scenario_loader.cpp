@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "common/input_limits.h"
 #include "control/derived_gains.h"
@@ -59,7 +61,7 @@ auto referenced(const std::string& path, const InputLocation& from, Read read) {
 void deriveAbsentGains(Scenario& sc, bool kp_given, bool ki_given) {
   if (kp_given && ki_given) return;
   RunConfig& run = sc.run;
-  const double J = motorLoopInertia_kgm2(run.analytic, run.drive);
+  const double J = motorLoopInertia_kgm2(lumpedAnalytic(run, run.variant), run.drive);
   const InputLocation where{sc.motor_path, 0, "controller gains derived from this motor"};
   if (!kp_given) {
     run.gains.Kp_V_per_rad_s = requireInRange(derivedGains(run.motor, J).Kp_V_per_rad_s, where,
@@ -91,6 +93,28 @@ RouteFile routeGeometry(const YamlMap& route, const std::string& scenario_file) 
   const char* key = order ? keys[1] : keys[2];
   return referenced(resolveRelative(scenario_file, route.text(key)), route.at(key),
                     order ? readVda5050Order : readWaypointCsv);
+}
+
+// route.action_durations_s: each action's time at rest by its type; a blocking action whose
+// type is not given takes none, and a note says so.
+void applyActionDurations(const YamlMap& durations, Route& route) {
+  std::map<std::string, double> by_type;
+  for (const std::string& type : durations.keys())
+    by_type[type] = durations.number(type, paramRange("route.action_durations_s"));
+  durations.finish();
+  std::set<std::string> timeless;
+  for (RouteAction& a : route.actions) {
+    const auto it = by_type.find(a.type);
+    if (it != by_type.end())
+      a.duration_s = it->second;
+    else if (a.blocking != ActionBlocking::None)
+      timeless.insert(a.type);
+  }
+  for (const std::string& type : timeless)
+    route.notes.push_back("action '" + type +
+                          "' blocks the robot but is given no time: it takes 0 s here (set "
+                          "route.action_durations_s." +
+                          type + ")");
 }
 
 // robot.motor_params: the datasheet's derived values replaced where given. The torque constant
@@ -126,7 +150,7 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   const YamlMap robot = y.map("robot");
   sc.urdf_path = resolveRelative(f.name, robot.text("urdf"));
   sc.motor_path = resolveRelative(f.name, robot.text("motor"));
-  run.analytic.mu_v = paramNumber(robot, "viscous_N_s_per_m", run.analytic.mu_v);
+  run.viscous_N_s_per_m = paramNumber(robot, "viscous_N_s_per_m", run.viscous_N_s_per_m);
   const UrdfOptions urdf_options = urdfOptions(robot, f.name);
   run.drive = paramEnum(robot, "drive", run.drive, driveName);
   RobotAdjustments& adjust = sc.robot_adjustments;
@@ -152,6 +176,9 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   sc.route = route_file.route;
   sc.route.strategy = paramEnum(route, "strategy", sc.route.strategy, strategyName);
   sc.route.corner_radius_m = paramNumber(route, "corner_radius_m", sc.route.corner_radius_m);
+  if (route.has("start_heading_deg"))
+    sc.route.start_heading_rad = paramNumber(route, "start_heading_deg") * M_PI / 180;
+  applyActionDurations(route.map("action_durations_s"), sc.route);
   route.finish();
 
   const YamlMap lim = y.map("limits");
@@ -227,7 +254,7 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   const YamlMap sim = y.map("sim");
   run.dt_s = paramNumber(sim, "dt_s", run.dt_s);
   run.log_interval_s = paramNumber(sim, "log_interval_s", run.log_interval_s);
-  run.analytic.g_m_s2 = paramNumber(sim, "gravity_m_s2", run.analytic.g_m_s2);
+  run.world.gravity_m_s2 = paramNumber(sim, "gravity_m_s2", run.world.gravity_m_s2);
   if (run.log_interval_s < run.dt_s)
     throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
   sim.finish();
@@ -258,7 +285,7 @@ Scenario loadScenarioText(const TextFile& f, const LoadOptions& options) {
   try {
     RobotModel model = buildRobotModel(adjustedDescription(sc.urdf_description, adjust));
     applyRobotContact(model, phy, run);
-    setRobot(run, std::move(model));
+    run.robot = std::move(model);
   } catch (const InputError& e) {
     throw withUrdfLine(e, urdf.text);
   }
