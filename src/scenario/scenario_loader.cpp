@@ -237,6 +237,8 @@ void readPictures(const YamlMap& y, PictureOptions& pictures) {
   pictures.elevation_deg = paramNumber(pic, "camera_elevation_deg", pictures.elevation_deg);
   pictures.azimuth_deg = paramNumber(pic, "camera_azimuth_deg", pictures.azimuth_deg);
   pictures.fov_y_deg = paramNumber(pic, "fov_deg", pictures.fov_y_deg);
+  pictures.video = pic.flag("video", pictures.video);
+  pictures.video_speed = paramNumber(pic, "video_speed", pictures.video_speed);
   pic.finish();
 }
 
