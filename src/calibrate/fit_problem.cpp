@@ -257,8 +257,16 @@ ceres::Solver::Summary solve(Problem& p, const FitSettings& settings) {
 
 double fitStep(const RunConfig& cfg) {
   double dt = kFitStep_s;
-  for (const StepLimit& l : timeStepLimits(cfg, false)) dt = std::min(dt, l.dt_max_s);
+  // With the contact's limit too: the model needs none, but every trial resolves the scenario
+  // again with the load-time checks, which refuse a step the physics contact could not take.
+  for (const StepLimit& l : timeStepLimits(cfg, true)) dt = std::min(dt, l.dt_max_s);
   return std::max(dt, cfg.dt_s);
+}
+
+Scenario fitScenario(const Scenario& sc) {
+  Scenario coarse = sc;
+  coarse.run.dt_s = coarse.given_run.dt_s = fitStep(sc.run);
+  return coarse;
 }
 
 FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segments,

@@ -50,9 +50,14 @@ constexpr double kMisfitChiSquare = 9.0;
 // noise scales (log_residuals.cpp), and the fitted values by under a tenth of their standard
 // errors (README, Speed); the replay's cost is its steps.
 constexpr double kFitStep_s = 0.002;
-// The step a fit replays cfg at: kFitStep_s, or finer when the model's own dynamics need it
-// (sim/state_check.h's limits without contact), never finer than cfg's own.
+// The step a fit replays cfg at: kFitStep_s, or finer when the robot's dynamics need it
+// (sim/state_check.h's limits, the contact's included: a trial passes the load-time checks), never
+// finer than cfg's own.
 double fitStep(const RunConfig& cfg);
+// The scenario a fit's trials start from: sc at fitStep, in its resolved run and in its spec
+// (a trial resolves the spec again, fit_parameters.h's trialConfig, so a step set only in the run
+// would be lost and every trial replayed at the file's step).
+Scenario fitScenario(const Scenario& sc);
 
 // The solve stops when an iteration lowers χ² (2·cost, residuals in noise units) by less than
 // this: a step of Δχ² = δ moves the parameters by about √δ of their standard error (before the

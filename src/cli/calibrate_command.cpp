@@ -167,9 +167,8 @@ int calibrateCommand(const std::string& command) {
   fs.show_progress = ::isatty(2);
   std::fprintf(stderr, "calibrate: %zu parameter(s) on %zu segment(s), %zu held out\n",
                fs.params.size(), split.fit.size(), split.held_out.size());
-  Scenario coarse = sc;  // the fit's replays at their own step; the check below at the scenario's
-  // (in the spec as well: a trial resolves the spec again, fit_parameters.h's trialConfig)
-  coarse.run.dt_s = coarse.given_run.dt_s = fitStep(sc.run);
+  // The fit's replays at their own step; the check below at the scenario's.
+  const Scenario coarse = fitScenario(sc);
   const FitReport r =
       fitSegments(coarse, split.fit, fs, [](const RunConfig& cfg, const LogSegment& s) {
         return replaySegment(cfg, s, kModel, ReplayInput::Wheels);

@@ -142,6 +142,15 @@ TEST_CASE("calibrate: a trial applies its values and lumps the model again", "[c
   CHECK(same.robot.mass_kg == sc.run.robot.mass_kg);
 }
 
+TEST_CASE("calibrate: every trial replays at the fit's step, not the file's", "[calibrate]") {
+  // A trial resolves the scenario's spec again: the fit's step must be there, not only in the
+  // resolved run (once it was not, and every trial replayed at 1 ms).
+  const Scenario& sc = defaultScenario();
+  REQUIRE(fitStep(sc.run) != sc.run.dt_s);
+  const RunConfig cfg = trialConfig(fitScenario(sc), named({"robot.wheel_radius_scale"}), {1.02});
+  CHECK(cfg.dt_s == fitStep(sc.run));
+}
+
 TEST_CASE("calibrate: a held-out split is seeded, deterministic and by segment", "[calibrate]") {
   std::vector<LogSegment> segs(10);
   for (int i = 0; i < 10; ++i) segs[i].id = i;
