@@ -3,6 +3,7 @@
 #pragma once
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -32,5 +33,15 @@ inline const ParameterEstimate& estimate(const FitReport& r, const std::string& 
 // A recovered value lies within this many of its standard errors of the truth: a correctly
 // stated error covers it 99.7 % of the time, and the seeds are fixed (deterministic).
 constexpr double kCoverage = 3.0;
+
+// The fit found `name` and its value covers the truth (kCoverage standard errors, plus an
+// allowance for a model that differs from the log's maker).
+inline void checkRecovered(const FitReport& r, const std::string& name, double truth,
+                           double allowance = 0) {
+  const ParameterEstimate& e = estimate(r, name);
+  INFO(name << ": " << e.value << " +- " << e.std_error << " (truth " << truth << ")");
+  REQUIRE(e.identifiable);
+  CHECK(std::abs(e.value - truth) < kCoverage * e.std_error + allowance);
+}
 
 }  // namespace amr::test

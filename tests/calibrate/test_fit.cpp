@@ -76,9 +76,7 @@ TEST_CASE("calibrate: straight-line logs leave the turning parameter not identif
   const FitReport r = fitSegments(sc, segs, fs, steadyKinematics);
   REQUIRE(r.converged);
   CHECK_FALSE(estimate(r, "physics.longitudinal_friction_ratio").identifiable);
-  const auto& scale = estimate(r, "robot.wheel_radius_scale");
-  REQUIRE(scale.identifiable);
-  CHECK(std::abs(scale.value - 1.04) < kCoverage * scale.std_error);
+  checkRecovered(r, "robot.wheel_radius_scale", 1.04);
 }
 
 TEST_CASE("calibrate: a robot the model cannot represent is a misfit, not a calibration",

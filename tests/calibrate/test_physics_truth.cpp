@@ -123,9 +123,7 @@ TEST_CASE("calibrate: a straight-line physics log leaves the turning parameters 
     CHECK_FALSE(e.identifiable);
     CHECK(e.value == 0);
   }
-  const auto& scale = estimate(r, "robot.wheel_radius_scale");
-  REQUIRE(scale.identifiable);
-  CHECK(std::abs(scale.value - 1.05) < kCoverage * scale.std_error);
+  checkRecovered(r, "robot.wheel_radius_scale", 1.05);
 }
 
 TEST_CASE("calibrate: a physics robot with mismatched tyres is a misfit, not a calibration",
