@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "common/angles.h"
 #include "common/input_limits.h"
 #include "io/json_document.h"
 
@@ -23,7 +24,6 @@ constexpr Range kAngleDeviation_rad{0, 3.14159265359, "rad", "a deviation of at 
 constexpr double kStraightTrajectory_m = 1e-3;
 // Lines are kept down to a trajectory's control point: edges[i].trajectory.controlPoints[j].
 constexpr int kKeptDepth = 5;
-constexpr double kPi = 3.14159265358979323846;
 
 struct Element {
   long long sequence_id;
@@ -38,8 +38,6 @@ struct Node {
   std::optional<JsonObject> position;
   std::vector<RouteAction> actions;  // their waypoint set when the node is driven
 };
-
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 // Counts of what the order holds that the route does not use, for the notes.
 struct Ignored {
@@ -120,7 +118,7 @@ bool backwardsOn(const JsonObject& edge, double edge_heading) {
     throw InputError(edge.at("orientationType"), "TANGENTIAL or GLOBAL", "'" + type + "'");
   const auto o = edge.number("orientation", kOrderAngle_rad);
   if (!o) return false;
-  const double off = wrap(*o - (type == "GLOBAL" ? edge_heading : 0.0));
+  const double off = wrapAngle(*o - (type == "GLOBAL" ? edge_heading : 0.0));
   if (std::abs(off) <= kHeadingMatch_rad) return false;
   if (std::abs(std::abs(off) - kPi) <= kHeadingMatch_rad) return true;
   throw InputError(edge.at("orientation"),

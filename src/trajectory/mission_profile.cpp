@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/angles.h"
 #include "trajectory/trapezoid.h"
 
 namespace amr {
@@ -10,8 +11,6 @@ namespace amr {
 namespace {
 constexpr double kSameHeading_rad = 1e-9;
 constexpr double kSamePoint_m = 1e-9;
-
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 // Turns in place by `turn` [rad] under the yaw limits, from rest to rest.
 void turn(Profile& p, double turn_rad, const MotionLimits& lim, const std::string& label) {
@@ -52,11 +51,11 @@ Profile missionProfile(const Route& route, const MotionLimits& lim) {
   double heading = endHeading(route);
   if ((W.back() - W.front()).norm() > kSamePoint_m) {
     const Route back = reversed(route);
-    turn(p, wrap(startHeading(back) - heading), lim, "turn back");
+    turn(p, wrapAngle(startHeading(back) - heading), lim, "turn back");
     extend(p, buildProfile(back, lim), "back: ");
     heading = endHeading(back);
   }
-  turn(p, wrap(startHeading(route) - heading), lim, "turn to the start heading");
+  turn(p, wrapAngle(startHeading(route) - heading), lim, "turn to the start heading");
   p.addEvent("mission end");
   return p;
 }

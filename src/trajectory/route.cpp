@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/angles.h"
 #include "trajectory/trapezoid.h"
 
 namespace amr {
@@ -11,12 +12,9 @@ const char* strategyName(Strategy s) { return s == Strategy::Sharp ? "sharp" : "
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Collinear legs need no corner; a smooth corner this close to a U-turn has no finite tangent.
 constexpr double kStraightTurn_rad = 1e-9;
 constexpr double kMaxSmoothTurn_rad = 175.0 * kPi / 180.0;
-
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 // A trapezoid's phases: a turn in place (sign: its direction) or a straight drive (sign: -1 in
 // reverse).
@@ -76,7 +74,7 @@ const std::optional<WaypointHeading>& headingAt(const Route& r, size_t waypoint)
   return r.headings.empty() ? kFree : r.headings[waypoint];
 }
 bool matches(const WaypointHeading& h, double heading) {
-  return std::abs(wrap(h.theta_rad - heading)) <= h.tolerance_rad;
+  return std::abs(wrapAngle(h.theta_rad - heading)) <= h.tolerance_rad;
 }
 std::string show(double x) { return std::to_string(x); }
 
@@ -84,7 +82,7 @@ std::string show(double x) { return std::to_string(x); }
 double legHeading(const Route& r, size_t leg) {
   const Eigen::Vector2d d = r.waypoints_m.at(leg + 1) - r.waypoints_m[leg];
   const double along = std::atan2(d.y(), d.x());
-  return legLimits(r, leg).backwards ? wrap(along + kPi) : along;
+  return legLimits(r, leg).backwards ? wrapAngle(along + kPi) : along;
 }
 double driveSign(const Route& r, size_t leg) { return legLimits(r, leg).backwards ? -1.0 : 1.0; }
 
@@ -139,7 +137,7 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
   const size_t legs = len.size();
   // A turn in place from one heading to another, at rest.
   const auto turnInPlace = [&](double from, double to, const std::string& label) {
-    const double turn = wrap(to - from);
+    const double turn = wrapAngle(to - from);
     if (std::abs(turn) <= kStraightTurn_rad) return;
     p.addEvent(label);
     appendTrapezoid(p, trapezoid(std::abs(turn), 0, 0, lim.w_max_rad_s, lim.alpha_max_rad_s2), true,
@@ -205,9 +203,9 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
         {lim.w_max_rad_s, legLimits(route, i - 1).w_max_rad_s, legLimits(route, i).w_max_rad_s});
     v_pass[i] =
         std::min({legSpeed(i - 1), legSpeed(i), corner_lim.w_max_rad_s * route.corner_radius_m});
-    turn[i] = wrap(heading[i] - heading[i - 1]);
+    turn[i] = wrapAngle(heading[i] - heading[i - 1]);
     const auto& want = headingAt(route, i);
-    const double swept = wrap(want ? want->theta_rad - heading[i - 1] : 0.0);
+    const double swept = wrapAngle(want ? want->theta_rad - heading[i - 1] : 0.0);
     if (want && !matches(*want, heading[i - 1]) && !matches(*want, heading[i]) &&
         !(swept * turn[i] > 0 && std::abs(swept) <= std::abs(turn[i])))
       throw RouteError("the heading " + show(want->theta_rad) + " rad at waypoint " +

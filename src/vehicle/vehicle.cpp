@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/angles.h"
 #include "io/vda5050_order.h"
 #include "sim/analytic_backend.h"
 
@@ -35,7 +36,6 @@ Pose2 inverse(const Pose2& a) {
   const double c = std::cos(a.theta_rad), s = std::sin(a.theta_rad);
   return {-c * a.x_m - s * a.y_m, s * a.x_m - c * a.y_m, -a.theta_rad};
 }
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 // The serialNumber of a message, "" if it has none (or is not JSON).
 std::string messageSerial(const std::string& payload) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "common/angles.h"
 #include "vehicle/vehicle.h"
 
 namespace amr {
@@ -61,7 +62,7 @@ json Vehicle::position() const {
   // The twin knows where it is: a localisation score of 1 and no deviation.
   return {{"x", p.x_m},
           {"y", p.y_m},
-          {"theta", std::atan2(std::sin(p.theta_rad), std::cos(p.theta_rad))},
+          {"theta", wrapAngle(p.theta_rad)},
           {"mapId", map_id_},
           {"positionInitialized", true},
           {"localizationScore", 1.0},
