@@ -50,6 +50,19 @@ AnalyticParams onMidline(AnalyticParams p) {
   p.com_x_m = p.com_y_m = 0;
   return p;
 }
+
+// The lumped figures' motors: the linear law τ = Kt·(V − Ke·ω)/Ra on torques of the friction
+// alone. The figures are tabulated by yaw rate from the turn in place, where a side's wheels
+// brake or stop as they do in place, not as on an arc; the motor's friction, regeneration and the
+// wheels' rolling resistance there would carry the turn in place's pattern onto every arc
+// (measured on the 1 m arc at 0.1 m/s, CoM +40 mm: turning torque 0.826 N·m with them, 0.835
+// without, physics 0.852). The wheel-speed targets (sideSlip) solve the full law on each step.
+AnalyticParams linearMotors(AnalyticParams p) {
+  p.motor_friction_Nm = 0;
+  p.motor_regen_torque_ratio = 1;
+  p.mu_r = p.mu_v = 0;
+  return p;
+}
 }  // namespace
 
 AnalyticCoeffs coefficients(const AnalyticParams& p) {
@@ -82,7 +95,8 @@ AnalyticCoeffs coefficients(const AnalyticParams& p) {
       // The robot's loads move them by the quasi-static Coulomb solution in place, taken as its
       // ratio to the same solution with the CoM on the midline: exactly the closed form there,
       // and free of the regularisation's bias to first order elsewhere.
-      const InPlace centred = inPlace(onMidline(p), 1.0);
+      const AnalyticParams lumped = linearMotors(p);
+      const InPlace centred = inPlace(onMidline(lumped), 1.0);
       const double b_cf = b_eff, M_cf = M;
       auto figures = [&](const InPlace& x) {
         return TurnFigures{2.0 * (b_cf * (x.b_eff_m / centred.b_eff_m)),
@@ -92,14 +106,14 @@ AnalyticCoeffs coefficients(const AnalyticParams& p) {
                            x.spread_left_m - centred.spread_left_m,
                            x.spread_right_m - centred.spread_right_m};
       };
-      const TurnFigures at1 = figures(inPlace(p, 1.0));
+      const TurnFigures at1 = figures(inPlace(lumped, 1.0));
       b_eff = 0.5 * at1.L_m;
       M = at1.M_slide_Nm;
       icr_x = at1.icr_x_m;
       // A motor a wheel with unequal loads: the figures by yaw rate.
       table.varies = p.drive == DriveTopology::PerWheel && (p.com_x_m != 0 || p.com_y_m != 0);
       if (table.varies)
-        for (int j = 0; j < kTurnNodes; ++j) table.node[j] = figures(inPlace(p, tableRate(j)));
+        for (int j = 0; j < kTurnNodes; ++j) table.node[j] = figures(inPlace(lumped, tableRate(j)));
     }
     c.L_m = 2.0 * b_eff;
     c.m_eff_kg = p.m_kg + J4;

@@ -67,6 +67,12 @@ struct AnalyticParams {
   // equal loads the balances leave the front/rear split undetermined (a singular Jacobian).
   DriveTopology drive = DriveTopology::PerSide;
   double motor_damping_Nm_s = 0;
+  // per_wheel: the rest of each motor's law on the side's one voltage (motor/dc_motor.h), which
+  // decides the front and rear torques once a wheel regenerates or stops: its friction τf·sgn(ω)
+  // [N·m] regularised over motor_friction_eps_rad_s, and the torque per current while the load
+  // drives the motor, Ke/η, as a ratio to Kt = η·Ke: 1/η² (1 and 0: the linear law τ = Kt·i).
+  double motor_friction_Nm = 0, motor_friction_eps_rad_s = 0.01;
+  double motor_regen_torque_ratio = 1;
 };
 
 struct InverseResult {

@@ -1,6 +1,7 @@
 #include "analytic/skid_solution.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace amr {
@@ -15,8 +16,8 @@ struct SkidSolver::Eval {
   Vec5 r;  // ΣFx − Dx, ΣFy − Dy, ΣM − Dm, left side, right side
   Mat5 J;  // ∂r/∂(u_FL, u_RL, u_FR, u_RR, v_y)
   double Fx[4], Fy[4], N[4];
-  double dFx_du[4], dFx_dvy[4];  // each wheel's own, for the drive's rows
-  double dissipation_W;          // −Σ F·s
+  double dFx_du[4], dFx_dvy[4], dN_dvy[4];  // each wheel's own, for the drive's rows
+  double dissipation_W;                     // −Σ F·s
 };
 
 SkidSolver::SkidSolver(const AnalyticParams& p, double eps, bool quasi_static)
@@ -34,6 +35,11 @@ SkidSolver::SkidSolver(const AnalyticParams& p, double eps, bool quasi_static)
       grade_dir_(p.grade_heading_rad),
       chained_(p.drive == DriveTopology::PerSide),
       k_wheel_(p.motor_damping_Nm_s / (p.R_m * p.R_m)),
+      friction_N_(p.motor_friction_Nm / p.R_m),
+      inv_friction_eps_m_s_(1.0 / (p.motor_friction_eps_rad_s * p.R_m)),
+      mu_r_(p.mu_r),
+      bearing_N_s_m_(0.25 * p.mu_v),
+      regen_scale_(p.motor_regen_torque_ratio > 0 ? 1.0 / p.motor_regen_torque_ratio : 1.0),
       inertia_(quasi_static ? 0.0 : 1.0) {
   const double mu_lat = p.mu_s, mu_long = p.contact_law == ContactLaw::Ellipse
                                               ? p.longitudinal_friction_ratio * p.mu_s
@@ -84,6 +90,7 @@ void SkidSolver::evaluate(const double* x, double v, double w, double dv, double
     e.dissipation_W -= Fx * sx + Fy * sy;
     e.dFx_du[i] = dFx_du;
     e.dFx_dvy[i] = dFx_dvy;
+    e.dN_dvy[i] = dN_dvy;
     e.r[0] += Fx;
     e.r[1] += Fy;
     e.r[2] += xi * Fy - yi * Fx;
@@ -102,11 +109,30 @@ void SkidSolver::evaluate(const double* x, double v, double w, double dv, double
       e.J(row, f) = N0_;
       e.J(row, r) = -N0_;
     } else {
-      // One voltage: τ_f + k_m·ω_f = τ_r + k_m·ω_r, divided by R.
-      e.r[row] = e.Fx[f] - e.Fx[r] + k_wheel_ * (x[f] - x[r]);
-      e.J(row, f) = e.dFx_du[f] + k_wheel_;
-      e.J(row, r) = -e.dFx_du[r] - k_wheel_;
-      e.J(row, 4) = e.dFx_dvy[f] - e.dFx_dvy[r];
+      // One voltage: V·Kt/(Ra·R) = ρ·(τ + τf·sgn ω)/R + k_m·ω/R the same front and rear.
+      double q[2], dq_du[2], dq_dvy[2];
+      for (const int j : {0, 1}) {
+        const int i = j ? r : f;
+        const double t = x[i] * inv_friction_eps_m_s_, inside = std::abs(t) < 1 ? 1.0 : 0.0;
+        const double sg = std::clamp(t, -1.0, 1.0), dsg_du = inside * inv_friction_eps_m_s_;
+        // The wheel's torque over R and the motor's electromagnetic share of it.
+        const double force = e.Fx[i] + mu_r_ * e.N[i] * sg + bearing_N_s_m_ * x[i];
+        const double em = force + friction_N_ * sg;
+        // Regenerating (em against ω) scales the current by η²; blended over the friction's
+        // band, where the wheel stops, so that the voltage is continuous in the wheel's speed.
+        const double side_of = em >= 0 ? 1.0 : -1.0;
+        const double regen = std::clamp(0.5 - 0.5 * side_of * t, 0.0, 1.0);
+        const double rho = 1.0 + (regen_scale_ - 1.0) * regen;
+        const double drho_du = -(regen_scale_ - 1.0) * 0.5 * side_of * dsg_du;
+        q[j] = rho * em + k_wheel_ * x[i];
+        dq_du[j] = rho * (e.dFx_du[i] + (mu_r_ * e.N[i] + friction_N_) * dsg_du + bearing_N_s_m_) +
+                   drho_du * em + k_wheel_;
+        dq_dvy[j] = rho * (e.dFx_dvy[i] + mu_r_ * e.dN_dvy[i] * sg);
+      }
+      e.r[row] = q[0] - q[1];
+      e.J(row, f) = dq_du[0];
+      e.J(row, r) = -dq_du[1];
+      e.J(row, 4) = dq_dvy[0] - dq_dvy[1];
     }
   }
 }
@@ -170,6 +196,8 @@ SkidSolution SkidSolver::solve(double v, double w, double dv, double dw, double 
       s.converged = c2;
     }
   }
+  // Stalled at rounding (kSkidRoundingFloor): the balances are met.
+  s.converged = s.converged || e.r.norm() <= kSkidRoundingFloor * budget_;
   return finish(x.data(), &e);
 }
 
@@ -192,7 +220,7 @@ bool SkidSolver::newton(Vec5& x, Eval& e, double v, double w, double dv, double 
         break;
       }
     }
-    if (t <= 1e-6) break;  // no descent: the demand exceeds the friction
+    if (t <= 1e-6) break;  // no descent: the demand exceeds the friction, or rounding
   }
   return norm <= tol;
 }

@@ -16,8 +16,13 @@
 //  - per_side: a side's two wheels chained, one rim speed (the chain carries their torque
 //    difference);
 //  - per_wheel: a motor a wheel, both of a side on one voltage from the side's controller: at one
-//    voltage τ = Kt·(V − Ke·ω)/Ra − τf, so the front and rear torques differ by
-//    k_m·(ω_rear − ω_front), k_m = Kt·Ke/Ra, and the wheels turn at their own speeds.
+//    voltage τ = Kt·(V − Ke·ω)/Ra − τf·sgn(ω), so the front and rear torques differ by
+//    k_m·(ω_rear − ω_front), k_m = Kt·Ke/Ra, and the wheels turn at their own speeds. Each
+//    wheel's torque is its friction force's R·F_x, its rolling resistance μr·R·N·sgn(ω) and its
+//    bearing drag; a wheel the floor drives (torque against its speed) regenerates, where the
+//    torque per current is Ke/η instead of η·Ke, and a wheel that stops is held by its motor's
+//    friction τf. On a tight circle the inner side's front wheel brakes and the rear one stops:
+//    without those terms the model there reversed it and gave a track 7-11 % too wide.
 // The pyramid law sticks at the unicycle speeds (a = 0 slip along the wheel): v ∓ ω·b, v_y = 0.
 #pragma once
 
@@ -62,6 +67,11 @@ struct SkidSolution {
 // Newton converges quadratically near the root, so the answer is then right to rounding and
 // smooth in the parameters (a fit's numeric derivatives see no iteration noise).
 constexpr double kSkidTolerance = 1e-12;
+// Where Newton stalls without descent below this share, it has met the balances to rounding: a
+// wheel that rolls without sliding carries the creep's stiffness μN/ε (10⁶ N·s/m at ε = 10⁻⁵ m/s)
+// into the Jacobian, which multiplies its speed's rounding (10⁻¹⁷ m/s) to residuals of 10⁻¹¹ N,
+// just above kSkidTolerance; a demand beyond the friction stalls at shares of order one.
+constexpr double kSkidRoundingFloor = 1e-9;
 
 class SkidSolver {
  public:
@@ -96,6 +106,9 @@ class SkidSolver {
   double mu_long2_, mu_lat2_, eps2_;
   bool chained_;
   double k_wheel_;  // k_m/R² [N·s/m]: per_wheel's torque difference per rim speed
+  // per_wheel's wheel torques over R: τf/R [N], its sign's width in rim speed [m/s], μr, the
+  // bearing drag per rim speed [N·s/m] and η², the regenerating wheel's force per drive force.
+  double friction_N_, inv_friction_eps_m_s_, mu_r_, bearing_N_s_m_, regen_scale_;
   double inertia_;  // 1, or 0 when quasi-static
   double b_eff_;
   double budget_;  // Σμ·N_i [N], the residual's scale

@@ -6,6 +6,7 @@
 
 #include "common/interrupt.h"
 #include "render/offscreen_renderer.h"
+#include "render/scale_bar.h"
 #include "report/log_playback.h"
 #include "report/plot.h"
 #include "report/run_scene.h"
@@ -35,18 +36,21 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
   Image img;
   std::vector<Figure> out;
   std::filesystem::create_directories(dir);
-  auto shoot = [&](const Camera& cam, const std::string& name, const std::string& caption) {
+  auto shoot = [&](const Camera& cam, const std::string& name, const std::string& caption,
+                   bool scale_bar = false) {
     renderer.render(scene, cam, img);
+    if (scale_bar) drawScaleBar(img, cam);
     writePng(img, dir + "/" + name);
     out.push_back({rel + name, caption});
   };
 
-  // Overviews: every path, the robot where it ended.
+  // Overviews: every path, the robot where it ended; from above with a scale bar.
   scene.robots = {rs.end};
-  shoot(topDownFraming(rs.lo, rs.hi, opt.width_px, opt.height_px, kOverviewMargin_m),
-        "overview_top.png",
+  const Camera top = topDownFraming(rs.lo, rs.hi, opt.width_px, opt.height_px, kOverviewMargin_m);
+  shoot(top, "overview_top.png",
         "From above: commanded path (grey) and the driven paths; the " + shown.backend +
-            " robot at the end");
+            " robot at the end; the bar is " + scaleBarFor(top).label,
+        true);
   shoot(obliqueFraming(rs.framed, opt.width_px, opt.height_px, opt.elevation_deg, opt.azimuth_deg,
                        opt.fov_y_deg, kOverviewMarginFraction),
         "overview_perspective.png", "Perspective overview");

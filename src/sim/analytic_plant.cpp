@@ -21,7 +21,9 @@ AnalyticPlant::AnalyticPlant(const RunConfig& cfg)
       pose_(cfg.start),
       origin_height_m_(cfg.robot.wheel_radius_m - cfg.robot.wheels[0].p_B_m.z()),
       base_com_B_m_(baseCom_m(cfg.robot.description)),
-      fixed_turn_(turnFigures(c_, 0.0)) {}
+      fixed_turn_(turnFigures(c_, 0.0)),
+      on_midline_(!c_.turn.varies && fixed_turn_.icr_x_m == 0 && fixed_turn_.spread_left_m == 0 &&
+                  fixed_turn_.spread_right_m == 0) {}
 
 void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   const double heading = pose_.pose().theta_rad;
@@ -30,7 +32,10 @@ void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   const double v_mid = 0.5 * (body_.v_m_s + next.v_m_s),
                w_mid = 0.5 * (body_.w_rad_s + next.w_rad_s);
   const TurnFigures turn = c_.turn.varies ? turnFigures(c_, w_mid) : fixed_turn_;
-  pose_.step(v_mid, w_mid, dt_, -turn.icr_x_m * w_mid);  // the origin circles the pivot
+  if (on_midline_)
+    pose_.step(v_mid, w_mid, dt_);
+  else
+    pose_.step(v_mid, w_mid, dt_, -turn.icr_x_m * w_mid);  // the origin circles the pivot
 
   // Where the wheel work went, at the step's mid speeds.
   EnergyLedger& L = ledger_;
@@ -43,6 +48,11 @@ void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   L.viscous_J += (c_.c_lin_N_s_per_m * v_mid * v_mid + c_.c_rot_Nm_s * w_mid * w_mid) * dt_;
   L.potential_energy_change_J += gradeForce(c_, heading) * v_mid * dt_;  // m·g·Δh on a slope
   body_ = next;
+  if (on_midline_) {  // the pivot at the origin, a side's wheels at one speed
+    const SideSpeeds w = wheelSpeedsFor(body_.v_m_s, body_.w_rad_s, c_.R_m, c_.L_m);
+    wheel_rad_s_ = {w.left_rad_s, w.left_rad_s, w.right_rad_s, w.right_rad_s};
+    return;
+  }
   lateral_m_s_ = -turn.icr_x_m * body_.w_rad_s;
   const TurnFigures now = c_.turn.varies ? turnFigures(c_, body_.w_rad_s) : turn;
   const SideSpeeds w = wheelSpeedsFor(body_.v_m_s, body_.w_rad_s, c_.R_m, now.L_m);

@@ -36,6 +36,10 @@ class AnalyticPlant final : public Plant {
   double origin_height_m_;        // the base link's origin above the floor
   Eigen::Vector3d base_com_B_m_;  // the base link's CoM in its frame
   TurnFigures fixed_turn_;        // the turn's figures when they do not vary with ω
+  // The pivot at the origin and no front-rear spread (the CoM on the axle midline, or the paper
+  // variant): the step of eqs (1)-(5) without the lateral velocity's and the spreads' terms, which
+  // are then zeros (the same results to the bit, 23 % fewer instructions a step).
+  bool on_midline_;
 };
 
 }  // namespace amr

@@ -36,6 +36,12 @@ AnalyticParams lumpedAnalytic(const TwinDescription& cfg, Variant variant) {
   a.motor_damping_Nm_s = cfg.drive == DriveTopology::PerWheel
                              ? cfg.motor.Kt_Nm_per_A() * cfg.motor.Ke_V_s_per_rad / cfg.motor.Ra_ohm
                              : 0.0;
+  if (cfg.drive == DriveTopology::PerWheel) {
+    const double eta = cfg.motor.efficiency;
+    a.motor_friction_Nm = cfg.motor.friction_torque_Nm;
+    a.motor_friction_eps_rad_s = cfg.motor.friction_speed_eps_rad_s;
+    a.motor_regen_torque_ratio = 1.0 / (eta * eta);
+  }
   // The wheel-floor pair (model/floor_contact.h); a rolling-friction length c resists with a
   // torque c·N, a force c·N/R.
   const FloorContact pair = floorContact(r.wheel_contact, cfg.floor);

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "analytic/skid_solution.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
 #include "run/run_scenario.h"
+#include "run/skidpad.h"
 #include "sim/analytic_backend.h"
 #include "sim/analytic_plant.h"
 
@@ -260,5 +262,38 @@ TEST_CASE(
       CHECK(effectiveTrack(phys, c.robot.wheel_radius_m, t0, t1) ==
             Approx(turnFigures(coefficients(lumpedAnalytic(c, c.variant)), 0.1).L_m)
                 .epsilon(kAxleLoads));
+    }
+}
+
+TEST_CASE(
+    "CoM off the axle midline, on characterize's 0.2 m circle at 1 rad/s, both drives: yaw rate, "
+    "effective track and skid moment as the extended model says") {
+  // The circle where the inner side's wheels nearly stop: with a motor a wheel the inner front
+  // (CoM ahead) or rear wheel brakes, regenerating, and the other one is held still by its motor's
+  // friction; a model without those branches of the motor law reversed it (7-11 % off).
+  SkidpadOptions o;
+  constexpr double kRadius_m = 0.2;
+  const double v = o.speed_m_s, w_cmd = v / kRadius_m;
+  for (const DriveTopology drive : {DriveTopology::PerSide, DriveTopology::PerWheel})
+    for (const double share : {-0.4, 0.4}) {
+      const RunConfig c = circleRun(
+          withComAt(share * test::defaultRun().robot.halfWheelbase(), drive), o, kRadius_m);
+      const BackendResult phys = runPhysics(c);
+      const AnalyticParams a = lumpedAnalytic(c, c.variant);
+      const SkidSolution model =
+          SkidSolver(a, kSlipRegularisation_m_s).solve(v, w_cmd, 0, 0, 0, nullptr);
+      REQUIRE(model.converged);
+      const double t1 = c.profile.duration(), t0 = t1 - 1.5;
+      const double w = mean(phys, t0, t1, [](const LogRow& x) { return x.w_rad_s; });
+      const double track = effectiveTrack(phys, a.R_m, t0, t1);
+      const double model_track = (model.slip.u_right_m_s - model.slip.u_left_m_s) / w_cmd;
+      const double model_moment = model.dissipation_W / w_cmd;
+      INFO(driveName(drive) << ", CoM " << a.com_x_m << " m: yaw rate " << w << " rad/s of "
+                            << w_cmd << ", track " << track << " m (model " << model_track
+                            << "), skid moment " << slidingMoment(phys) << " N·m (model "
+                            << model_moment << ")");
+      CHECK(w == Approx(w_cmd).epsilon(kAxleLoads));
+      CHECK(track == Approx(model_track).epsilon(kAxleLoads));
+      CHECK(slidingMoment(phys) == Approx(model_moment).epsilon(kAxleLoads));
     }
 }

@@ -44,8 +44,12 @@ std::string hex(std::uint64_t h) {
 // on the robot's own wheel loads with a motor a wheel (analytic/skid_solution.h: five unknowns,
 // an analytic Jacobian, instead of three by finite differences): on this centred robot the same
 // targets in another rounding, the physics figures moving in their 10th digit (charge
-// 0.002860229608209233 → ...08063859 Ah, 5e-11); the analytic backends' are unchanged.
-constexpr const char* kGoldenHash = "ad02ebdf16f24865";
+// 0.002860229608209233 → ...08063859 Ah, 5e-11); the analytic backends' are unchanged. Changed
+// from ad02ebdf16f24865 by the wheel-speed targets solved on each motor's whole law (its
+// friction, regeneration and the wheels' rolling resistance and bearing drag in the one-voltage
+// rows): on this centred robot front and rear part only under load transfer, the physics charge
+// moving by 2.6e-10 (...08063859 → ...08815084 Ah); the analytic backends' are unchanged.
+constexpr const char* kGoldenHash = "546a6a865fd4e71f";
 }  // namespace
 
 TEST_CASE("golden run: the sharp-cornered square gives the same figures and log, bit for bit") {
