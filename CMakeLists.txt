@@ -79,20 +79,19 @@ add_library(amrtwin_core STATIC
   src/trajectory/mission_profile.cpp
   src/control/wheel_controller.cpp
   src/control/derived_gains.cpp
-  src/sim/analytic_backend.cpp
-  src/sim/analytic_plant.cpp
-  src/sim/closed_loop.cpp
-  src/sim/loop_control.cpp
-  src/sim/wheel_drive.cpp
-  src/sim/run_accumulator.cpp
-  src/sim/run_config.cpp
-  src/sim/run_config_check.cpp
-  src/sim/state_check.cpp
-  src/sim/inverse_run.cpp
-  src/sim/log_spool.cpp
-  src/sim/motor_sizing.cpp
-  src/sim/run_verdict.cpp
-
+  src/config/run_config.cpp
+  src/config/run_config_check.cpp
+  src/sizing/inverse_run.cpp
+  src/sizing/motor_sizing.cpp
+  src/results/run_verdict.cpp
+  src/results/run_accumulator.cpp
+  src/results/log_spool.cpp
+  src/loop/analytic_backend.cpp
+  src/loop/analytic_plant.cpp
+  src/loop/closed_loop.cpp
+  src/loop/loop_control.cpp
+  src/loop/wheel_drive.cpp
+  src/loop/state_check.cpp
   src/battery/battery.cpp)
 target_include_directories(amrtwin_core PUBLIC src)
 target_link_libraries(amrtwin_core PUBLIC Eigen3::Eigen)
@@ -165,11 +164,11 @@ add_library(amrtwin_io STATIC
   src/io/datasheet_loader.cpp
   src/io/battery_loader.cpp
   src/io/embedded.cpp
-  src/io/output_dir.cpp
-  src/io/output_file.cpp
-  src/io/output_target.cpp
-  src/io/result_marker.cpp
-  src/io/staging_names.cpp
+  src/output/output_dir.cpp
+  src/output/output_file.cpp
+  src/output/output_target.cpp
+  src/output/result_marker.cpp
+  src/output/staging_names.cpp
   src/io/profile_csv.cpp
   src/io/timeseries_csv.cpp
   src/io/drive_log.cpp

@@ -111,3 +111,5 @@ add_test(NAME cli.sweep_manifest COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_test(NAME cli.slurm_sweep COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.slurm_sweep PROPERTIES LABELS slurm TIMEOUT 180)
+# tools/check_layers.sh (the includes docs/ARCHITECTURE.md draws) on small trees of its own.
+add_test(NAME tools.check_layers COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.sh)

@@ -11,7 +11,7 @@
 #include <mutex>
 
 #include "calibrate/log_residuals.h"
-#include "sim/state_check.h"
+#include "loop/state_check.h"
 
 namespace amr {
 

@@ -51,7 +51,7 @@ constexpr double kMisfitChiSquare = 9.0;
 // errors (README, Speed); the replay's cost is its steps.
 constexpr double kFitStep_s = 0.002;
 // The step a fit replays cfg at: kFitStep_s, or finer when the robot's dynamics need it
-// (sim/state_check.h's limits, the contact's included: a trial passes the load-time checks), never
+// (loop/state_check.h's limits, the contact's included: a trial passes the load-time checks), never
 // finer than cfg's own.
 double fitStep(const RunConfig& cfg);
 // The scenario a fit's trials start from: sc at fitStep, in its resolved run and in its spec

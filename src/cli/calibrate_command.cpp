@@ -13,8 +13,8 @@
 #include "common/input_error.h"
 #include "common/input_limits.h"
 #include "io/csv_format.h"
-#include "io/output_dir.h"
 #include "io/scenario_rewrite.h"
+#include "output/output_dir.h"
 #include "replay/replay_score.h"
 #include "scenario/scenario.h"
 

@@ -7,12 +7,12 @@
 #include "cli/run_verdicts.h"
 #include "common/input_limits.h"
 #include "io/csv_format.h"
-#include "io/output_dir.h"
+#include "output/output_dir.h"
 #include "report/diff_drive_yaml.h"
 #include "report/picture_support.h"
 #include "report/skidpad_chart.h"
 #include "scenario/scenario.h"
-#include "sim/motor_sizing.h"
+#include "sizing/motor_sizing.h"
 
 namespace amr::cli {
 namespace {

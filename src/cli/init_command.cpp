@@ -8,9 +8,9 @@
 
 #include "common/input_error.h"
 #include "io/datasheet_loader.h"
-#include "io/output_file.h"
+#include "output/output_file.h"
 #include "scenario/scenario.h"
-#include "sim/motor_sizing.h"
+#include "sizing/motor_sizing.h"
 #include "urdf/package_paths.h"
 
 namespace amr::cli {

@@ -5,8 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "config/run_config.h"
 #include "io/drive_log.h"
-#include "sim/run_config.h"
 
 namespace amr::cli {
 

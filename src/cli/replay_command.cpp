@@ -12,7 +12,7 @@
 #include "common/input_error.h"
 #include "io/csv_format.h"
 #include "io/drive_log.h"
-#include "io/output_dir.h"
+#include "output/output_dir.h"
 #include "replay/replay_score.h"
 #include "report/html_report.h"
 #include "report/picture_support.h"

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "sim/motor_sizing.h"
+#include "sizing/motor_sizing.h"
 
 namespace amr::cli {
 

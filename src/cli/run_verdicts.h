@@ -1,6 +1,6 @@
-// The command line's side of motor sizing and run verdicts (sim/motor_sizing.h,
-// sim/run_verdict.h): an undersized motor refused before the run, and the warnings of a run that
-// did not do what was asked printed under the table, with --strict's exit status.
+// The command line's side of motor sizing and run verdicts (sizing/motor_sizing.h,
+// results/run_verdict.h): an undersized motor refused before the run, and the warnings of a run
+// that did not do what was asked printed under the table, with --strict's exit status.
 #pragma once
 
 #include <cstdio>

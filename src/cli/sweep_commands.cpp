@@ -8,7 +8,7 @@
 
 #include "io/csv_format.h"
 #include "io/embedded.h"
-#include "io/output_dir.h"
+#include "output/output_dir.h"
 #include "report/picture_support.h"
 #include "report/sweep_chart.h"
 #include "sweep/sweep.h"

@@ -7,7 +7,7 @@ namespace amr {
 double motorLoopInertia_kgm2(const AnalyticParams& a, DriveTopology drive) {
   const double R2 = a.R_m * a.R_m;
   // a.wheel_inertia_kgm2 holds the wheel's share of its motor's rotor (lumpedAnalytic,
-  // sim/run_config.h).
+  // config/run_config.h).
   return wheelsPerMotor(drive) *
          (std::min(a.m_kg * R2 / 4, a.Iz_kgm2 * R2 / (a.L_m * a.L_m)) + a.wheel_inertia_kgm2);
 }

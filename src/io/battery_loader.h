@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "battery/battery.h"
-#include "sim/run_config.h"
+#include "config/run_config.h"
 
 namespace amr {
 

@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "sim/inverse_run.h"
+#include "sizing/inverse_run.h"
 
 namespace amr {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "io/csv_format.h"
-#include "sim/log_spool.h"
+#include "results/log_spool.h"
 
 namespace amr {
 

@@ -4,7 +4,7 @@
 #include <ostream>
 #include <vector>
 
-#include "sim/run_result.h"
+#include "results/run_result.h"
 
 namespace amr {
 

@@ -2,8 +2,9 @@
 // rolling and spinning friction lengths, from the body's URDF <contact> and the floor's values.
 // The rule is the one URDF <contact> values are written for (pybullet's): coefficients multiply,
 // and each length is scaled by the other side's coefficient. It is stated here once, as amrtwin's
-// physics: the analytic model lumps it (sim/run_config.cpp), and an engine adapter hands its engine
-// these pair values whatever that engine's own combination rule is (physics/bullet_robot.cpp).
+// physics: the analytic model lumps it (config/run_config.cpp), and an engine adapter hands its
+// engine these pair values whatever that engine's own combination rule is
+// (physics/bullet_robot.cpp).
 #pragma once
 
 #include "model/floor.h"

@@ -29,11 +29,11 @@
 #include <vector>
 
 #include "analytic/kinematics.h"
+#include "config/physics_settings.h"
 #include "model/drive_topology.h"
 #include "model/floor.h"
 #include "model/robot_model.h"
 #include "physics/wheel_aligned_solver.h"
-#include "sim/physics_settings.h"
 
 namespace amr {
 

@@ -1,4 +1,4 @@
-// The contact-physics backend: the closed loop (sim/closed_loop.h) on the URDF robot in Bullet
+// The contact-physics backend: the closed loop (loop/closed_loop.h) on the URDF robot in Bullet
 // (physics/bullet_robot.h); the motion comes out of wheel-floor contact. The energy ledger's robot
 // side is measured from the contact impulses and slip velocities, not taken as a residual.
 // No Bullet type crosses this header.
@@ -6,10 +6,10 @@
 
 #include <memory>
 
-#include "sim/closed_loop.h"
-#include "sim/plant.h"
-#include "sim/run_config.h"
-#include "sim/run_result.h"
+#include "config/run_config.h"
+#include "loop/closed_loop.h"
+#include "loop/plant.h"
+#include "results/run_result.h"
 
 namespace amr {
 

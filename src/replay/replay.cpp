@@ -5,10 +5,10 @@
 
 #include "common/input_error.h"
 #include "common/interrupt.h"
+#include "config/run_config_check.h"
+#include "loop/analytic_plant.h"
+#include "loop/wheel_drive.h"
 #include "physics/physics_backend.h"
-#include "sim/analytic_plant.h"
-#include "sim/run_config_check.h"
-#include "sim/wheel_drive.h"
 
 namespace amr {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <vector>
 
+#include "config/run_config.h"
 #include "io/drive_log.h"
-#include "sim/run_config.h"
-#include "sim/run_result.h"
+#include "results/run_result.h"
 
 namespace amr {
 

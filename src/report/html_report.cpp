@@ -103,7 +103,7 @@ void pageHead(std::ostringstream& h, const std::string& title) {
     << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>" << esc(title) << "</h1>\n";
 }
 
-// The motor sizing cases, and every warning of the scenario's runs (sim/run_verdict.h).
+// The motor sizing cases, and every warning of the scenario's runs (results/run_verdict.h).
 void verdictSection(std::ostringstream& h, const ScenarioRun& run) {
   const MotorSizing& sz = run.sizing;
   h << "<table><tr><th>motor sizing at " << num(sz.supply_V, "%.3g")

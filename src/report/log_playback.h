@@ -3,7 +3,7 @@
 #pragma once
 
 #include "render/scene.h"
-#include "sim/run_result.h"
+#include "results/run_result.h"
 
 namespace amr {
 

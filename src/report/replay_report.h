@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/output_dir.h"
+#include "output/output_dir.h"
 #include "replay/replay_score.h"
 #include "report/figures.h"
 

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "common/interrupt.h"
-#include "io/output_dir.h"
+#include "output/output_dir.h"
 #include "report/figures.h"
 #include "report/html_report.h"
 #include "report/picture_support.h"

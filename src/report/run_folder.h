@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/output_target.h"
+#include "output/output_target.h"
 #include "report/run_writer.h"
 #include "scenario/picture_options.h"
 

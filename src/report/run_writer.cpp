@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "io/output_dir.h"
 #include "io/timeseries_csv.h"
+#include "output/output_dir.h"
 #include "report/summary_json.h"
 
 namespace amr {

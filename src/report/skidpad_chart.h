@@ -2,7 +2,7 @@
 // resistance moment, wheel and bus power, effective-track ratio.
 #pragma once
 
-#include "io/output_dir.h"
+#include "output/output_dir.h"
 #include "run/skidpad.h"
 
 namespace amr {

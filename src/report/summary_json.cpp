@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/motor_sizing.h"
-#include "sim/state_check.h"
+#include "loop/state_check.h"
+#include "sizing/motor_sizing.h"
 
 namespace amr {
 

@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "results/run_result.h"
 #include "run/scenario_run.h"
 #include "scenario/scenario.h"
-#include "sim/inverse_run.h"
-#include "sim/run_result.h"
+#include "sizing/inverse_run.h"
 
 namespace amr {
 
@@ -19,7 +19,7 @@ std::string shownPath(const std::string& path, const std::string& paths_from);
 nlohmann::json backendJson(const BackendResult& r);
 nlohmann::json ledgerJson(const EnergyLedger& L);
 nlohmann::json inverseTotalsJson(const InverseTotals& t);
-// A backend's warnings and its achieved figures beside the commanded ones (sim/run_verdict.h).
+// A backend's warnings and its achieved figures beside the commanded ones (results/run_verdict.h).
 nlohmann::json verdictJson(const BackendResult& r);
 struct MotorSizing;
 nlohmann::json sizingJson(const MotorSizing& s);

@@ -1,7 +1,7 @@
 #include "run/feasibility.h"
 
+#include "loop/analytic_backend.h"
 #include "physics/physics_backend.h"
-#include "sim/analytic_backend.h"
 
 namespace amr {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "loop/analytic_backend.h"
 #include "physics/physics_backend.h"
-#include "sim/analytic_backend.h"
 
 namespace amr {
 namespace {

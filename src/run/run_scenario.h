@@ -1,5 +1,5 @@
 // One place runs a scenario: every backend the options name, through the one closed loop
-// (sim/closed_loop.h), used by the command line, sweeps and the feasibility search.
+// (loop/closed_loop.h), used by the command line, sweeps and the feasibility search.
 #pragma once
 
 #include "run/scenario_run.h"

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "results/run_result.h"
 #include "run/feasibility.h"
 #include "scenario/scenario.h"
-#include "sim/inverse_run.h"
-#include "sim/motor_sizing.h"
-#include "sim/run_result.h"
+#include "sizing/inverse_run.h"
+#include "sizing/motor_sizing.h"
 
 namespace amr {
 
@@ -33,7 +33,7 @@ struct BackendDifference {
   double path_deviation_rms_of_m = 0, path_deviation_rms_against_m = 0;
 };
 
-// A warning (or note) of the scenario's verdict: one backend's (sim/run_verdict.h), or the
+// A warning (or note) of the scenario's verdict: one backend's (results/run_verdict.h), or the
 // scenario's own (an undersized motor run anyway: backend empty).
 struct ScenarioWarning {
   std::string backend;

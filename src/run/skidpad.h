@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/run_config.h"
+#include "config/run_config.h"
 
 namespace amr {
 

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "common/input_limits.h"
+#include "loop/state_check.h"
 #include "model/floor_contact.h"
-#include "sim/state_check.h"
 
 namespace amr {
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "common/input_error.h"
-#include "sim/run_config.h"
+#include "config/run_config.h"
 
 namespace amr {
 

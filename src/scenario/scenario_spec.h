@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "config/run_config.h"
 #include "io/embedded.h"
 #include "model/robot_adjustments.h"
 #include "model/robot_description.h"
 #include "motor/datasheet.h"
 #include "scenario/picture_options.h"
 #include "scenario/run_checks.h"
-#include "sim/run_config.h"
 #include "trajectory/route.h"
 
 namespace amr {

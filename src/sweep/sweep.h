@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "results/run_result.h"
 #include "scenario/param_registry.h"
 #include "scenario/scenario.h"
-#include "sim/run_result.h"
 
 namespace amr {
 

@@ -24,7 +24,7 @@ struct SweepTable {
 // charge_Ah, energy_Wh, Wh_per_m, peak_motor_current_A, saturated (a motor hit a limit: 1),
 // goal_missed (1: the end pose beyond the goal tolerance, or the battery stopped the run before
 // the drives asked were done, or before it completed one: its Wh per metre is then no figure to
-// rank; sim/run_verdict.h); with a battery or missions also missions,
+// rank; results/run_verdict.h); with a battery or missions also missions,
 // soc_end, min_voltage_V, emptied. Every value is rounded as the CSV writes it (io/csv_format.h),
 // so a sweep run whole and one merged from its shards' CSVs are the same table, and write the
 // same bytes.

@@ -5,7 +5,7 @@
 
 #include "common/angles.h"
 #include "io/vda5050_order.h"
-#include "sim/analytic_backend.h"
+#include "loop/analytic_backend.h"
 
 namespace amr {
 namespace {

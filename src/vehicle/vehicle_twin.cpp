@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "config/run_config_check.h"
 #include "control/pose_tracker.h"
+#include "loop/analytic_backend.h"
+#include "loop/analytic_plant.h"
 #include "physics/physics_backend.h"
-#include "sim/analytic_backend.h"
-#include "sim/analytic_plant.h"
-#include "sim/run_config_check.h"
 
 namespace amr {
 namespace {
@@ -74,9 +74,9 @@ void VehicleTwin::brake(const MotionLimits& lim) {
   cmd_pose_ = PoseIntegrator(at);
 }
 
-// As runClosedLoop steps (sim/closed_loop.cpp) and RunAccumulator charges the battery
-// (sim/run_accumulator.cpp), step for step: the driver's supply is the terminal voltage the last
-// step left, the command is sampled at the step's start, the commanded pose integrated at its
+// As runClosedLoop steps (loop/closed_loop.cpp) and RunAccumulator charges the battery
+// (results/run_accumulator.cpp), step for step: the driver's supply is the terminal voltage the
+// last step left, the command is sampled at the step's start, the commanded pose integrated at its
 // middle, the bus power V·i of each motor drawn from the battery (regeneration burnt when the
 // battery refuses it).
 void VehicleTwin::step() {

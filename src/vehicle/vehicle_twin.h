@@ -1,5 +1,5 @@
 // The twin a vehicle drives (vehicle/vehicle.h): one plant (the analytic model or Bullet) stepped
-// one dt at a time through the run's own control step (sim/loop_control.h) and the battery model,
+// one dt at a time through the run's own control step (loop/loop_control.h) and the battery model,
 // so that an order driven here costs what `amrtwin run` says it costs. It follows one commanded
 // profile at a time, started from wherever the robot stands; it can brake out of one at the
 // limits (a pause, a cancel), and charge while it stands.
@@ -9,9 +9,9 @@
 #include <optional>
 
 #include "battery/battery.h"
-#include "sim/loop_control.h"
-#include "sim/plant.h"
-#include "sim/run_config.h"
+#include "config/run_config.h"
+#include "loop/loop_control.h"
+#include "loop/plant.h"
 #include "trajectory/route.h"
 
 namespace amr {

@@ -5,11 +5,11 @@
 #include "../io/temp_dir.h"
 #include "battery/battery.h"
 #include "io/battery_loader.h"
+#include "loop/analytic_backend.h"
 #include "physics/physics_backend.h"
 #include "report/summary_json.h"
 #include "run/run_scenario.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
 
 using namespace amr;
 

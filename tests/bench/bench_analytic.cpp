@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "loop/analytic_backend.h"
+#include "results/log_spool.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
-#include "sim/log_spool.h"
 
 int main(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;

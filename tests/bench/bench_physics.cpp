@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "io/embedded.h"
+#include "loop/analytic_backend.h"
 #include "physics/bullet_robot.h"
 #include "physics/physics_backend.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
 
 namespace {
 // "median (min-max)" of the values.

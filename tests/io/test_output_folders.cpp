@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "io/staging_names.h"
+#include "output/staging_names.h"
 #include "temp_dir.h"
 
 using namespace amr;

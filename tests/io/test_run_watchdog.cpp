@@ -2,10 +2,10 @@
 // stops the run with the step, the time, the quantity and the likely cause.
 #include <catch2/catch.hpp>
 
+#include "loop/analytic_backend.h"
+#include "loop/state_check.h"
 #include "physics/physics_backend.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
-#include "sim/state_check.h"
 
 using namespace amr;
 

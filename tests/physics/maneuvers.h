@@ -4,8 +4,8 @@
 
 #include <functional>
 
+#include "results/run_result.h"
 #include "scenario/scenario.h"
-#include "sim/run_result.h"
 #include "trajectory/maneuvers.h"
 
 namespace amr::test {

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "loop/analytic_backend.h"
+#include "loop/analytic_plant.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
 #include "run/run_scenario.h"
-#include "sim/analytic_backend.h"
-#include "sim/analytic_plant.h"
 
 using namespace amr;
 using test::mean;

@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "loop/analytic_backend.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
-#include "sim/analytic_backend.h"
 
 using namespace amr;
 using test::mean;

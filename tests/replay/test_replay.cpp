@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "common/input_error.h"
+#include "loop/analytic_backend.h"
 #include "replay/replay.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
 
 using namespace amr;
 

@@ -1,10 +1,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "loop/analytic_backend.h"
 #include "report/summary_json.h"
 #include "run/run_scenario.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
 
 using namespace amr;
 

@@ -7,10 +7,10 @@
 #include "../io/temp_dir.h"
 #include "control/derived_gains.h"
 #include "io/embedded.h"
+#include "loop/analytic_backend.h"
 #include "physics/physics_backend.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
-#include "sim/motor_sizing.h"
+#include "sizing/motor_sizing.h"
 
 using namespace amr;
 

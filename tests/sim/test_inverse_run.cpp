@@ -5,7 +5,7 @@
 #include "../analytic/easy_params.h"
 #include "motor/dc_motor.h"
 #include "report/summary_json.h"
-#include "sim/inverse_run.h"
+#include "sizing/inverse_run.h"
 
 using namespace amr;
 

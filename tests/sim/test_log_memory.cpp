@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "io/timeseries_csv.h"
+#include "loop/analytic_backend.h"
+#include "results/log_spool.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
-#include "sim/log_spool.h"
 
 using namespace amr;
 

@@ -1,4 +1,4 @@
-// Motor sizing before the run (sim/motor_sizing.h) and the defaults derived from the motor
+// Motor sizing before the run (sizing/motor_sizing.h) and the defaults derived from the motor
 // (control/derived_gains.h), against hand arithmetic from the test robot's URDF and the datasheets.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "control/derived_gains.h"
 #include "io/embedded.h"
 #include "scenario/scenario.h"
-#include "sim/motor_sizing.h"
+#include "sizing/motor_sizing.h"
 
 using namespace amr;
 

@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <limits>
 
+#include "config/run_config_check.h"
+#include "loop/analytic_backend.h"
 #include "physics/physics_backend.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
-#include "sim/run_config_check.h"
 
 using namespace amr;
 using Catch::Matchers::Contains;

@@ -1,13 +1,13 @@
-// Run verdicts (sim/run_verdict.h): the goal tolerance, saturation, time-out and battery-empty
+// Run verdicts (results/run_verdict.h): the goal tolerance, saturation, time-out and battery-empty
 // warnings and notes, and the achieved time and distance beside the commanded ones.
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "loop/analytic_backend.h"
 #include "report/summary_json.h"
+#include "results/run_verdict.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
-#include "sim/motor_sizing.h"
-#include "sim/run_verdict.h"
+#include "sizing/motor_sizing.h"
 
 using namespace amr;
 

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sim/analytic_backend.h"
+#include "loop/analytic_backend.h"
 #include "trajectory/route.h"
 
 using namespace amr;

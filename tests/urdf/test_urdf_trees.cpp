@@ -8,10 +8,10 @@
 #include "../render/unit_cube_stl.h"
 #include "common/input_error.h"
 #include "io/embedded.h"
+#include "loop/analytic_plant.h"
 #include "model/robot_model.h"
 #include "physics/physics_backend.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_plant.h"
 #include "urdf/urdf_loader.h"
 
 using namespace amr;

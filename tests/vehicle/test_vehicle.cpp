@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "loop/analytic_backend.h"
 #include "scenario/scenario.h"
-#include "sim/analytic_backend.h"
 #include "vehicle/vehicle.h"
 
 using namespace amr;
