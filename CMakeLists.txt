@@ -77,6 +77,7 @@ add_library(amrtwin_core STATIC
   src/trajectory/trapezoid.cpp
   src/trajectory/route.cpp
   src/trajectory/mission_profile.cpp
+  src/trajectory/commanded_path.cpp
   src/control/wheel_controller.cpp
   src/control/derived_gains.cpp
   src/config/run_config.cpp

@@ -4,8 +4,6 @@
 // backend's choice.
 #pragma once
 
-#include <vector>
-
 #include "config/run_config.h"
 #include "loop/loop_control.h"
 #include "results/run_result.h"
@@ -16,12 +14,5 @@ namespace amr {
 LoopSetup analyticSetup(const RunConfig& cfg);
 
 BackendResult runAnalytic(const RunConfig& cfg);
-
-// The commanded pose trajectory: (1)-(3) integrated along the profile at step dt, the pose kept
-// every `every` steps (and at the start and the end).
-std::vector<Pose2> commandedPath(const Profile& profile, const Pose2& start, double dt_s,
-                                 long every);
-// Its end pose.
-Pose2 integrateCommand(const Profile& profile, const Pose2& start, double dt_s);
 
 }  // namespace amr

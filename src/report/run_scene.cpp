@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "loop/analytic_backend.h"
 #include "render/camera.h"
 #include "report/log_playback.h"
 #include "report/plot.h"
 #include "results/run_accumulator.h"
+#include "trajectory/commanded_path.h"
 
 namespace amr {
 namespace {

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "loop/analytic_backend.h"
 #include "results/log_spool.h"
+#include "trajectory/commanded_path.h"
 
 namespace amr {
 

@@ -5,7 +5,7 @@
 
 #include "common/angles.h"
 #include "io/vda5050_order.h"
-#include "loop/analytic_backend.h"
+#include "trajectory/commanded_path.h"
 
 namespace amr {
 namespace {

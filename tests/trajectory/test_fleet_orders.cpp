@@ -7,9 +7,9 @@
 #include "../io/temp_dir.h"
 #include "common/input_error.h"
 #include "io/vda5050_order.h"
-#include "loop/analytic_backend.h"
 #include "route_test_files.h"
 #include "scenario/scenario.h"
+#include "trajectory/commanded_path.h"
 #include "trajectory/mission_profile.h"
 
 using namespace amr;

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "loop/analytic_backend.h"
+#include "trajectory/commanded_path.h"
 #include "trajectory/route.h"
 
 using namespace amr;

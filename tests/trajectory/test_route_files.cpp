@@ -7,9 +7,9 @@
 #include "common/input_error.h"
 #include "io/vda5050_order.h"
 #include "io/waypoint_csv.h"
-#include "loop/analytic_backend.h"
 #include "route_test_files.h"
 #include "scenario/scenario.h"
+#include "trajectory/commanded_path.h"
 
 using namespace amr;
 using namespace amr::test;
