@@ -1,16 +1,32 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 
-# Unit and integration tests of the core and the io layer (no process spawning).
-add_executable(amrtwin_tests
+# The core's unit tests (everything below the adapters: src/common, model, motor, analytic,
+# battery, control, trajectory, sim), linked against amrtwin_core alone: no Bullet, OSMesa, PLplot,
+# Assimp or FFmpeg (core.links_no_adapter checks the binary). `ctest -L core` runs only these.
+add_executable(amrtwin_core_tests
+  common/test_angles.cpp
   motor/test_dc_motor.cpp
-  motor/test_datasheet.cpp
   control/test_wheel_controller.cpp
   control/test_pose_tracker.cpp
   analytic/test_dynamics.cpp
   analytic/test_skid_solution.cpp
+  battery/test_battery_cell.cpp
   trajectory/test_trapezoid.cpp
   trajectory/test_route.cpp
+  sim/test_run_accumulator.cpp
+  sim/test_closed_loop.cpp)
+target_link_libraries(amrtwin_core_tests PRIVATE amrtwin_core Catch2::Catch2WithMain)
+catch_discover_tests(amrtwin_core_tests PROPERTIES LABELS core)
+find_program(BASH bash REQUIRED)
+add_test(NAME core.links_no_adapter COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/core_links.sh
+         $<TARGET_FILE:amrtwin_core_tests>)
+set_tests_properties(core.links_no_adapter PROPERTIES LABELS core)
+
+# Tests of the inputs, the adapters and what is built on them, and of core code driven through a
+# loaded scenario or a plant of an adapter (no process spawning).
+add_executable(amrtwin_tests
+  motor/test_datasheet.cpp
   trajectory/test_route_files.cpp
   trajectory/test_fleet_orders.cpp
   sim/test_analytic_backend.cpp
@@ -22,6 +38,8 @@ add_executable(amrtwin_tests
   sim/test_golden_run.cpp
   sim/test_run_config_check.cpp
   io/test_bad_input.cpp
+  io/test_yaml_reader.cpp
+  io/test_json_document.cpp
   io/test_output_folders.cpp
   io/test_profile_stream.cpp
   io/test_robot_model.cpp
@@ -62,7 +80,6 @@ else()  # cases tagged [assimp] read mesh files
 endif()
 
 # The command line as a user meets it: exit codes, messages, no half-written output.
-find_program(BASH bash REQUIRED)
 add_test(NAME cli.bad_input COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.output_safety COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety.sh

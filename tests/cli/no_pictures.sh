@@ -24,7 +24,7 @@ printf 'solid c\nendsolid c\n' >"$work/body.stl"
 sed 's#<geometry><box size="0.36 0.20 0.10"/></geometry>#<geometry><mesh filename="body.stl"/></geometry>#' \
   "$work/robot.urdf" >"$work/mesh.urdf"
 sed 's#robot.urdf#mesh.urdf#' "$work/good.yaml" >"$work/mesh.yaml"
-expect_refusal mesh-collision "mesh.urdf:27: 'link 'base_link'.collision': expected a readable mesh, got cannot read mesh" \
+expect_refusal mesh-collision "mesh.urdf:$(line_of "$work/mesh.urdf" '<collision>'): 'link 'base_link'.collision': expected a readable mesh, got cannot read mesh" \
   "$work/out2" "$amrtwin" run "$work/mesh.yaml" --out "$work/out2"
 grep -qF "mesh files need Assimp, which this amrtwin leaves out" "$work/stderr" ||
   { echo "FAIL mesh-collision: the reason is not given"; cat "$work/stderr"; fail=1; }

@@ -25,3 +25,23 @@ cp "$src/urdf/amr_skid4.urdf" "$work/robot.urdf"
 cp "$src/urdf/motors/pololu_37d_12v_50to1.yaml" "$work/motor.yaml"
 sed -e 's#../urdf/amr_skid4.urdf#robot.urdf#' -e 's#../urdf/motors/pololu_37d_12v_50to1.yaml#motor.yaml#' \
   "$src/worlds/square_sharp_corners.yaml" >"$work/good.yaml"
+
+# The line of FILE that holds TEXT (the first, or with `last` the last): a message's expected line
+# is the line of what the test edited in the fixture it wrote, never a line number of a shipped
+# file (which an edit of that file would move).
+line_of() {
+  local lines
+  lines=$(grep -anF -- "$2" "$1" | cut -d: -f1)
+  if [[ -z $lines ]]; then echo "line_of: '$2' is not in $1" >&2; echo "?"; return; fi
+  if [[ ${3:-} == last ]]; then tail -n1 <<<"$lines"; else head -n1 <<<"$lines"; fi
+}
+# WANT with each {line:TEXT} replaced by the line of FILE holding TEXT, each {last:TEXT} by the
+# last such line.
+expand_lines() {
+  local file=$1 want=$2 token which text
+  while [[ $want =~ \{(line|last):([^}]*)\} ]]; do
+    token=${BASH_REMATCH[0]} which=${BASH_REMATCH[1]} text=${BASH_REMATCH[2]}
+    want=${want/"$token"/$(line_of "$file" "$text" "${which/line/}")}
+  done
+  echo "$want"
+}

@@ -2,8 +2,10 @@
 // profile integrated or built in closed form.
 #pragma once
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace amr::test {
@@ -23,6 +25,20 @@ inline std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The 1-based line of `text` that holds the character at `at`; of the first `needle`; of the
+// object {...} that holds the first `needle` (its opening brace). A test names the line of what
+// it edited, not a line number of a shipped file, which an edit of that file would move.
+inline int lineAt(const std::string& text, std::size_t at) {
+  if (at == std::string::npos) throw std::logic_error("test fixture: position not in the text");
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+inline int lineOf(const std::string& text, const std::string& needle) {
+  return lineAt(text, text.find(needle));
+}
+inline int objectLineOf(const std::string& text, const std::string& needle) {
+  return lineAt(text, text.rfind('{', text.find(needle)));
 }
 
 }  // namespace amr::test

@@ -192,8 +192,8 @@ InputError badOrder(const std::string& from, const std::string& to) {
 }  // namespace
 
 TEST_CASE("bad orders are refused with the field and its line") {
-  // The shipped file's layout: nodes[1] starts on line 23.
   const std::string text = slurp(kOrder);
+  const int node1_line = objectLineOf(text, "\"aisle1_east\"");
   SECTION("missing nodePosition") {
     std::string t = text;
     const auto a = t.find("\"nodePosition\"", t.find("\"aisle1_east\""));
@@ -202,7 +202,7 @@ TEST_CASE("bad orders are refused with the field and its line") {
     const test::TempDir dir("order");
     const InputError e = refusal([&] { readVda5050Order(dir.write("o.json", t)); });
     CHECK(e.where().field == "nodes[1]");
-    CHECK(e.where().line == 23);
+    CHECK(e.where().line == node1_line);
     CHECK_THAT(e.expected(), Catch::Contains("nodePosition"));
   }
   SECTION("an edge that does not link consecutive nodes") {
@@ -218,7 +218,7 @@ TEST_CASE("bad orders are refused with the field and its line") {
   SECTION("a non-finite maxSpeed") {
     const InputError e = badOrder("\"maxSpeed\": 1.0", "\"maxSpeed\": 1e999");
     CHECK(e.where().field == "edges[0].maxSpeed");
-    CHECK(e.where().line == 163);
+    CHECK(e.where().line == lineOf(text, "\"maxSpeed\": 1.0"));
     CHECK(e.expected() == "a finite number");
   }
   SECTION("a duplicate sequenceId") {
@@ -228,14 +228,14 @@ TEST_CASE("bad orders are refused with the field and its line") {
   }
   SECTION("a syntax error, with line and column") {
     const InputError e = badOrder("\"orderUpdateId\": 0,", "\"orderUpdateId\": 0,,");
-    CHECK(e.where().line == 8);
+    CHECK(e.where().line == lineOf(text, "\"orderUpdateId\": 0,"));
     CHECK(e.where().field == "");
     CHECK_THAT(e.got(), Catch::StartsWith("column 22: "));
   }
   SECTION("a key twice in one object") {
     const InputError e =
         badOrder("\"orderUpdateId\": 0,", "\"orderUpdateId\": 0, \"orderId\": \"x\",");
-    CHECK(e.where().line == 8);
+    CHECK(e.where().line == lineOf(text, "\"orderUpdateId\": 0,"));
     CHECK(e.where().field == "orderId");
   }
   SECTION("a misspelt field") {
@@ -299,7 +299,7 @@ TEST_CASE("a straight trajectory is ignored with a note; a route error names the
       "  vda5050_order: off.json");
   const InputError e = refusal([&] { loadScenario(dir.write("s.yaml", scenario)); });
   CHECK(e.where().file == dir.path("off.json"));
-  CHECK(e.where().line == 23);
+  CHECK(e.where().line == objectLineOf(off_sweep, "\"aisle1_east\""));
   CHECK_THAT(e.got(), Catch::Contains("sharp strategy"));
 }
 
