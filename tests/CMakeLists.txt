@@ -37,12 +37,12 @@ add_executable(amrtwin_tests
   sim/test_run_verdict.cpp
   sim/test_golden_run.cpp
   sim/test_run_config_check.cpp
-  io/test_bad_input.cpp
+  scenario/test_bad_input.cpp
   io/test_yaml_reader.cpp
   io/test_json_document.cpp
   io/test_output_folders.cpp
-  io/test_profile_stream.cpp
-  io/test_robot_model.cpp
+  io/test_profile_csv.cpp
+  model/test_robot_model.cpp
   urdf/test_urdf_trees.cpp
   io/test_run_watchdog.cpp
   physics/test_engine_vs_model.cpp

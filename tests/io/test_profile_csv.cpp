@@ -1,3 +1,4 @@
+// The profile CSV reader (io/profile_csv.h): bad rows refused at their line, and streaming.
 // `amrtwin inverse` streams its profile CSV: a file larger than the bound on files read whole
 // (32 MiB) is read a line at a time, every sample handed on as it is read, none held. Long rows
 // (72 bytes: digits a CSV writer may well give) keep the row count, and the time, down: about 2 s
@@ -56,5 +57,39 @@ TEST_CASE("profile CSV streamed: a bad row far down is refused with its line") {
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find(":1002") != std::string::npos);
+  }
+}
+
+TEST_CASE("a profile whose time does not increase names the line") {
+  test::TempDir dir("profile");
+  const std::string p = dir.write("p.csv", "t,v,w\n0,0,0\n0.1,0.1,0\n0.1,0.2,0\n");
+  try {
+    readProfileCsv(p);
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 4);
+    CHECK(e.where().field == "t");
+    CHECK(std::string(e.what()).find("strictly increasing") != std::string::npos);
+  }
+  CHECK_THROWS_AS(readProfileCsv(dir.write("q.csv", "t,v\n0,0\n")), InputError);
+  CHECK_THROWS_AS(readProfileCsv(dir.write("r.csv", "t,v,w\n0,nan,0\n1,0,0\n")), InputError);
+  CHECK_THROWS_AS(readProfileCsv(dir.write("s.csv", "t,v,w\n0,abc,0\n1,0,0\n")), InputError);
+}
+
+TEST_CASE("a profile with absurd values or sample spacing is refused with its line") {
+  test::TempDir dir("profile-ranges");
+  try {
+    readProfileCsv(dir.write("big.csv", "t,v,w\n0,0,0\n1,1e308,0\n"));
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 3);
+    CHECK(e.where().field == "v");
+  }
+  try {
+    readProfileCsv(dir.write("tiny.csv", "t,v,w\n0,0,0\n1e-300,0.1,0\n"));
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 3);
+    CHECK(e.where().field == "t");
   }
 }
