@@ -17,7 +17,9 @@ add_executable(amrtwin_core_tests
   sim/test_run_accumulator.cpp
   sim/test_closed_loop.cpp)
 target_link_libraries(amrtwin_core_tests PRIVATE amrtwin_core Catch2::Catch2WithMain)
-catch_discover_tests(amrtwin_core_tests PROPERTIES LABELS core)
+# --warn NoTests: a ctest test whose name no longer selects its case fails instead of passing with
+# nothing run (a ';' in a case's name splits it in two that way: no ';' in names).
+catch_discover_tests(amrtwin_core_tests EXTRA_ARGS --warn NoTests PROPERTIES LABELS core)
 find_program(BASH bash REQUIRED)
 add_test(NAME core.links_no_adapter COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/core_links.sh
          $<TARGET_FILE:amrtwin_core_tests>)
@@ -74,9 +76,9 @@ if(AMRTWIN_PICTURES)
                                        render/test_camera_framing.cpp report/test_ledger_table.cpp
                                        render/test_bitmap_text.cpp video/test_run_video.cpp)
   target_link_libraries(amrtwin_tests PRIVATE PkgConfig::LIBAV)  # video/decoded_video.h
-  catch_discover_tests(amrtwin_tests)
+  catch_discover_tests(amrtwin_tests EXTRA_ARGS --warn NoTests)
 else()  # cases tagged [assimp] read mesh files
-  catch_discover_tests(amrtwin_tests TEST_SPEC "~[assimp]")
+  catch_discover_tests(amrtwin_tests TEST_SPEC "~[assimp]" EXTRA_ARGS --warn NoTests)
 endif()
 
 # The command line as a user meets it: exit codes, messages, no half-written output.

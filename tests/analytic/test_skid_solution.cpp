@@ -75,7 +75,7 @@ constexpr double kMinimumFound_m_s = 1e-7;
 
 TEST_CASE(
     "unequal loads, chained sides: the solution's body twist minimises the friction dissipation "
-    "for its rim speeds; Husky-size figures") {
+    "for its rim speeds, Husky-size figures") {
   const AnalyticParams p = huskySize(DriveTopology::PerSide);
   const SkidSolution s = SkidSolver(p, 0.0, true).solve(0, 1, 0, 0, 0, nullptr);
   REQUIRE(s.converged);

@@ -205,7 +205,7 @@ double turningTorque(const BackendResult& r, double t0, double t1) {
 }  // namespace
 
 TEST_CASE(
-    "CoM off the axle midline, in place, both drives: the robot pivots near its loaded axle; "
+    "CoM off the axle midline, in place, both drives: the robot pivots near its loaded axle, "
     "effective track, skid moment and turning torque as the extended model says") {
   constexpr double kYaw = 1.0;  // [rad/s] the characterize in-place rate
   for (const DriveTopology drive : {DriveTopology::PerSide, DriveTopology::PerWheel})

@@ -44,7 +44,7 @@ TEST_CASE("text fills the box its width and the glyph height give, at its scale"
   CHECK(textWidth("SoC 8", 2) == 2 * (5 * kGlyphAdvance - 1));
 }
 
-TEST_CASE("different characters draw different dots; the same draw the same") {
+TEST_CASE("different characters draw different dots, the same draw the same") {
   Image a = blank(8, 8), b = blank(8, 8), c = blank(8, 8);
   drawText(a, 0, 0, "0", 1, {255, 0, 0});
   drawText(b, 0, 0, "8", 1, {255, 0, 0});

@@ -195,6 +195,8 @@ TEST_CASE("ledger: the battery's side, standby and a refused regeneration") {
   CHECK(r.charge_Ah == Approx(0.3 / 3600).epsilon(kSumRounding));
   CHECK(r.net_charge_Ah == Approx(0.3 / 3600).epsilon(kSumRounding));
   CHECK(r.energy_Wh == Approx(3.35 / 3600).epsilon(kSumRounding));
+  // What the motors returned, burnt or not: 4 W at the 11.5 V terminals for 0.1 s.
+  CHECK(r.regenerated_Ah == Approx(4 / 11.5 * 0.1 / 3600).epsilon(kSumRounding));
   CHECK(r.peak_battery_current_A == Approx(2).epsilon(kSumRounding));
   // The two steps were the mission's drive: delivered, and recorded at its end.
   CHECK(B.missions_completed == 1);

@@ -177,7 +177,7 @@ TEST_CASE("actions hold the robot: HARD in sequence, SOFT side by side, NONE whi
   }
 }
 
-TEST_CASE("a scenario gives each action type its time; a blocking one given none is noted") {
+TEST_CASE("a scenario gives each action type its time, a blocking one given none is noted") {
   const test::TempDir dir("order");
   dir.write("o.json", twoNodeOrder("", kPick));
   const std::string base = test::replaced(

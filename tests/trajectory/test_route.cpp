@@ -42,7 +42,7 @@ TEST_CASE("a closed square returns to its start, sharp and smooth") {
   }
 }
 
-TEST_CASE("sharp corners stop; smooth corners never do and respect every limit") {
+TEST_CASE("sharp corners stop, smooth corners never do and respect every limit") {
   const MotionLimits lim;
   const Profile sharp = buildProfile(square(Strategy::Sharp), lim);
   const Profile smooth = buildProfile(square(Strategy::Smooth), lim);

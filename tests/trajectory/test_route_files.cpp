@@ -276,7 +276,7 @@ TEST_CASE("bad orders are refused with the field and its line") {
   }
 }
 
-TEST_CASE("a straight trajectory is ignored with a note; a route error names the node's line") {
+TEST_CASE("a straight trajectory is ignored with a note, a route error names the node's line") {
   const test::TempDir dir("order");
   const std::string straight = test::replaced(
       slurp(kOrder), "\"maxSpeed\": 1.0",

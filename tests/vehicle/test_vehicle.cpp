@@ -246,7 +246,7 @@ TEST_CASE("pause and resume, cancel", "[vehicle]") {
   CHECK(hasError(v.state(), "noOrderToCancel"));
 }
 
-TEST_CASE("charging at rest raises the charge; not while driving", "[vehicle]") {
+TEST_CASE("charging at rest raises the charge, not while driving", "[vehicle]") {
   Vehicle v = makeVehicle();
   v.receive("order", cutBase(shippedOrder(), 2).dump());
   v.advanceTo(2.0);
@@ -267,7 +267,7 @@ TEST_CASE("charging at rest raises the charge; not while driving", "[vehicle]") 
   CHECK(v.state()["batteryState"]["charging"] == false);
 }
 
-TEST_CASE("initPosition places the twin on the map; unknown actions fail", "[vehicle]") {
+TEST_CASE("initPosition places the twin on the map, unknown actions fail", "[vehicle]") {
   Vehicle v = makeVehicle();
   v.receive("instantActions", instant("i1", "initPosition",
                                       {{{"key", "x"}, {"value", 2.0}},
