@@ -2,7 +2,7 @@
 // a test of the loop or the ledger can work its figures out by hand in a comment.
 #pragma once
 
-#include "sim/run_config.h"
+#include "config/run_config.h"
 
 namespace amr::test {
 

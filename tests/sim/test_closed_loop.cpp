@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "hand_twin.h"
-#include "sim/closed_loop.h"
+#include "loop/closed_loop.h"
 
 using namespace amr;
 

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "hand_twin.h"
-#include "sim/run_accumulator.h"
+#include "results/run_accumulator.h"
 
 using namespace amr;
 
