@@ -36,7 +36,6 @@ struct Element {
 struct Node {
   std::string id;
   std::optional<JsonObject> position;
-  std::vector<RouteAction> actions;  // their waypoint set when the node is driven
 };
 
 // Counts of what the order holds that the route does not use, for the notes.
@@ -151,11 +150,23 @@ std::vector<std::string> notesFrom(const Ignored& ig) {
   return out;
 }
 
+// A node's position as far as the vehicle needs it (its checks are the base's, when released).
+void positionOf(const JsonObject& pos, Vda5050Node& n) {
+  n.x_m = pos.number("x", limits::kCoordinate_m);
+  n.y_m = pos.number("y", limits::kCoordinate_m);
+  n.theta_rad = pos.number("theta", kOrderAngle_rad);
+  n.map_id = pos.text("mapId").value_or("");
+  for (const char* k : {"allowedDeviationXy", "allowedDeviationXY"})
+    if (const auto d = pos.number(k, kDeviation_m)) n.allowed_deviation_xy_m = *d;
+}
+
 }  // namespace
 
-RouteFile readVda5050Order(const std::string& path) { return readVda5050OrderText(readText(path)); }
+RouteFile readVda5050Order(const std::string& path) {
+  return readVda5050OrderText(readText(path)).route;
+}
 
-RouteFile readVda5050OrderText(const TextFile& f) {
+Vda5050Order readVda5050OrderText(const TextFile& f) {
   const JsonDocument doc(f, kKeptDepth);
   const JsonObject order(doc, doc.root(), {"", ""});
   order.onlyKeys({"headerId", "timestamp", "version", "manufacturer", "serialNumber", "orderId",
@@ -166,10 +177,14 @@ RouteFile readVda5050OrderText(const TextFile& f) {
                      "a VDA 5050 2.x order (2.0.0, 2.1.0: the schema this reader follows; 3.0 "
                      "renames maxSpeed and makes startNodeId and endNodeId optional)",
                      "'" + *v + "'");
-  for (const char* k : {"timestamp", "manufacturer", "serialNumber", "orderId", "zoneSetId"})
-    order.text(k);
-  for (const char* k : {"headerId", "orderUpdateId"})
-    if (order.has(k)) order.wholeNumber(k, 0);
+  Vda5050Order msg;
+  msg.version = order.text("version");
+  msg.manufacturer = order.text("manufacturer");
+  msg.serial = order.text("serialNumber");
+  msg.order_id = order.text("orderId");
+  for (const char* k : {"timestamp", "zoneSetId"}) order.text(k);
+  if (order.has("headerId")) order.wholeNumber("headerId", 0);
+  if (order.has("orderUpdateId")) msg.update_id = order.wholeNumber("orderUpdateId", 0);
   Ignored ignored;
   if (order.has("zoneSetId")) ignored.add("zoneSetId");
 
@@ -178,6 +193,8 @@ RouteFile readVda5050OrderText(const TextFile& f) {
   std::vector<Element> seq;
   std::vector<Node> nodes;
   std::vector<JsonObject> edges;
+  std::vector<Vda5050Node> msg_nodes;  // as nodes
+  std::vector<Vda5050Edge> msg_edges;  // as edges
   std::set<std::string> node_ids;
   for (std::size_t i = 0; i < nodes_json.size(); ++i) {
     const JsonPath p = JsonPath{"/nodes", "nodes"}.index(i);
@@ -185,14 +202,16 @@ RouteFile readVda5050OrderText(const TextFile& f) {
     n.onlyKeys({"nodeId", "sequenceId", "nodeDescription", "released", "nodePosition", "actions"},
                "a VDA 5050 node");
     n.text("nodeDescription");
-    Node node{n.requiredText("nodeId"), std::nullopt, {}};
+    Node node{n.requiredText("nodeId"), std::nullopt};
     if (n.has("nodePosition"))
       node.position.emplace(doc, n.value("nodePosition"), p.key("nodePosition"));
     node_ids.insert(node.id);
     if (!n.has("released")) n.value("released");
     const bool released = *n.flag("released");
     seq.push_back({n.wholeNumber("sequenceId", 0), true, i, released, p});
-    node.actions = actionsOf(doc, n, 0);
+    // The actions' waypoint is set when the node is driven.
+    msg_nodes.push_back(
+        {node.id, seq.back().sequence_id, released, {}, {}, {}, {}, 0, actionsOf(doc, n, 0)});
     nodes.push_back(std::move(node));
   }
   for (std::size_t i = 0; i < edges_json.size(); ++i) {
@@ -203,14 +222,15 @@ RouteFile readVda5050OrderText(const TextFile& f) {
          "maxSpeed", "maxHeight", "minHeight", "orientation", "orientationType", "direction",
          "rotationAllowed", "maxRotationSpeed", "length", "trajectory", "corridor", "actions"},
         "a VDA 5050 edge");
-    e.requiredText("edgeId");
+    const std::string edge_id = e.requiredText("edgeId");
     e.text("edgeDescription");
     e.requiredText("startNodeId");
     e.requiredText("endNodeId");
     if (!e.has("released")) e.value("released");
     const bool released = *e.flag("released");
     seq.push_back({e.wholeNumber("sequenceId", 0), false, i, released, p});
-    if (released) ignored.add("edge actions", static_cast<int>(actionsOf(doc, e, 0).size()));
+    msg_edges.push_back({edge_id, seq.back().sequence_id, released, actionsOf(doc, e, 0)});
+    if (released) ignored.add("edge actions", static_cast<int>(msg_edges.back().actions.size()));
     edges.push_back(e);
   }
 
@@ -232,7 +252,7 @@ RouteFile readVda5050OrderText(const TextFile& f) {
                        "released after " + seq[base].path.field + ", which is not");
   ignored.add("horizon", static_cast<int>(seq.size() - base));
 
-  RouteFile out;
+  RouteFile& out = msg.route;
   Route& r = out.route;
   r.source_file = f.name;
   std::optional<std::string> map_id;
@@ -257,9 +277,9 @@ RouteFile readVda5050OrderText(const TextFile& f) {
                    "a VDA 5050 nodePosition");
       r.waypoints_m.emplace_back(pos.requiredNumber("x", limits::kCoordinate_m),
                                  pos.requiredNumber("y", limits::kCoordinate_m));
-      for (RouteAction a : n.actions) {
+      for (RouteAction& a : msg_nodes[el.index].actions) {
         a.waypoint = r.waypoints_m.size() - 1;
-        r.actions.push_back(std::move(a));
+        r.actions.push_back(a);
       }
       out.waypoint_at.push_back(doc.at(el.path));
       const std::string map = pos.requiredText("mapId");
@@ -272,6 +292,7 @@ RouteFile readVda5050OrderText(const TextFile& f) {
       map_id = map;
       for (const char* k2 : {"allowedDeviationXy", "allowedDeviationXY"})
         if (pos.number(k2, kDeviation_m)) ignored.add("allowedDeviationXY");
+      positionOf(pos, msg_nodes[el.index]);
       const auto dev = pos.number("allowedDeviationTheta", kAngleDeviation_rad);
       const auto theta = pos.number("theta", kOrderAngle_rad);
       r.headings.push_back(theta ? std::optional<WaypointHeading>(WaypointHeading{
@@ -330,7 +351,15 @@ RouteFile readVda5050OrderText(const TextFile& f) {
     throw InputError(doc.at({"/nodes", "nodes"}), "at least one base node (released: true)",
                      "none");
   r.notes = notesFrom(ignored);
-  return out;
+  for (std::size_t k = base; k < seq.size(); ++k)
+    if (seq[k].is_node && nodes[seq[k].index].position)
+      positionOf(*nodes[seq[k].index].position, msg_nodes[seq[k].index]);
+  for (const Element& el : seq)
+    if (el.is_node)
+      msg.nodes.push_back(std::move(msg_nodes[el.index]));
+    else
+      msg.edges.push_back(std::move(msg_edges[el.index]));
+  return msg;
 }
 
 }  // namespace amr

@@ -23,7 +23,9 @@
 // orderUpdateId) may be absent; a field the schema does not know is refused (a typo).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "io/embedded.h"
 #include "trajectory/route_file.h"
@@ -34,9 +36,38 @@ namespace amr {
 // order written with 4 decimals (1.5708 for pi/2) is 4e-6 rad off.
 constexpr double kHeadingMatch_rad = 1e-3;
 
+// A node of the order, base or horizon, as a vehicle reports it in nodeStates.
+struct Vda5050Node {
+  std::string id;
+  long long sequence_id = 0;
+  bool released = false;
+  std::optional<double> x_m, y_m, theta_rad;  // nodePosition, if given
+  std::string map_id;
+  double allowed_deviation_xy_m = 0;  // [m] 0: not given
+  std::vector<RouteAction> actions;   // their waypoint: the route's, for a base node
+};
+
+// An edge of the order, base or horizon (its actions run while the robot drives it).
+struct Vda5050Edge {
+  std::string id;
+  long long sequence_id = 0;
+  bool released = false;
+  std::vector<RouteAction> actions;
+};
+
+// The whole order as read once: the header's ids (absent in a file, required of a message by
+// its receiver), every node and edge in sequenceId order, and the route the base drives.
+struct Vda5050Order {
+  std::optional<std::string> version, manufacturer, serial, order_id;
+  std::optional<long long> update_id;
+  std::vector<Vda5050Node> nodes;
+  std::vector<Vda5050Edge> edges;
+  RouteFile route;
+};
+
 // Throws InputError with the order's file, line and field.
 RouteFile readVda5050Order(const std::string& path);
-// The same for an order received as text (a vehicle's MQTT message): f.name names it in errors.
-RouteFile readVda5050OrderText(const TextFile& f);
+// An order received as text (a vehicle's MQTT message): f.name names it in errors.
+Vda5050Order readVda5050OrderText(const TextFile& f);
 
 }  // namespace amr

@@ -72,20 +72,12 @@ RouteFile routeGeometry(const YamlMap& route, const std::string& scenario_file) 
 
 // route.action_durations_s: each action's time at rest by its type; a blocking action whose
 // type is not given takes none, and a note says so.
-void applyActionDurations(const YamlMap& durations, Route& route) {
-  std::map<std::string, double> by_type;
+void applyActionDurations(const YamlMap& durations, ScenarioSpec& spec) {
   for (const std::string& type : durations.keys())
-    by_type[type] = durations.number(type, paramRange("route.action_durations_s"));
+    spec.action_durations_s[type] = durations.number(type, paramRange("route.action_durations_s"));
   durations.finish();
-  std::set<std::string> timeless;
-  for (RouteAction& a : route.actions) {
-    const auto it = by_type.find(a.type);
-    if (it != by_type.end())
-      a.duration_s = it->second;
-    else if (a.blocking != ActionBlocking::None)
-      timeless.insert(a.type);
-  }
-  for (const std::string& type : timeless)
+  Route& route = spec.route;
+  for (const std::string& type : setActionDurations(spec.action_durations_s, route.actions))
     route.notes.push_back("action '" + type +
                           "' blocks the robot but is given no time: it takes 0 s here (set "
                           "route.action_durations_s." +
@@ -144,7 +136,7 @@ void readRoute(const YamlMap& y, ScenarioSpec& spec) {
   spec.route.corner_radius_m = paramNumber(route, "corner_radius_m", spec.route.corner_radius_m);
   if (route.has("start_heading_deg"))
     spec.route.start_heading_rad = paramNumber(route, "start_heading_deg") * M_PI / 180;
-  applyActionDurations(route.map("action_durations_s"), spec.route);
+  applyActionDurations(route.map("action_durations_s"), spec);
   const char* key = route.has("vda5050_order")   ? "vda5050_order"
                     : route.has("waypoints_csv") ? "waypoints_csv"
                                                  : "waypoints_m";

@@ -7,6 +7,7 @@
 // parameter registry's setters) and resolves it again.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,6 +64,7 @@ struct ScenarioSpec {
   MotorDatasheet datasheet;
   MotorOverrides motor_params;
   Route route;
+  std::map<std::string, double> action_durations_s;  // [s] by actionType (orders over MQTT too)
   MotionLimits limits;
   PictureOptions pictures;
   SpecSites at;

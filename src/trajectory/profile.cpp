@@ -17,7 +17,9 @@ void Profile::append(double duration, double v0, double a, double w0, double alp
   end_s_ += duration;
 }
 
-void Profile::addEvent(const std::string& label) { events_.push_back({end_s_, label}); }
+void Profile::addEvent(const std::string& label, int actions_at) {
+  events_.push_back({end_s_, label, actions_at});
+}
 
 Command Profile::sample(double t) const {
   if (pieces_.empty() || t < 0 || t >= end_s_) return {};

@@ -24,12 +24,13 @@ struct Command {
 struct ProfileEvent {
   double t_s = 0;
   std::string label;
+  int actions_at = -1;  // the waypoint whose robot-holding actions begin here (route.h), or -1
 };
 
 class Profile {
  public:
   void append(double duration_s, double v0, double a, double w0, double alpha);
-  void addEvent(const std::string& label);  // at the current end time
+  void addEvent(const std::string& label, int actions_at = -1);  // at the current end time
   double duration() const { return end_s_; }
   const std::vector<ProfilePiece>& pieces() const { return pieces_; }
   const std::vector<ProfileEvent>& events() const { return events_; }

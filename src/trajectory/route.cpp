@@ -103,14 +103,41 @@ double endHeading(const Route& route) {
   return h && !matches(*h, arrive) ? h->theta_rad : arrive;
 }
 
-double dwellAt(const Route& route, size_t waypoint) {
-  double hard = 0, soft = 0;
-  for (const RouteAction& a : route.actions) {
+std::vector<ActionSlot> actionSchedule(const Route& route, size_t waypoint) {
+  std::vector<ActionSlot> out;
+  double group_start = 0, group_end = 0;  // the side-by-side actions since the last HARD one
+  for (size_t k = 0; k < route.actions.size(); ++k) {
+    const RouteAction& a = route.actions[k];
     if (a.waypoint != waypoint) continue;
-    if (a.blocking == ActionBlocking::Hard) hard += a.duration_s;
-    if (a.blocking == ActionBlocking::Soft) soft = std::max(soft, a.duration_s);
+    if (a.blocking == ActionBlocking::Hard) {
+      out.push_back({k, group_end, group_end + a.duration_s});
+      group_start = group_end = out.back().end_s;
+    } else {
+      out.push_back({k, group_start, group_start + a.duration_s});
+      group_end = std::max(group_end, out.back().end_s);
+    }
   }
-  return hard + soft;
+  return out;
+}
+
+double dwellAt(const Route& route, size_t waypoint) {
+  double end = 0;
+  for (const ActionSlot& s : actionSchedule(route, waypoint))
+    if (route.actions[s.action].blocking != ActionBlocking::None) end = std::max(end, s.end_s);
+  return end;
+}
+
+std::set<std::string> setActionDurations(const std::map<std::string, double>& by_type_s,
+                                         std::vector<RouteAction>& actions) {
+  std::set<std::string> timeless;
+  for (RouteAction& a : actions) {
+    const auto it = by_type_s.find(a.type);
+    if (it != by_type_s.end())
+      a.duration_s = it->second;
+    else if (a.blocking != ActionBlocking::None)
+      timeless.insert(a.type);
+  }
+  return timeless;
 }
 
 Profile buildProfile(const Route& route, const MotionLimits& lim) {
@@ -153,7 +180,7 @@ Profile buildProfile(const Route& route, const MotionLimits& lim) {
       h = want->theta_rad;
     }
     if (const double dwell = dwellAt(route, i); dwell > 0) {
-      p.addEvent("actions at waypoint " + std::to_string(i));
+      p.addEvent("actions at waypoint " + std::to_string(i), static_cast<int>(i));
       p.append(dwell, 0.0, 0.0, 0.0, 0.0);
     }
     if (leaving)

@@ -24,7 +24,9 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -97,8 +99,21 @@ Profile buildProfile(const Route& route, const MotionLimits& limits);
 double startHeading(const Route& route);
 // The heading the robot ends with, at rest on the last waypoint.
 double endHeading(const Route& route);
-// How long the robot stands at a waypoint for its actions [s]: the HARD ones in sequence, the SOFT
-// ones in parallel with each other.
+// When each of a waypoint's actions runs, in seconds from the moment the robot stands there with
+// its heading, as VDA 5050's blockingType says, in list order: a HARD action is the only one
+// running (it waits for those before it, and those after it for it); SOFT and NONE actions run
+// side by side between HARD ones. The robot stands until the HARD and SOFT ones have ended; NONE
+// actions go on while it drives.
+struct ActionSlot {
+  std::size_t action;     // index in route.actions
+  double start_s, end_s;  // [s] from the dwell's start
+};
+std::vector<ActionSlot> actionSchedule(const Route& route, std::size_t waypoint);
+// How long the robot stands at a waypoint for its actions [s]: the end of its blocking ones.
 double dwellAt(const Route& route, std::size_t waypoint);
+// Each action's duration_s from its type's (route.action_durations_s); returns the types of
+// blocking actions given none (they take 0 s).
+std::set<std::string> setActionDurations(const std::map<std::string, double>& by_type_s,
+                                         std::vector<RouteAction>& actions);
 
 }  // namespace amr

@@ -1,7 +1,8 @@
-// A VDA 5050 2.0 order or instantActions message as a vehicle receives it: the ids, the nodes and
-// edges with their actions (for nodeStates, edgeStates and actionStates), and the route the twin
-// drives (io/vda5050_order.h, which checks the order and refuses what a skid-steer robot cannot
-// follow). What is wrong with a message is a VDA 5050 error for the state, never an exception.
+// A VDA 5050 2.0 order or instantActions message as a vehicle receives it. An order is read once,
+// by the scenario's reader (io/vda5050_order.h: the ids, the nodes and edges with their actions
+// for nodeStates, edgeStates and actionStates, and the route the twin drives; it refuses what a
+// skid-steer robot cannot follow); a message must also carry orderId and orderUpdateId. What is
+// wrong with a message is a VDA 5050 error for the state, never an exception.
 #pragma once
 
 #include <optional>
@@ -10,7 +11,7 @@
 #include <variant>
 #include <vector>
 
-#include "trajectory/route_file.h"
+#include "io/vda5050_order.h"
 
 namespace amr {
 
@@ -28,38 +29,15 @@ struct VdaAction {
   std::vector<std::pair<std::string, double>> number_parameters;
 };
 
-struct VdaNode {
-  std::string id;
-  long long sequence_id = 0;
-  bool released = false;
-  std::optional<double> x_m, y_m, theta_rad;  // nodePosition, if given
-  std::string map_id;
-  double allowed_deviation_xy_m = 0;  // 0: not given
-  std::vector<VdaAction> actions;
-};
-
-struct VdaEdge {
-  std::string id;
-  long long sequence_id = 0;
-  bool released = false;
-  std::vector<VdaAction> actions;
-};
-
-struct VdaHeader {
-  std::string version, manufacturer, serial;
-};
-
 struct VdaOrder {
-  VdaHeader header;
   std::string order_id;
   long long update_id = 0;
-  std::vector<VdaNode> nodes;  // in sequenceId order, the base first
-  std::vector<VdaEdge> edges;  // in sequenceId order
-  RouteFile route;             // the base as amrtwin drives it (its waypoints: the base nodes)
+  std::vector<Vda5050Node> nodes;  // in sequenceId order, the base first
+  std::vector<Vda5050Edge> edges;  // in sequenceId order
+  RouteFile route;                 // the base as amrtwin drives it (its waypoints: the base nodes)
 };
 
 struct VdaInstantActions {
-  VdaHeader header;
   std::vector<VdaAction> actions;
 };
 

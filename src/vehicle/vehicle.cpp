@@ -98,8 +98,14 @@ void Vehicle::refuse(VdaError e) {
   state_due_ = true;
 }
 
+bool Vehicle::unfinished(const ActionState& a) const {
+  return a.status != "FINISHED" && a.status != "FAILED";
+}
+
 bool Vehicle::orderActive() const {
-  return std::any_of(nodes_.begin(), nodes_.end(), [](const OrderNode& n) { return !n.reached; });
+  return std::any_of(nodes_.begin(), nodes_.end(), [](const OrderNode& n) { return !n.reached; }) ||
+         std::any_of(actions_.begin(), actions_.end(),
+                     [&](const ActionState& a) { return (a.node || a.edge) && unfinished(a); });
 }
 
 std::size_t Vehicle::released() const {
@@ -126,6 +132,7 @@ void Vehicle::appendNodes(const VdaOrder& o, std::size_t from) {
   std::size_t base_index = 0;  // the route's waypoint of a released node
   for (std::size_t i = 0; i < o.nodes.size(); ++i) {
     OrderNode n{o.nodes[i], {}, std::nullopt, false};
+    setActionDurations(sc_.action_durations_s, n.node.actions);
     if (n.node.released) {
       const Route& r = o.route.route;
       if (base_index > 0 && !r.legs.empty()) n.leg_in = r.legs[base_index - 1];
@@ -140,9 +147,20 @@ void Vehicle::appendNodes(const VdaOrder& o, std::size_t from) {
   }
 }
 
+void Vehicle::listActions(std::size_t first_node, std::size_t first_edge) {
+  const auto add = [&](const RouteAction& a, std::optional<std::size_t> node,
+                       std::optional<std::size_t> edge) {
+    actions_.push_back({a.id, a.type, "WAITING", "", a.blocking, a.duration_s, node, edge});
+  };
+  for (std::size_t i = first_node; i < nodes_.size(); ++i)
+    for (const RouteAction& a : nodes_[i].node.actions) add(a, i, std::nullopt);
+  for (std::size_t i = first_edge; i < edges_.size(); ++i)
+    for (const RouteAction& a : edges_[i].actions) add(a, std::nullopt, i);
+}
+
 void Vehicle::acceptNew(VdaOrder o) {
   const Pose2 at = mapPose();
-  const VdaNode& first = o.nodes.front();
+  const Vda5050Node& first = o.nodes.front();
   const double off = std::hypot(*first.x_m - at.x_m, *first.y_m - at.y_m);
   // Without allowedDeviationXY the robot must stand on the node within the arrival slack.
   const double allowed = std::max(first.allowed_deviation_xy_m, kAtNode_m);
@@ -159,10 +177,7 @@ void Vehicle::acceptNew(VdaOrder o) {
   appendNodes(o, 0);
   errors_.clear();
   actions_.clear();
-  for (const OrderNode& n : nodes_)
-    for (const VdaAction& a : n.node.actions) actions_.push_back({a.id, a.type, "WAITING", ""});
-  for (const VdaEdge& e : edges_)
-    for (const VdaAction& a : e.actions) actions_.push_back({a.id, a.type, "WAITING", ""});
+  listActions(0, 0);
   order_id_ = o.order_id;
   update_id_ = o.update_id;
   cancelled_ = false;
@@ -182,7 +197,7 @@ void Vehicle::acceptUpdate(VdaOrder o) {
                    {{"orderId", o.order_id}, {"orderUpdateId", std::to_string(o.update_id)}}});
   const std::size_t base = released();
   const OrderNode& stitch = nodes_[base - 1];
-  const VdaNode& first = o.nodes.front();
+  const Vda5050Node& first = o.nodes.front();
   if (cancelled_ || first.id != stitch.node.id || first.sequence_id != stitch.node.sequence_id)
     return refuse({"orderUpdateError",
                    cancelled_
@@ -197,12 +212,15 @@ void Vehicle::acceptUpdate(VdaOrder o) {
   nodes_.resize(base);
   edges_.resize(base - 1);
   edge_done_.resize(base - 1);
+  // The horizon's actions given way too; the stitching node's are the base's.
+  actions_.erase(std::remove_if(actions_.begin(), actions_.end(),
+                                [&](const ActionState& a) {
+                                  return (a.node && *a.node >= base) ||
+                                         (a.edge && *a.edge >= base - 1);
+                                }),
+                 actions_.end());
   appendNodes(o, 1);
-  for (std::size_t i = base; i < nodes_.size(); ++i)
-    for (const VdaAction& a : nodes_[i].node.actions)
-      actions_.push_back({a.id, a.type, "WAITING", ""});
-  for (std::size_t i = base - 1; i < edges_.size(); ++i)
-    for (const VdaAction& a : edges_[i].actions) actions_.push_back({a.id, a.type, "WAITING", ""});
+  listActions(base, base - 1);
   update_id_ = o.update_id;
   if (targets_.empty() && !paused_ && !braking_) startPlan();  // standing at the stitching node
   state_due_ = true;
@@ -218,7 +236,6 @@ void Vehicle::startPlan() {
   while (next < base &&
          std::hypot(*nodes_[next].node.x_m - at.x_m, *nodes_[next].node.y_m - at.y_m) <= kAtNode_m)
     reachNode(next++);
-  if (next >= base) return;
   // In the twin's frame: from the robot, at its heading, through the released nodes left.
   const Pose2 twin_from_map = inverse(map_from_twin_);
   Route r;
@@ -228,6 +245,16 @@ void Vehicle::startPlan() {
   r.waypoints_m.emplace_back(here.x_m, here.y_m);
   r.start_heading_rad = here.theta_rad;
   r.headings.push_back(WaypointHeading{here.theta_rad, kHeadingMatch_rad});
+  // The actions left at the nodes reached (waypoint 0, where the robot stands) and on the way.
+  std::vector<std::size_t> of;  // the actions_ entry of each of r.actions
+  for (std::size_t k = 0; k < actions_.size(); ++k) {
+    ActionState& a = actions_[k];
+    if (!a.node || !unfinished(a) || (*a.node >= next && *a.node >= base)) continue;
+    a.start_s = a.end_s = kNever;
+    r.actions.push_back(
+        {*a.node < next ? 0 : *a.node - next + 1, a.type, a.id, a.blocking, a.remaining_s});
+    of.push_back(k);
+  }
   std::vector<Eigen::Vector2d> points;
   for (std::size_t i = next; i < base; ++i) {
     const OrderNode& n = nodes_[i];
@@ -241,7 +268,18 @@ void Vehicle::startPlan() {
   }
   Profile p;
   try {
-    p = buildProfile(r, sc_.limits);
+    if (next < base) {
+      p = buildProfile(r, sc_.limits);
+    } else {  // nothing to drive: the robot stands for the actions left, if they take time
+      double end = 0;
+      for (const ActionSlot& s : actionSchedule(r, 0)) end = std::max(end, s.end_s);
+      if (end <= 0) {
+        for (const std::size_t k : of) setAction(actions_[k].id, "FINISHED");
+        return;
+      }
+      p.addEvent("actions at waypoint 0", 0);
+      p.append(end, 0.0, 0.0, 0.0, 0.0);
+    }
   } catch (const RouteError& e) {
     const int w = e.waypoint;
     const std::string node =
@@ -255,6 +293,26 @@ void Vehicle::startPlan() {
   targets_.clear();
   for (std::size_t i = next; i < base; ++i) targets_.push_back({i, at_s[i - next]});
   plan_end_ = base - 1;
+  // When each action runs in the plan: from the robot's arrival at its waypoint (w: 0 where it
+  // stands), or from the start of the waypoint's dwell where its actions hold the robot; an
+  // edge's from leaving its start node to reaching its end node.
+  std::vector<double> arrive_s(r.waypoints_m.size(), 0.0);
+  for (std::size_t w = 1; w < arrive_s.size(); ++w) arrive_s[w] = at_s[w - 1];
+  std::vector<double> leave_s = arrive_s;
+  for (const ProfileEvent& e : p.events())
+    if (e.actions_at >= 0) {
+      const auto w = static_cast<std::size_t>(e.actions_at);
+      arrive_s[w] = e.t_s;
+      leave_s[w] = e.t_s + dwellAt(r, w);
+    }
+  for (std::size_t w = 0; w < arrive_s.size(); ++w)
+    for (const ActionSlot& s : actionSchedule(r, w)) {
+      actions_[of[s.action]].start_s = arrive_s[w] + s.start_s;
+      actions_[of[s.action]].end_s = arrive_s[w] + s.end_s;
+    }
+  for (ActionState& a : actions_)
+    if (a.edge && unfinished(a))
+      a.start_s = *a.edge + 1 < base ? leave_s[*a.edge < next ? 0 : *a.edge - next + 1] : kNever;
   twin_.follow(std::move(p));
   state_due_ = true;
 }
@@ -267,11 +325,8 @@ void Vehicle::reachNode(std::size_t i) {
   distance_at_last_node_m_ = twin_.distance();
   if (i > 0) {
     edge_done_[i - 1] = true;
-    for (const VdaAction& a : edges_[i - 1].actions)
-      setAction(a.id, "FINISHED", "amrtwin's twin takes no time for an edge's action");
+    for (const RouteAction& a : edges_[i - 1].actions) setAction(a.id, "FINISHED");
   }
-  for (const VdaAction& a : n.node.actions)
-    setAction(a.id, "FINISHED", "amrtwin's twin takes no time for a node's action");
   if (i > 0 && n.node.x_m) {
     const Pose2 at = mapPose();
     const double off = std::hypot(*n.node.x_m - at.x_m, *n.node.y_m - at.y_m);
@@ -297,11 +352,58 @@ void Vehicle::setAction(const std::string& id, const std::string& status,
     }
 }
 
+void Vehicle::holdActions(const std::string& status) {
+  const double tau = twin_.planTime();
+  for (ActionState& a : actions_) {
+    if (!(a.node || a.edge) || !unfinished(a)) continue;
+    if (a.status == "RUNNING") {
+      if (a.end_s < kNever) a.remaining_s = std::max(a.end_s - tau, 0.0);
+      setAction(a.id, status);
+    }
+    a.start_s = a.end_s = kNever;
+  }
+}
+
+void Vehicle::updateActions() {
+  const double tau = twin_.planTime();
+  for (ActionState& a : actions_) {
+    if (!unfinished(a)) continue;
+    if (a.end_s <= tau) {
+      a.remaining_s = 0;
+      const bool timeless =
+          a.blocking != ActionBlocking::None && a.node && !sc_.action_durations_s.count(a.type);
+      setAction(a.id, "FINISHED",
+                timeless
+                    ? "0 s: the scenario's route.action_durations_s gives '" + a.type + "' no time"
+                    : "");
+    } else if (a.start_s <= tau && a.status != "RUNNING") {
+      setAction(a.id, "RUNNING");
+    }
+  }
+}
+
+bool Vehicle::standingForActions() const {
+  return std::any_of(actions_.begin(), actions_.end(), [](const ActionState& a) {
+    return a.node && a.status == "RUNNING" && a.blocking != ActionBlocking::None;
+  });
+}
+
+bool Vehicle::newBaseRequest() const {
+  if (cancelled_ || released() >= nodes_.size()) return false;  // no horizon to release
+  const double left_s = std::max(twin_.plan().duration() - twin_.planTime(), 0.0);
+  return !braking_ && left_s / opt_.time_scale <= kNewBaseLead_s;
+}
+
 void Vehicle::checkProgress() {
   const double tau = twin_.planTime();
   while (!braking_ && !targets_.empty() && targets_.front().at_s <= tau) {
     reachNode(targets_.front().node);
     targets_.erase(targets_.begin());
+  }
+  if (!braking_) updateActions();
+  if (newBaseRequest() != new_base_shown_) {
+    new_base_shown_ = !new_base_shown_;
+    state_due_ = true;
   }
   if (twin_.saturatedWheel() >= 0 && !twin_.planDone())
     saturated_until_s_ = twin_.time() + kSaturationHold_s;
@@ -318,11 +420,10 @@ void Vehicle::checkProgress() {
     pause_action_.clear();
     if (!cancel_action_.empty()) {
       for (ActionState& a : actions_)
-        if (a.status == "WAITING" || a.status == "RUNNING")
-          if (a.id != cancel_action_) {
-            a.status = "FAILED";
-            a.result = "the order was cancelled";
-          }
+        if (unfinished(a) && a.id != cancel_action_) {
+          a.status = "FAILED";
+          a.result = "the order was cancelled";
+        }
       for (OrderNode& n : nodes_) n.reached = true;  // nodeStates and edgeStates empty
       std::fill(edge_done_.begin(), edge_done_.end(), true);
       cancelled_ = true;
@@ -374,7 +475,11 @@ void Vehicle::receiveInstantActions(const std::string& payload) {
 }
 
 void Vehicle::instantAction(const VdaAction& a) {
-  actions_.push_back({a.id, a.type, "RUNNING", ""});
+  ActionState instant;
+  instant.id = a.id;
+  instant.type = a.type;
+  instant.status = "RUNNING";
+  actions_.push_back(instant);
   const auto fail = [&](const std::string& why, const std::string& error_type = "") {
     setAction(a.id, "FAILED", why);
     errors_.push_back({error_type.empty() ? "actionError" : error_type,
@@ -386,12 +491,14 @@ void Vehicle::instantAction(const VdaAction& a) {
   if (a.type == "cancelOrder") {
     if (!orderActive() || cancelled_) return fail("no order to cancel", "noOrderToCancel");
     cancel_action_ = a.id;
+    holdActions("RUNNING");
     if (!braking_) twin_.brake(sc_.limits);
     braking_ = true;
   } else if (a.type == "startPause") {
     if (paused_) return setAction(a.id, "FINISHED", "already paused");
     paused_ = true;
     pause_action_ = a.id;
+    holdActions("PAUSED");
     if (!braking_) twin_.brake(sc_.limits);
     braking_ = true;
   } else if (a.type == "stopPause") {

@@ -13,8 +13,13 @@
 //    limits) from where the robot stands through the released nodes; the robot stops at the end of
 //    the base if no update has released more by then, and drives on when one does. A node is
 //    reached when the commanded path passes it (its closest approach); the robot farther than
-//    allowedDeviationXY from it then is a nodeMissed error. Node and edge actions take no time
-//    in the twin: they finish when their node is reached (or their edge left).
+//    allowedDeviationXY from it then is a nodeMissed error.
+//  - A node's actions take the scenario's route.action_durations_s by actionType (0 s for a type
+//    it does not give), scheduled as `amrtwin run` schedules them (trajectory/route.h,
+//    actionSchedule): the robot stands for the HARD and SOFT ones, NONE ones run on while it
+//    drives; an edge's actions run from leaving its start node until reaching its end node. A
+//    pause pauses the running ones (PAUSED) and a resume goes on with what is left of them.
+//  - newBaseRequest: the base ends within kNewBaseLead_s (wall) and the order has a horizon.
 //  - Instant actions: cancelOrder (the robot brakes at the limits; the order's unfinished actions
 //    FAILED; noOrderToCancel without one), startPause/stopPause (brake; drive on from where it
 //    stopped), startCharging/stopCharging (only at rest, with a battery model; the charger's
@@ -26,6 +31,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -40,6 +46,10 @@ namespace amr {
 // A motorSaturated warning stays this long [s, twin time] after the last saturated step: long
 // enough that a motor at its limit for a few steps a corner does not flood the state topic.
 constexpr double kSaturationHold_s = 1.0;
+// newBaseRequest is set this long [s, wall clock] before the robot would stop at the end of its
+// base: a master control's time to answer (the MQTT round trip and its planning, well under a
+// second on a local network, a few seconds for a busy fleet manager).
+constexpr double kNewBaseLead_s = 5.0;
 
 struct VehicleOptions {
   std::string interface_name = "uagv", manufacturer, serial;
@@ -78,14 +88,20 @@ class Vehicle {
 
  private:
   struct OrderNode {
-    VdaNode node;
+    Vda5050Node node;
     LegLimits leg_in;  // the edge that arrives here (the first node's unused)
     std::optional<WaypointHeading> heading;
     bool reached = false;
   };
   struct ActionState {
     std::string id, type, status, result;
+    ActionBlocking blocking = ActionBlocking::Hard;
+    double remaining_s = 0;           // [s] of its duration still to run
+    std::optional<std::size_t> node;  // index in nodes_ of the node it belongs to
+    std::optional<std::size_t> edge;  // or in edges_ of its edge; neither: an instant action
+    double start_s = kNever, end_s = kNever;  // [s] plan time, as the present plan schedules it
   };
+  static constexpr double kNever = std::numeric_limits<double>::infinity();
   struct PlanTarget {
     std::size_t node;  // index in nodes_
     double at_s;       // plan time of arrival
@@ -98,6 +114,15 @@ class Vehicle {
   void acceptUpdate(VdaOrder o);
   void refuse(VdaError e);
   void appendNodes(const VdaOrder& o, std::size_t from);
+  // The order's actions of nodes_[first_node...] and edges_[first_edge...], WAITING.
+  void listActions(std::size_t first_node, std::size_t first_edge);
+  // Before a brake: the running actions' time left kept, their schedule dropped; `status` for
+  // those running (PAUSED for a pause).
+  void holdActions(const std::string& status);
+  void updateActions();  // after each step: started and ended by the plan's schedule
+  bool unfinished(const ActionState& a) const;
+  bool standingForActions() const;  // a blocking action of the order running
+  bool newBaseRequest() const;
   bool orderActive() const;      // base nodes left to reach, or the horizon waiting
   std::size_t released() const;  // base nodes in nodes_
   void startPlan();              // from the robot to the last released node
@@ -127,8 +152,8 @@ class Vehicle {
   // The order.
   std::string order_id_;
   long long update_id_ = 0;
-  std::vector<OrderNode> nodes_;  // base and horizon, in sequence
-  std::vector<VdaEdge> edges_;    // edges_[i] from nodes_[i] to nodes_[i + 1]
+  std::vector<OrderNode> nodes_;    // base and horizon, in sequence
+  std::vector<Vda5050Edge> edges_;  // edges_[i] from nodes_[i] to nodes_[i + 1]
   std::vector<bool> edge_done_;
   std::string last_node_id_;
   long long last_node_sequence_ = 0;
@@ -140,7 +165,7 @@ class Vehicle {
   std::vector<ActionState> actions_;
   std::vector<VdaError> errors_;
   double saturated_until_s_ = -1;
-  bool saturation_shown_ = false;
+  bool saturation_shown_ = false, new_base_shown_ = false;
   bool state_due_ = true;
   double next_visualization_s_ = 0, next_state_s_ = 0;  // twin time
 };

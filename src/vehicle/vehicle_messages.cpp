@@ -112,9 +112,9 @@ json Vehicle::state() const {
   s["edgeStates"] = edges;
   s["agvPosition"] = position();
   s["velocity"] = velocity();
-  s["driving"] = !twin_.planDone();
+  s["driving"] = !twin_.planDone() && !standingForActions();
   s["paused"] = paused_;
-  s["newBaseRequest"] = false;
+  s["newBaseRequest"] = newBaseRequest();
   s["distanceSinceLastNode"] = twin_.distance() - distance_at_last_node_m_;
   json actions = json::array();
   for (const ActionState& a : actions_) {

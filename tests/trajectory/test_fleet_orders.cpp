@@ -177,6 +177,26 @@ TEST_CASE("actions hold the robot: HARD in sequence, SOFT side by side, NONE whi
   }
 }
 
+TEST_CASE("actions run in list order: a HARD one alone, SOFT and NONE ones side by side") {
+  Route r;
+  r.waypoints_m = {{0, 0}, {2, 0}};
+  r.actions = {{1, "scan", "s1", ActionBlocking::Soft, 2.0},
+               {1, "drop", "d1", ActionBlocking::Hard, 4.0},
+               {1, "beep", "b1", ActionBlocking::Soft, 3.0},
+               {1, "light", "l1", ActionBlocking::None, 9.0},
+               {0, "lift", "x1", ActionBlocking::Hard, 1.0}};
+  const std::vector<ActionSlot> s = actionSchedule(r, 1);
+  REQUIRE(s.size() == 4);
+  const double want[4][2] = {{0, 2}, {2, 6}, {6, 9}, {6, 15}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    CHECK(s[k].action == k);
+    CHECK(s[k].start_s == want[k][0]);
+    CHECK(s[k].end_s == want[k][1]);
+  }
+  CHECK(dwellAt(r, 1) == 9.0);  // the NONE action runs on while the robot drives
+  CHECK(dwellAt(r, 0) == 1.0);
+}
+
 TEST_CASE("a scenario gives each action type its time; a blocking one given none is noted") {
   const test::TempDir dir("order");
   dir.write("o.json", twoNodeOrder("", kPick));

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../io/temp_dir.h"
 #include "scenario/scenario.h"
 #include "sim/analytic_backend.h"
 #include "vehicle/vehicle.h"
@@ -26,6 +27,21 @@ const Scenario& scenario() {
   return sc;
 }
 
+// The vehicle's scenario with route.action_durations_s given (its files found from a scratch copy).
+Scenario scenarioWithDurations(const std::string& durations) {
+  const test::TempDir dir("vehicle-actions");
+  std::ifstream f(kWorlds + "vehicle_serpentine.yaml");
+  std::stringstream text;
+  text << f.rdbuf();
+  std::string y = text.str();
+  for (const char* rel : {"../urdf/amr_skid4.urdf", "../urdf/motors/"})
+    y = test::replaced(y, rel, kWorlds + rel);
+  y = test::replaced(
+      y, "vda5050_order: orders/",
+      "action_durations_s: " + durations + "\n  vda5050_order: " + kWorlds + "orders/");
+  return loadScenario(dir.write("s.yaml", y));
+}
+
 json shippedOrder() {
   std::ifstream f(kWorlds + "orders/route_serpentine.json");
   json o = json::parse(f);
@@ -33,12 +49,12 @@ json shippedOrder() {
   return o;
 }
 
-Vehicle makeVehicle() {
+Vehicle makeVehicle(const Scenario& sc = scenario()) {
   VehicleOptions opt;
   opt.manufacturer = "amrtwin";
   opt.serial = "S1";
   opt.time_scale = 1;
-  return Vehicle(scenario(), opt, 1.8e9);
+  return Vehicle(sc, opt, 1.8e9);
 }
 
 // Steps until the state has nothing left to drive (or a time bound), in 1 s slices.
@@ -59,6 +75,13 @@ std::string actionStatus(const json& state, const std::string& id) {
   for (const json& a : state["actionStates"])
     if (a["actionId"] == id) return a["actionStatus"];
   return "";
+}
+
+// Steps in `slice_s` slices until action `id` has `status` (or a time bound); the time then.
+double stepUntil(Vehicle& v, const std::string& id, const std::string& status,
+                 double slice_s = 0.01, double max_s = 300) {
+  while (v.time() < max_s && actionStatus(v.state(), id) != status) v.advanceTo(v.time() + slice_s);
+  return v.time();
 }
 
 json instant(const std::string& id, const std::string& type, json params = json::array()) {
@@ -193,9 +216,12 @@ TEST_CASE("an order is refused where the robot does not stand, or while another 
 TEST_CASE("an order update is stitched at the last released node", "[vehicle]") {
   Vehicle v = makeVehicle();
   v.receive("order", cutBase(shippedOrder(), 4).dump());
+  // The base's end more than kNewBaseLead_s ahead: no request yet.
+  CHECK(v.state()["newBaseRequest"] == false);
   driveOut(v);
   json s = v.state();
   CHECK(s["lastNodeId"] == "aisle2_west");  // the base's end: stopped, waiting
+  CHECK(s["newBaseRequest"] == true);
   CHECK(s["nodeStates"].size() == 7);
 
   json bad = releaseFrom(shippedOrder(), 2, 1);  // begins at a node already passed
@@ -209,6 +235,7 @@ TEST_CASE("an order update is stitched at the last released node", "[vehicle]") 
   driveOut(v);
   s = v.state();
   CHECK(s["lastNodeId"] == "pick_station");
+  CHECK(s["newBaseRequest"] == true);  // standing at the base's end, outfeed still the horizon
 
   v.receive("order", releaseFrom(shippedOrder(), 3, 1).dump());  // older than the one applied
   CHECK(v.state()["orderUpdateId"] == 2);
@@ -309,4 +336,53 @@ TEST_CASE("the vehicle publishes state on events and visualization at its interv
   state = 0;
   for (const OutMessage& m : v.takeOutbox()) state += m.topic == "uagv/v2/amrtwin/S1/state";
   CHECK(state == 1);
+}
+
+TEST_CASE("a node's actions take the scenario's time, as amrtwin run gives it; a pause holds them",
+          "[vehicle]") {
+  // One step of the twin and one slice of the test loop: when a status change is seen [s].
+  constexpr double kSlice_s = 0.01;
+  const Scenario sc = scenarioWithDurations("{drop: 4.0}");
+  Vehicle v = makeVehicle(sc);
+  json order = shippedOrder();
+  // An edge's action runs from leaving its start node to reaching its end node.
+  json& last_edge = order["edges"][order["edges"].size() - 2];  // the last one is the horizon's
+  REQUIRE(last_edge["edgeId"] == "aisle5_west-pick_station");
+  last_edge["actions"] =
+      json::array({{{"actionId", "light-1"}, {"actionType", "light"}, {"blockingType", "NONE"}}});
+  v.receive("order", order.dump());
+  const double on_edge = stepUntil(v, "light-1", "RUNNING", kSlice_s);
+  CHECK(v.state()["driving"] == true);
+  CHECK(actionStatus(v.state(), "drop-1") == "WAITING");
+  const double started = stepUntil(v, "drop-1", "RUNNING", kSlice_s);
+  CHECK(started > on_edge);
+  json s = v.state();
+  CHECK(actionStatus(s, "light-1") == "FINISHED");
+  CHECK(s["lastNodeId"] == "pick_station");
+  CHECK(s["driving"] == false);  // standing for a HARD action
+  const double finished = stepUntil(v, "drop-1", "FINISHED", kSlice_s);
+  CHECK(finished - started == Approx(4.0).margin(kSlice_s + sc.run.dt_s));
+  // The same charge as `amrtwin run` of the scenario, whose profile holds the robot for the drop.
+  RunConfig cfg = sc.run;
+  cfg.log_time_series = false;
+  cfg.variant = Variant::Extended;
+  const BackendResult run = runAnalytic(cfg);
+  CHECK(run.duration_s == Approx(finished).margin(kSlice_s + sc.run.dt_s));
+  const double soc = v.state()["batteryState"]["batteryCharge"].get<double>() / 100.0;
+  CHECK(std::abs(soc - run.battery.soc_end) < kSameSoc);
+
+  // Paused 1 s into the drop for 5 s: PAUSED, then the 3 s left after the resume.
+  Vehicle w = makeVehicle(sc);
+  w.receive("order", shippedOrder().dump());
+  const double t0 = stepUntil(w, "drop-1", "RUNNING", kSlice_s);
+  w.advanceTo(t0 + 1.0);
+  w.receive("instantActions", instant("p1", "startPause").dump());
+  w.advanceTo(t0 + 6.0);
+  CHECK(actionStatus(w.state(), "drop-1") == "PAUSED");
+  w.receive("instantActions", instant("p2", "stopPause").dump());
+  w.advanceTo(w.time() + 2 * kSlice_s);
+  CHECK(actionStatus(w.state(), "drop-1") == "RUNNING");
+  const double resumed = w.time();
+  const double done = stepUntil(w, "drop-1", "FINISHED", kSlice_s);
+  CHECK(done - resumed == Approx(3.0).margin(3 * kSlice_s));
 }
