@@ -69,6 +69,7 @@ add_library(amrtwin_core STATIC
   src/model/robot_tree.cpp
   src/model/robot_adjustments.cpp
   src/model/plausibility.cpp
+  src/model/shape_bounds.cpp
   src/motor/datasheet.cpp
   src/motor/dc_motor.cpp
   src/analytic/dynamics.cpp

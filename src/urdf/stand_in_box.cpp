@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "model/shape_bounds.h"
+
 namespace amr {
 namespace {
 
@@ -14,47 +16,17 @@ std::string sizeText(const Eigen::Vector3d& s) {  // to 3 digits: the picture's 
   return b;
 }
 
-// The link-frame bounding box [lo, hi] of one collision shape, grown to hold it.
-void addBounds(const Shape& c, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
-  const Eigen::Matrix3d R = c.origin.q.toRotationMatrix();
-  if (c.type == ShapeType::Mesh) {
-    for (const Eigen::Vector3d& p : c.hull_points_m) {
-      const Eigen::Vector3d x = c.origin.p + R * p;
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-    return;
-  }
-  // Half extents along the link axes of the shape rotated by R: a box's Σ_j |R_ij|·h_j; a
-  // cylinder's (axis R·z, half length h, radius r) |R_i2|·h + r·√(1 − R_i2²); a sphere's r.
-  Eigen::Vector3d e;
-  switch (c.type) {
-    case ShapeType::Box:
-      e = R.cwiseAbs() * (0.5 * c.box_size_m);
-      break;
-    case ShapeType::Cylinder:
-      for (int i = 0; i < 3; ++i)
-        e[i] = std::abs(R(i, 2)) * 0.5 * c.length_m +
-               c.radius_m * std::sqrt(std::max(0.0, 1 - R(i, 2) * R(i, 2)));
-      break;
-    default:  // Sphere
-      e = Eigen::Vector3d::Constant(c.radius_m);
-  }
-  lo = lo.cwiseMin(c.origin.p - e);
-  hi = hi.cwiseMax(c.origin.p + e);
-}
-
 }  // namespace
 
 std::optional<StandInBox> standInBox(const LinkDesc& l) {
   StandInBox out;
   out.box.type = ShapeType::Box;
   if (!l.collisions.empty()) {
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-    for (const Shape& c : l.collisions) addBounds(c, lo, hi);
-    if ((hi - lo).allFinite()) {
-      out.box.box_size_m = hi - lo;
-      out.box.origin.p = 0.5 * (lo + hi);
+    Eigen::AlignedBox3d bounds;
+    for (const Shape& c : l.collisions) growBounds(c, Pose{}, bounds);
+    if (!bounds.isEmpty() && bounds.sizes().allFinite()) {
+      out.box.box_size_m = bounds.sizes();
+      out.box.origin.p = bounds.center();
       out.what = "the bounding box of its collision geometry, " + sizeText(out.box.box_size_m);
       return out;
     }

@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "common/angles.h"
+#include "model/shape_bounds.h"
 #include "vehicle/vehicle.h"
 
 namespace amr {
@@ -148,6 +149,12 @@ json Vehicle::state() const {
 json Vehicle::factsheet() {
   const RobotModel& r = sc_.run.robot;
   const MotionLimits& lim = sc_.limits;
+  const Eigen::AlignedBox3d body = collisionBounds(sc_.urdf_description);
+  // Without collision geometry (the wheels' would be there): the wheels' centres and radii.
+  const Eigen::Vector3d size =
+      body.isEmpty()
+          ? Eigen::Vector3d(r.wheelbase_m + 2 * r.wheel_radius_m, r.track_m, 2 * r.wheel_radius_m)
+          : Eigen::Vector3d(body.sizes());
   json wheels = json::array();
   for (const WheelInfo& w : r.wheels)
     wheels.push_back({{"type", "DRIVE"},
@@ -169,16 +176,16 @@ json Vehicle::factsheet() {
             {"maxLoadMass", 0.0},
             {"localizationTypes", {"NATURAL"}},
             {"navigationTypes", {"AUTONOMOUS"}}}},
-          // The scenario's motion limits; the footprint from the wheel centres and radii (the
-          // URDF's body may overhang them).
+          // The scenario's motion limits; the footprint the URDF's collision geometry spans,
+          // the wheels included (the robot stands on its lowest point).
           {"physicalParameters",
            {{"speedMin", 0.0},
             {"speedMax", lim.v_max_m_s},
             {"accelerationMax", lim.a_max_m_s2},
             {"decelerationMax", lim.a_max_m_s2},
-            {"heightMax", 2 * r.wheel_radius_m},
-            {"width", r.track_m},
-            {"length", r.wheelbase_m + 2 * r.wheel_radius_m}}},
+            {"heightMax", size.z()},
+            {"width", size.y()},
+            {"length", size.x()}}},
           {"protocolLimits",
            {{"maxStringLens", json::object()},
             {"maxArrayLens", json::object()},

@@ -323,6 +323,13 @@ TEST_CASE("the vehicle publishes state on events and visualization at its interv
   REQUIRE(out.size() == 2);
   CHECK(out[0].topic == "uagv/v2/amrtwin/S1/factsheet");
   CHECK(out[1].topic == "uagv/v2/amrtwin/S1/state");
+  // urdf/amr_skid4.urdf: the chassis box 0.36 x 0.20 x 0.10 m centred 0.03 m above the axles,
+  // the wheel spheres (r 0.06 m) at x ±0.10, y ±0.14: 0.36 long (the box), 0.40 wide (the
+  // wheels), 0.14 high (a wheel's bottom to the box's top).
+  const json physical = json::parse(out[0].payload)["physicalParameters"];
+  CHECK(physical["length"].get<double>() == Approx(0.36).margin(1e-12));
+  CHECK(physical["width"].get<double>() == Approx(0.40).margin(1e-12));
+  CHECK(physical["heightMax"].get<double>() == Approx(0.14).margin(1e-12));
   v.advanceTo(1.0);
   int vis = 0, state = 0;
   for (const OutMessage& m : v.takeOutbox()) {
