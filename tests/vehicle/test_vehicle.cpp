@@ -345,8 +345,9 @@ TEST_CASE("the vehicle publishes state on events and visualization at its interv
   CHECK(state == 1);
 }
 
-TEST_CASE("a node's actions take the scenario's time, as amrtwin run gives it; a pause holds them",
-          "[vehicle]") {
+TEST_CASE(
+    "a node's actions take the scenario's time, as amrtwin run gives it, and a pause holds them",
+    "[vehicle]") {
   // One step of the twin and one slice of the test loop: when a status change is seen [s].
   constexpr double kSlice_s = 0.01;
   const Scenario sc = scenarioWithDurations("{drop: 4.0}");
