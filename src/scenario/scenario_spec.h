@@ -7,17 +7,18 @@
 // parameter registry's setters) and resolves it again.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "config/run_config.h"
 #include "io/embedded.h"
 #include "model/robot_adjustments.h"
 #include "model/robot_description.h"
 #include "motor/datasheet.h"
 #include "scenario/picture_options.h"
 #include "scenario/run_checks.h"
-#include "sim/run_config.h"
 #include "trajectory/route.h"
 
 namespace amr {
@@ -63,6 +64,7 @@ struct ScenarioSpec {
   MotorDatasheet datasheet;
   MotorOverrides motor_params;
   Route route;
+  std::map<std::string, double> action_durations_s;  // [s] by actionType (orders over MQTT too)
   MotionLimits limits;
   PictureOptions pictures;
   SpecSites at;

@@ -5,12 +5,12 @@
 #include <sstream>
 
 #include "analytic/skid_solution.h"
+#include "loop/analytic_backend.h"
+#include "loop/analytic_plant.h"
 #include "maneuvers.h"
 #include "physics/physics_backend.h"
 #include "run/run_scenario.h"
 #include "run/skidpad.h"
-#include "sim/analytic_backend.h"
-#include "sim/analytic_plant.h"
 
 using namespace amr;
 using test::mean;
@@ -207,7 +207,7 @@ double turningTorque(const BackendResult& r, double t0, double t1) {
 }  // namespace
 
 TEST_CASE(
-    "CoM off the axle midline, in place, both drives: the robot pivots near its loaded axle; "
+    "CoM off the axle midline, in place, both drives: the robot pivots near its loaded axle, "
     "effective track, skid moment and turning torque as the extended model says") {
   constexpr double kYaw = 1.0;  // [rad/s] the characterize in-place rate
   for (const DriveTopology drive : {DriveTopology::PerSide, DriveTopology::PerWheel})
