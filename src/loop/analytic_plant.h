@@ -38,7 +38,7 @@ class AnalyticPlant final : public Plant {
   TurnFigures fixed_turn_;        // the turn's figures when they do not vary with ω
   // The pivot at the origin and no front-rear spread (the CoM on the axle midline, or the paper
   // variant): the step of eqs (1)-(5) without the lateral velocity's and the spreads' terms, which
-  // are then zeros (the same results to the bit, 23 % fewer instructions a step).
+  // are then zeros (the same results to the bit; 8 % fewer instructions a step, README).
   bool on_midline_;
 };
 
