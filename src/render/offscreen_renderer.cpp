@@ -1,198 +1,110 @@
 #include "render/offscreen_renderer.h"
 
-#define GL_GLEXT_PROTOTYPES  // glWindowPos (GL 1.4), which libOSMesa exports
 #include <GL/osmesa.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <map>
 #include <vector>
 
-#include "urdf/mesh_loader.h"
+#include "render/robot_triangles.h"
 
 namespace amr {
 namespace {
 
-constexpr int kSegments = 32;
+// The floor's squares, greys 0.86 and 0.80 (blue 2 % more), as the scene's light draws them: the
+// ambient 0.2 + 0.38 and the directional 0.7 × 0.84 (its cosine to the floor's normal) scale them
+// to 1.0 (clamped) and 0.93. The floor is flat and the light directional, so its shading is the
+// same everywhere: it is drawn unlit, one quad with a 2×2 texture, where thousands of lit squares
+// cost more than the rest of a video frame.
+const std::uint8_t kFloorTexels[2][2][3] = {{{255, 255, 255}, {238, 238, 243}},
+                                            {{238, 238, 243}, {255, 255, 255}}};
+// The waypoints: discs of this radius [m], just above the paths.
+constexpr double kWaypointRadius_m = 0.035;
 
-void box(const Eigen::Vector3d& size) {
-  const double x = 0.5 * size.x(), y = 0.5 * size.y(), z = 0.5 * size.z();
-  const double v[8][3] = {{-x, -y, -z}, {x, -y, -z}, {x, y, -z}, {-x, y, -z},
-                          {-x, -y, z},  {x, -y, z},  {x, y, z},  {-x, y, z}};
-  const int face[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                          {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}};
-  const double n[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {1, 0, 0}, {-1, 0, 0}};
+GLuint floorTexture() {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, kFloorTexels);
+  for (GLenum f : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+    glTexParameteri(GL_TEXTURE_2D, f, GL_NEAREST);
+  for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
+    glTexParameteri(GL_TEXTURE_2D, w, GL_REPEAT);
+  return t;
+}
+
+// Draws the bound texture unlit over the quad with corners `lo` and `hi` (x, y at height z),
+// texture coordinates `tlo` and `thi` at them.
+void texturedQuad(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z,
+                  const Eigen::Vector2d& tlo, const Eigen::Vector2d& thi) {
+  glDisable(GL_LIGHTING);
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glBegin(GL_QUADS);
-  for (int f = 0; f < 6; ++f) {
-    glNormal3dv(n[f]);
-    for (int k = 0; k < 4; ++k) glVertex3dv(v[face[f][k]]);
-  }
+  glTexCoord2d(tlo.x(), tlo.y());
+  glVertex3d(lo.x(), lo.y(), z);
+  glTexCoord2d(thi.x(), tlo.y());
+  glVertex3d(hi.x(), lo.y(), z);
+  glTexCoord2d(thi.x(), thi.y());
+  glVertex3d(hi.x(), hi.y(), z);
+  glTexCoord2d(tlo.x(), thi.y());
+  glVertex3d(lo.x(), hi.y(), z);
   glEnd();
+  glDisable(GL_TEXTURE_2D);
+  glEnable(GL_LIGHTING);
 }
 
-void cylinder(double r, double len, const Eigen::Vector4d& rgba) {
-  const double h = 0.5 * len;
-  glBegin(GL_QUAD_STRIP);
-  for (int i = 0; i <= kSegments; ++i) {
-    const double a = 2 * M_PI * i / kSegments;
-    // A light stripe on the tread makes the wheel's spin visible.
-    const double shade = (i % 8 == 0) ? 2.2 : 1.0;
-    glColor4d(std::min(1.0, rgba[0] * shade + 0.05 * (shade - 1)),
-              std::min(1.0, rgba[1] * shade + 0.05 * (shade - 1)),
-              std::min(1.0, rgba[2] * shade + 0.05 * (shade - 1)), rgba[3]);
-    glNormal3d(std::cos(a), std::sin(a), 0);
-    glVertex3d(r * std::cos(a), r * std::sin(a), -h);
-    glVertex3d(r * std::cos(a), r * std::sin(a), h);
-  }
-  glEnd();
-  glColor4d(rgba[0] * 1.6, rgba[1] * 1.6, rgba[2] * 1.6, rgba[3]);
-  for (double side : {-1.0, 1.0}) {
-    glBegin(GL_TRIANGLE_FAN);
-    glNormal3d(0, 0, side);
-    glVertex3d(0, 0, side * h);
-    for (int i = 0; i <= kSegments; ++i) {
-      const double a = side * 2 * M_PI * i / kSegments;
-      glVertex3d(r * std::cos(a), r * std::sin(a), side * h);
-    }
-    glEnd();
-  }
-}
-
-void sphere(double r) {
-  const int stacks = 16;
-  for (int s = 0; s < stacks; ++s) {
-    const double p0 = M_PI * (-0.5 + double(s) / stacks),
-                 p1 = M_PI * (-0.5 + double(s + 1) / stacks);
-    glBegin(GL_QUAD_STRIP);
-    for (int i = 0; i <= kSegments; ++i) {
-      const double a = 2 * M_PI * i / kSegments;
-      for (double p : {p0, p1}) {
-        const double nx = std::cos(p) * std::cos(a), ny = std::cos(p) * std::sin(a),
-                     nz = std::sin(p);
-        glNormal3d(nx, ny, nz);
-        glVertex3d(r * nx, r * ny, r * nz);
-      }
-    }
-    glEnd();
-  }
-}
-
-// Meshes are read once per renderer, on first use.
-class MeshCache {
- public:
-  const TriangleMesh& get(const std::string& path) {
-    auto it = meshes_.find(path);
-    if (it == meshes_.end()) it = meshes_.emplace(path, loadMesh(path)).first;
-    return it->second;
-  }
-
- private:
-  std::map<std::string, TriangleMesh> meshes_;
-};
-
-void mesh(const TriangleMesh& m, const Eigen::Vector3d& scale) {
-  glBegin(GL_TRIANGLES);
-  for (size_t i = 0; i < m.positions.size(); ++i) {
-    glNormal3d(m.normals[i].x() / scale.x(), m.normals[i].y() / scale.y(),
-               m.normals[i].z() / scale.z());
-    glVertex3d(m.positions[i].x() * scale.x(), m.positions[i].y() * scale.y(),
-               m.positions[i].z() * scale.z());
-  }
-  glEnd();
-}
-
-void multiply(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix4d M = X.matrix();
-  glMultMatrixd(M.data());
-}
-
-Eigen::Isometry3d isometry(const Pose& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = p.q.toRotationMatrix();
-  X.translation() = p.p;
-  return X;
-}
-
-// A solid robot in its visuals' colours, or a ghost: every shape in `tint` (RGBA).
-void drawRobot(const RobotModel& robot, const RobotPose& pose, MeshCache& meshes,
-               const Eigen::Vector4d* tint = nullptr) {
-  const RobotDescription& d = robot.description;
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.translation() =
-      Eigen::Vector3d(pose.x_m, pose.y_m, robot.wheel_radius_m - robot.wheels[0].p_B_m.z());
-  X_WB.linear() = Eigen::AngleAxisd(pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  for (const LinkDesc& l : d.links) {
-    Eigen::Isometry3d X_WL = X_WB * isometry(d.linkPoseInRoot(l.name));
-    for (int k = 0; k < kWheels; ++k)
-      if (robot.wheels[k].link == l.name)
-        X_WL = X_WL * Eigen::AngleAxisd(pose.wheel_angle_rad[k], Eigen::Vector3d::UnitY());
-    for (const Shape& s : l.visuals) {
-      glPushMatrix();
-      multiply(X_WL * isometry(s.origin));
-      const Eigen::Vector4d rgba = tint ? *tint : s.rgba;
-      glColor4d(rgba[0], rgba[1], rgba[2], rgba[3]);
-      switch (s.type) {
-        case ShapeType::Box:
-          box(s.box_size_m);
-          break;
-        case ShapeType::Cylinder:
-          cylinder(s.radius_m, s.length_m, rgba);
-          break;
-        case ShapeType::Sphere:
-          sphere(s.radius_m);
-          break;
-        case ShapeType::Mesh:
-          mesh(meshes.get(s.mesh_file), s.mesh_scale);
-          break;
-      }
-      glPopMatrix();
-    }
-  }
-}
-
-void drawFloor(const Scene& scene, double ss) {
+void drawFloor(const Scene& scene, double ss, GLuint floor_texture) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& w : scene.waypoints_m) c += w / static_cast<double>(scene.waypoints_m.size());
   if (scene.floor_centre_m) c = *scene.floor_centre_m;
-  const double tile = kFloorTile_m, e = scene.floor_extent_m;
-  const int n = static_cast<int>(std::ceil(e / tile));
-  // A square's shade by its world grid indices: the same wherever the floor is centred.
-  const int parity = static_cast<int>(std::floor(c.x() / tile) + std::floor(c.y() / tile)) & 1;
-  glNormal3d(0, 0, 1);
-  glBegin(GL_QUADS);
-  for (int i = -n; i < n; ++i)
-    for (int j = -n; j < n; ++j) {
-      const double g = ((i + j + parity) & 1) ? 0.80 : 0.86;
-      glColor3d(g, g, g * 1.02);
-      const double x = std::floor(c.x() / tile) * tile + i * tile,
-                   y = std::floor(c.y() / tile) * tile + j * tile;
-      glVertex3d(x, y, 0);
-      glVertex3d(x + tile, y, 0);
-      glVertex3d(x + tile, y + tile, 0);
-      glVertex3d(x, y + tile, 0);
-    }
-  glEnd();
+  const double tile = kFloorTile_m;
+  const double n = std::ceil(scene.floor_extent_m / tile);
+  // Whole squares on the world's grid, so the floor's pattern is the same wherever it is
+  // centred: a texel a square, texture coordinates of the world's.
+  const Eigen::Vector2d corner = (c / tile).array().floor() * tile, lo = corner.array() - n * tile,
+                        hi = corner.array() + n * tile;
+  glBindTexture(GL_TEXTURE_2D, floor_texture);
+  texturedQuad(lo, hi, 0, lo / (2 * tile), hi / (2 * tile));
   glDisable(GL_LIGHTING);
+  std::vector<float> line;
+  glEnableClientState(GL_VERTEX_ARRAY);
   for (const Polyline& p : scene.paths) {
+    line.clear();
+    for (const auto& q : p.points_m) line.insert(line.end(), {float(q.x()), float(q.y()), 0.003f});
     glLineWidth(static_cast<float>(p.width_px * ss));
     glColor3d(p.rgb[0], p.rgb[1], p.rgb[2]);
-    glBegin(GL_LINE_STRIP);
-    for (const auto& q : p.points_m) glVertex3d(q.x(), q.y(), 0.003);
-    glEnd();
+    glVertexPointer(3, GL_FLOAT, 0, line.data());
+    glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(p.points_m.size()));
   }
+  glDisableClientState(GL_VERTEX_ARRAY);
   glColor3d(kWaypointRgb[0], kWaypointRgb[1], kWaypointRgb[2]);  // waypoints: orange discs
   for (const auto& w : scene.waypoints_m) {
     glBegin(GL_TRIANGLE_FAN);
     glVertex3d(w.x(), w.y(), 0.004);
-    for (int i = 0; i <= kSegments; ++i) {
-      const double a = 2 * M_PI * i / kSegments;
-      glVertex3d(w.x() + 0.035 * std::cos(a), w.y() + 0.035 * std::sin(a), 0.004);
-    }
+    for (const Eigen::Vector2d& u : unitCircle())
+      glVertex3d(w.x() + kWaypointRadius_m * u.x(), w.y() + kWaypointRadius_m * u.y(), 0.004);
     glEnd();
   }
   glEnable(GL_LIGHTING);
+}
+
+void drawBatch(const TriangleBatch& b) {
+  if (b.index.empty()) return;
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, b.xyz.data());
+  glNormalPointer(GL_FLOAT, 0, b.normal.data());
+  glColorPointer(4, GL_FLOAT, 0, b.rgba.data());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(b.index.size()), GL_UNSIGNED_INT,
+                 b.index.data());
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 }  // namespace
@@ -204,6 +116,11 @@ struct OffscreenRenderer::Impl {
   std::vector<unsigned char> buffer;
   std::vector<int> accumulator;  // one output row of sums
   MeshCache meshes;
+  TriangleBatch batch;  // this frame's robots, reused
+  GLuint floor_texture = 0;
+  // The backdrop as last uploaded, and its texture: uploaded again only when it changes.
+  std::vector<std::uint8_t> backdrop_rgb;
+  GLuint backdrop_texture = 0;
 };
 
 OffscreenRenderer::OffscreenRenderer(int supersample) : impl_(std::make_unique<Impl>()) {
@@ -241,6 +158,10 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
     impl_->width = W;
     impl_->height = H;
   }
+  if (!impl_->floor_texture) {
+    impl_->floor_texture = floorTexture();
+    glGenTextures(1, &impl_->backdrop_texture);
+  }
   glViewport(0, 0, W, H);
   glClearColor(0.93f, 0.95f, 0.98f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -265,32 +186,51 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   glShadeModel(GL_SMOOTH);
 
   if (!scene.backdrop) {
-    drawFloor(scene, ss);
+    drawFloor(scene, ss, impl_->floor_texture);
   } else {
     const Image& b = *scene.backdrop;
     if (b.width != W || b.height != H)
       throw RenderError("a backdrop of " + std::to_string(b.width) + "x" +
                         std::to_string(b.height) + " behind a " + std::to_string(W) + "x" +
                         std::to_string(H) + " frame");
-    glDisable(GL_DEPTH_TEST);  // behind everything, and no depth written
-    glWindowPos2i(0, H);       // the image's rows top down from the buffer's top
-    glPixelZoom(1.0f, -1.0f);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_BYTE, b.rgb.data());
-    glPixelZoom(1.0f, 1.0f);
+    glBindTexture(GL_TEXTURE_2D, impl_->backdrop_texture);
+    if (b.rgb != impl_->backdrop_rgb) {
+      impl_->backdrop_rgb = b.rgb;
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, W, H, 0, GL_RGB, GL_UNSIGNED_BYTE, b.rgb.data());
+      for (GLenum f : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+        glTexParameteri(GL_TEXTURE_2D, f, GL_NEAREST);  // a texel a pixel: its centre's
+    }
+    // Over the whole buffer, behind everything and no depth written; the image's first row at
+    // the top.
+    glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    texturedQuad({-1, -1}, {1, 1}, 0, {0, 1}, {1, 0});
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(P.data());
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(V.data());
     glEnable(GL_DEPTH_TEST);
   }
   if (scene.robot) {
-    for (const RobotPose& r : scene.robots) drawRobot(*scene.robot, r, impl_->meshes);
+    TriangleBatch& batch = impl_->batch;
+    batch.clear();
+    for (const RobotPose& r : scene.robots) appendRobot(batch, *scene.robot, r, impl_->meshes);
+    drawBatch(batch);
     // Ghosts after the solids, blended over them and the floor, hiding nothing behind them.
+    batch.clear();
+    for (const GhostRobot& g : scene.ghosts) {
+      const Eigen::Vector4d tint(g.rgb[0], g.rgb[1], g.rgb[2], g.opacity);
+      appendRobot(batch, *scene.robot, g.pose, impl_->meshes, &tint);
+    }
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_LEQUAL);  // a ghost where the solid robot is tints it, not hides behind it
-    for (const GhostRobot& g : scene.ghosts) {
-      const Eigen::Vector4d tint(g.rgb[0], g.rgb[1], g.rgb[2], g.opacity);
-      drawRobot(*scene.robot, g.pose, impl_->meshes, &tint);
-    }
+    drawBatch(batch);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);

@@ -39,6 +39,10 @@ constexpr double kCentroidTolerance_px = 3.0;
 constexpr double kDifferentFrames = 2.0;
 // The overview's label panel, left out of the robot search.
 constexpr int kLabelRows = 12;
+// A flat patch's colour through the encoder's RGB to 4:2:0 conversion, H.264 and the decoder's
+// conversion back: each 8-bit conversion rounds by a level or two, H.264 at CRF 23 keeps a flat
+// block within a few more. A wrong coefficient or a swapped Cb/Cr is off by tens.
+constexpr int kColourRoundTrip = 8;
 
 struct Centroid {
   double x = 0, y = 0;
@@ -69,6 +73,30 @@ double meanDifference(const Image& a, const Image& b) {
 }
 
 }  // namespace
+
+TEST_CASE("a frame's colours come back from the file", "[video]") {
+  test::TempDir dir("video_colours");
+  // Four 32×24 patches: red, green, blue and the floor's darker grey.
+  const int w = 64, h = 48;
+  const std::uint8_t patch[4][3] = {{230, 40, 30}, {30, 200, 60}, {40, 50, 220}, {238, 238, 243}};
+  Image img;
+  img.width = w;
+  img.height = h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      img.rgb.insert(img.rgb.end(), patch[(y >= h / 2) * 2 + (x >= w / 2)],
+                     patch[(y >= h / 2) * 2 + (x >= w / 2)] + 3);
+  const std::string file = dir.path(std::string("flat.") + videoFormat().extension);
+  VideoEncoder video(file, w, h, kVideoFps);
+  for (int k = 0; k < 3; ++k) video.add(img);
+  video.finish();
+  const test::DecodedVideo v = test::decodeVideo(file);
+  REQUIRE(v.frames.size() == 3);
+  for (int q = 0; q < 4; ++q) {
+    const std::uint8_t* got = v.frames.back().at((q % 2) * w / 2 + w / 4, (q / 2) * h / 2 + h / 4);
+    for (int c = 0; c < 3; ++c) CHECK(std::abs(int(got[c]) - int(patch[q][c])) <= kColourRoundTrip);
+  }
+}
 
 TEST_CASE("a run's video decodes, lasts the run and shows the robot where the log has it",
           "[video]") {

@@ -1,0 +1,45 @@
+// The robot's visuals as indexed triangles in world coordinates, each vertex with its normal and
+// colour: what the renderer hands OpenGL in one draw call for all the solid robots and one for
+// all the ghosts. Built on the CPU because llvmpipe's cost is per draw call and per state change:
+// a shape at a time through GL's matrix stack cost more than the robot's few hundred vertices.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "render/scene.h"
+#include "urdf/mesh_loader.h"
+
+namespace amr {
+
+struct TriangleBatch {
+  std::vector<float> xyz, normal, rgba;  // 3, 3 and 4 a vertex
+  std::vector<std::uint32_t> index;      // 3 a triangle
+  void clear();
+  std::size_t vertices() const { return xyz.size() / 3; }
+};
+
+// Mesh files read once, on first use.
+class MeshCache {
+ public:
+  const TriangleMesh& get(const std::string& path);
+
+ private:
+  std::map<std::string, TriangleMesh> meshes_;
+};
+
+// Appends every visual of `robot` at `pose`: in its visuals' colours, or a ghost's with every
+// shape in `tint` (RGBA).
+void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose& pose,
+                 MeshCache& meshes, const Eigen::Vector4d* tint = nullptr);
+
+// The segments a circle is drawn with: the cylinders' treads and caps, the spheres' rings and the
+// waypoint discs.
+constexpr int kCircleSegments = 32;
+// cos and sin of 2π·i/kCircleSegments, i = 0 … kCircleSegments (the last is the first again).
+const std::vector<Eigen::Vector2d>& unitCircle();
+
+}  // namespace amr
