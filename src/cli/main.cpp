@@ -82,11 +82,11 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend,
   opt.physics = backend != "analytic" && tracking != "on";
   opt.physics_tracked = backend != "analytic" && tracking != "off";
   opt.feasibility = feasibility;
-  std::vector<amr::ScenarioRun> runs;
+  // Each scenario's video is drawn on another core while the next one runs.
+  amr::RunFolderWriter folder(target, pictures, loaded.size(), stderr);
   for (const auto& sc : loaded) {
     std::fprintf(stderr, "running %s\n", sc.run.name.c_str());
-    runs.push_back(amr::runScenario(sc, opt));
-    for (const auto& r : runs.back().results)
+    for (const auto& r : folder.add(amr::runScenario(sc, opt)).results)
       if (!amr::ledgerResidualWithinBound(r.ledger))
         std::fprintf(stderr,
                      "warning: %s %s: energy ledger residual %.1f%% exceeds %.0f%%: the time step "
@@ -94,7 +94,8 @@ int cmdRun(std::vector<std::string> scenarios, const std::string& backend,
                      sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(),
                      100 * amr::kLedgerResidualBound);
   }
-  amr::writeRunFolder(runs, target, pictures, stderr);
+  folder.write();
+  const std::vector<amr::ScenarioRun>& runs = folder.runs();
   std::cout << amr::comparisonTable(runs) << std::flush;
   const int status = amr::cli::reportVerdicts(runs, checks.strict, stdout);
   std::cout << "wrote " << out << "/\n";

@@ -3,11 +3,12 @@
 #include <stdlib.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cstdio>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "common/interrupt.h"
@@ -18,90 +19,133 @@
 #include "report/run_video.h"
 
 namespace amr {
-namespace {
 
-// job(0) … job(n-1) on every core: hardware_concurrency − 1 threads start on them at once, and
-// the caller joins them after `own_work`. The first exception stops the rest and is rethrown.
-template <class Job, class Own>
-void onEveryCore(size_t n, Job job, Own own_work) {
-  std::atomic<size_t> next{0};
+struct RunFolderWriter::Impl {
+  OutputDir out;
+  PictureOverrides pic;
+  size_t scenarios;
+  std::FILE* progress;
+  std::vector<ScenarioRun> runs;        // reserved for every scenario: add() never moves one
+  std::vector<PictureOptions> options;  // by run, reserved as runs
+  std::vector<std::optional<VideoFigure>> videos;  // by run
+
+  // The videos to draw, by run, and who draws them: hardware_concurrency − 1 threads from the
+  // start, this one in write(). The first failure stops the rest and is rethrown by write().
+  std::mutex lock;
+  std::condition_variable wake;
+  std::deque<size_t> queued;
+  bool closing = false;
   std::exception_ptr failure;
-  std::mutex failure_lock;
-  auto take = [&] {
-    for (size_t i = next++; i < n; i = next++) {
+  std::vector<std::thread> drawers;
+
+  Impl(const OutputTarget& t, const PictureOverrides& p, size_t n, std::FILE* f)
+      : out(t), pic(p), scenarios(n), progress(f), videos(n) {
+    runs.reserve(n);
+    options.reserve(n);  // read by the drawers while add() appends
+  }
+
+  bool drawsVideos() const { return kPicturesBuilt && pic.enabled && pic.video; }
+
+  void drawVideo(size_t i) {
+    if constexpr (kPicturesBuilt) {  // else never queued; and writeRunVideo is not linked
+      const std::string dir = scenarioFolder(scenarios, runs[i]);
+      videos[i] = writeRunVideo(runs[i], options[i], out.path(dir + "video"), dir + "video/");
+    }
+  }
+  // Draws queued videos until none is left (`wait`: until closing).
+  void drawQueued(bool wait) {
+    std::unique_lock<std::mutex> hold(lock);
+    for (;;) {
+      if (wait) wake.wait(hold, [&] { return closing || !queued.empty(); });
+      if (queued.empty()) return;
+      const size_t i = queued.front();
+      queued.pop_front();
+      hold.unlock();
       try {
-        job(i);
+        drawVideo(i);
+        hold.lock();
       } catch (...) {
-        const std::lock_guard<std::mutex> hold(failure_lock);
+        hold.lock();
         if (!failure) failure = std::current_exception();
-        next = n;
+        queued.clear();
       }
     }
-  };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> helpers;
-  for (unsigned k = 1; k < cores && k < n; ++k) helpers.emplace_back(take);
-  try {
-    own_work();
-  } catch (...) {
-    next = n;
-    for (auto& t : helpers) t.join();
-    throw;
   }
-  take();
-  for (auto& t : helpers) t.join();
-  if (failure) std::rethrow_exception(failure);
+  void stopDrawers() {
+    {
+      const std::lock_guard<std::mutex> hold(lock);
+      closing = true;
+    }
+    wake.notify_all();
+    for (auto& t : drawers) t.join();
+    drawers.clear();
+  }
+  void writePictures();
+};
+
+RunFolderWriter::RunFolderWriter(const OutputTarget& out_dir, const PictureOverrides& pictures,
+                                 size_t scenarios, std::FILE* progress)
+    : impl_(std::make_unique<Impl>(out_dir, pictures, scenarios, progress)) {
+  if (!impl_->drawsVideos()) return;
+  // The pictures are drawn on every core by the threads here: llvmpipe's own rasteriser threads
+  // would only wait on each other (15 % more CPU a video frame). Read when the first GL context is
+  // made; a value the user set is kept.
+  ::setenv("LP_NUM_THREADS", "0", 0);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  for (unsigned k = 1; k < cores && k < scenarios; ++k)
+    impl_->drawers.emplace_back([m = impl_.get()] { m->drawQueued(true); });
 }
 
-}  // namespace
+RunFolderWriter::~RunFolderWriter() {
+  {
+    const std::lock_guard<std::mutex> hold(impl_->lock);
+    impl_->queued.clear();  // a run failed or was interrupted: the videos under way end theirs
+  }
+  impl_->stopDrawers();
+}
 
-void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& out_dir,
-                    const PictureOverrides& pic, std::FILE* progress) {
-  OutputDir out(out_dir);
-  writeRunData(runs, out);
-  if constexpr (!kPicturesBuilt) {
-    if (pic.enabled && progress)
-      std::fprintf(progress, "amrtwin: note: %s: data only\n", kPicturesNotBuilt);
-  } else if (pic.enabled) {
-    // The pictures are drawn on every core by the threads below: llvmpipe's own rasteriser
-    // threads would only wait on each other (15 % more CPU a video frame). Read when the first
-    // GL context is made; a value the user set is kept.
-    ::setenv("LP_NUM_THREADS", "0", 0);
-    std::vector<PictureOptions> options;
-    std::vector<size_t> with_video;
-    for (size_t i = 0; i < runs.size(); ++i) {
-      options.push_back(pic.applyTo(runs[i].scenario->pictures));
-      if (options.back().video) with_video.push_back(i);
+const ScenarioRun& RunFolderWriter::add(ScenarioRun run) {
+  Impl& m = *impl_;
+  if (m.runs.size() == m.scenarios)
+    throw std::logic_error("RunFolderWriter: more runs than the scenarios announced");
+  m.runs.push_back(std::move(run));
+  const ScenarioRun& r = m.runs.back();
+  m.options.push_back(m.pic.applyTo(r.scenario->pictures));
+  if (m.drawsVideos() && m.options.back().video) {
+    {
+      const std::lock_guard<std::mutex> hold(m.lock);
+      if (!m.failure) m.queued.push_back(m.runs.size() - 1);
     }
-    // The videos are most of the pictures' work: they start on the other cores at once, this
-    // thread draws the charts and snapshots and then renders videos too.
-    std::vector<std::optional<VideoFigure>> videos(runs.size());
+    m.wake.notify_one();
+  }
+  return r;
+}
+
+const std::vector<ScenarioRun>& RunFolderWriter::runs() const { return impl_->runs; }
+
+void RunFolderWriter::Impl::writePictures() {
+  if constexpr (kPicturesBuilt) {  // else not called; and the pictures' code is not linked
+    // This thread draws the charts and snapshots while the videos go on, then draws videos too.
     std::vector<ReportSection> sections;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const ScenarioRun& r = runs[i];
+      const std::string dir = scenarioFolder(runs, r);
+      throwIfInterrupted();
+      if (progress) std::fprintf(progress, "pictures: %s\n", r.scenario->run.name.c_str());
+      sections.push_back(
+          {&r, writeScenarioCharts(r, out.path(dir + "charts"), dir + "charts/"),
+           writeSnapshots(r, options[i], out.path(dir + "snapshots"), dir + "snapshots/"),
+           out.destination().string(), std::nullopt});
+    }
     std::vector<Figure> comparison;
-    const auto video = [&](size_t j) {
-      const size_t i = with_video[j];
-      const std::string dir = scenarioFolder(runs, runs[i]);
-      videos[i] = writeRunVideo(runs[i], options[i], out.path(dir + "video"), dir + "video/");
-    };
-    const auto stills = [&] {
-      for (size_t i = 0; i < runs.size(); ++i) {
-        const ScenarioRun& r = runs[i];
-        const std::string dir = scenarioFolder(runs, r);
-        throwIfInterrupted();
-        if (progress) std::fprintf(progress, "pictures: %s\n", r.scenario->run.name.c_str());
-        sections.push_back(
-            {&r, writeScenarioCharts(r, out.path(dir + "charts"), dir + "charts/"),
-             writeSnapshots(r, options[i], out.path(dir + "snapshots"), dir + "snapshots/"),
-             out.destination().string(), std::nullopt});
-      }
-      if (runs.size() > 1) {
-        comparison = writeComparisonCharts(runs, out.path("charts"));
-        for (auto& f : comparison) f.file = "charts/" + f.file;
-      }
-      if (progress && !with_video.empty())
-        std::fprintf(progress, "videos: %zu\n", with_video.size());
-    };
-    onEveryCore(with_video.size(), video, stills);
+    if (runs.size() > 1) {
+      comparison = writeComparisonCharts(runs, out.path("charts"));
+      for (auto& f : comparison) f.file = "charts/" + f.file;
+    }
+    if (progress && drawsVideos()) std::fprintf(progress, "videos: finishing\n");
+    drawQueued(false);
+    stopDrawers();
+    if (failure) std::rethrow_exception(failure);
     for (size_t i = 0; i < runs.size(); ++i) {
       ReportSection& s = sections[i];
       s.video = videos[i];
@@ -120,7 +164,20 @@ void writeRunFolder(const std::vector<ScenarioRun>& runs, const OutputTarget& ou
                                                : "amrtwin: experiments compared";
     writeTextFile(out.path("report.html"), htmlReport(title, sections, comparison));
   }
-  out.commit();
+}
+
+void RunFolderWriter::write() {
+  Impl& m = *impl_;
+  if (m.runs.size() != m.scenarios)
+    throw std::logic_error("RunFolderWriter: fewer runs than the scenarios announced");
+  writeRunData(m.runs, m.out);
+  if constexpr (!kPicturesBuilt) {
+    if (m.pic.enabled && m.progress)
+      std::fprintf(m.progress, "amrtwin: note: %s: data only\n", kPicturesNotBuilt);
+  } else if (m.pic.enabled) {
+    m.writePictures();
+  }
+  m.out.commit();
 }
 
 }  // namespace amr

@@ -8,8 +8,12 @@
 
 namespace amr {
 
+std::string scenarioFolder(size_t scenarios, const ScenarioRun& run) {
+  return scenarios == 1 ? "" : run.scenario->run.name + "/";
+}
+
 std::string scenarioFolder(const std::vector<ScenarioRun>& runs, const ScenarioRun& run) {
-  return runs.size() == 1 ? "" : run.scenario->run.name + "/";
+  return scenarioFolder(runs.size(), run);
 }
 
 void writeRunData(const std::vector<ScenarioRun>& runs, const OutputDir& out) {

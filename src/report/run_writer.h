@@ -13,7 +13,8 @@ class OutputDir;
 // The run folder's data. One scenario: summary.json and timeseries.csv. Several: <name>/... for
 // each, and summary.json holding them all.
 void writeRunData(const std::vector<ScenarioRun>& runs, const OutputDir& out);
-// Where one scenario's files go in the run folder ("" or "<name>/").
+// Where one scenario's files go in the run folder ("" or "<name>/"), of `scenarios` or of `runs`.
+std::string scenarioFolder(size_t scenarios, const ScenarioRun& run);
 std::string scenarioFolder(const std::vector<ScenarioRun>& runs, const ScenarioRun& run);
 
 // A plain-text table of the headline figures, for the terminal.
