@@ -2,8 +2,9 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 
 # The core's unit tests (everything below the adapters: src/common, model, motor, analytic,
-# battery, control, trajectory, sim), linked against amrtwin_core alone: no Bullet, OSMesa, PLplot,
-# Assimp or FFmpeg (core.links_no_adapter checks the binary). `ctest -L core` runs only these.
+# battery, control, trajectory, config, sizing, results, loop), linked against amrtwin_core alone:
+# no Bullet, OSMesa, PLplot, Assimp or FFmpeg (core.links_no_adapter checks the binary).
+# `ctest -L core` runs only these.
 add_executable(amrtwin_core_tests
   common/test_angles.cpp
   motor/test_dc_motor.cpp
@@ -14,8 +15,9 @@ add_executable(amrtwin_core_tests
   battery/test_battery_cell.cpp
   trajectory/test_trapezoid.cpp
   trajectory/test_route.cpp
-  sim/test_run_accumulator.cpp
-  sim/test_closed_loop.cpp)
+  sizing/test_inverse_run.cpp
+  results/test_run_accumulator.cpp
+  loop/test_closed_loop.cpp)
 target_link_libraries(amrtwin_core_tests PRIVATE amrtwin_core Catch2::Catch2WithMain)
 # --warn NoTests: a ctest test whose name no longer selects its case fails instead of passing with
 # nothing run (a ';' in a case's name splits it in two that way: no ';' in names).
@@ -31,22 +33,21 @@ add_executable(amrtwin_tests
   motor/test_datasheet.cpp
   trajectory/test_route_files.cpp
   trajectory/test_fleet_orders.cpp
-  sim/test_analytic_backend.cpp
-  sim/test_inverse_run.cpp
-  sim/test_log_memory.cpp
-  sim/test_motor_sizing.cpp
-  sim/test_drive_topology.cpp
-  sim/test_run_verdict.cpp
-  sim/test_golden_run.cpp
-  sim/test_run_config_check.cpp
+  loop/test_analytic_backend.cpp
+  results/test_log_memory.cpp
+  sizing/test_motor_sizing.cpp
+  loop/test_drive_topology.cpp
+  results/test_run_verdict.cpp
+  run/test_golden_run.cpp
+  config/test_run_config_check.cpp
   scenario/test_bad_input.cpp
   io/test_yaml_reader.cpp
   io/test_json_document.cpp
-  io/test_output_folders.cpp
+  output/test_output_folders.cpp
   io/test_profile_csv.cpp
   model/test_robot_model.cpp
   urdf/test_urdf_trees.cpp
-  io/test_run_watchdog.cpp
+  loop/test_run_watchdog.cpp
   physics/test_engine_vs_model.cpp
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
@@ -61,6 +62,7 @@ add_executable(amrtwin_tests
   experiments/test_paper_experiments.cpp
   battery/test_battery.cpp
   report/test_diff_drive_yaml.cpp
+  report/test_summary_json.cpp
   replay/test_replay.cpp
   io/test_drive_log.cpp
   calibrate/test_fit.cpp

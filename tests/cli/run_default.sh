@@ -34,7 +34,7 @@ test "$(ls "$work/out/square_sharp_corners/snapshots" | wc -l)" -ge 6
 # Same inputs, same bytes (the marker records the command line, which names the other folder).
 # One experiment run again alone writes the folder the default run wrote for it: its data, charts,
 # snapshots and page, byte for byte. Running all four again would only repeat the same code on
-# three more inputs (the numbers of a standard run are pinned by tests/sim/test_golden_run.cpp).
+# three more inputs (the numbers of a standard run are pinned by tests/run/test_golden_run.cpp).
 grep -q '"kind": "result"' "$work/out/.amrtwin-result"
 "$amrtwin" run "<embedded>/worlds/square_sharp_corners.yaml" --out "$work/again" >/dev/null
 diff -r -x .amrtwin-result "$work/out/square_sharp_corners" "$work/again"

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <thread>
 
+#include "../io/temp_dir.h"
 #include "output/staging_names.h"
-#include "temp_dir.h"
 
 using namespace amr;
 namespace fs = std::filesystem;

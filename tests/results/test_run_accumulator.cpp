@@ -3,7 +3,7 @@
 // not only as a residual of a whole run.
 #include <catch2/catch.hpp>
 
-#include "hand_twin.h"
+#include "../config/hand_twin.h"
 #include "results/run_accumulator.h"
 
 using namespace amr;

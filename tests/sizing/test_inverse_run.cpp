@@ -4,7 +4,6 @@
 
 #include "../analytic/easy_params.h"
 #include "motor/dc_motor.h"
-#include "report/summary_json.h"
 #include "sizing/inverse_run.h"
 
 using namespace amr;
@@ -99,8 +98,7 @@ TEST_CASE("inverse, one motor a side: the whole side torque on one motor, the bu
   CHECK(per_side.charge_Ah == Approx(per_side.energy_Wh / DriverLimits{}.supply_V));
   CHECK(per_side.peak_motor_current_A == Approx(i_side));
   CHECK(per_side.paper_integrated_torque_Nms == Approx(per_wheel.paper_integrated_torque_Nms));
-  // The summary's paper_block says which motors it drove.
-  CHECK(inverseTotalsJson(per_side).at("drive") == "per_side");
-  CHECK(inverseTotalsJson(per_side).at("motors") == 2);
-  CHECK(inverseTotalsJson(per_wheel).at("motors") == 4);
+  // The totals say which motors they drove (the summary's paper_block: tests/report).
+  CHECK(per_side.drive == DriveTopology::PerSide);
+  CHECK(per_wheel.drive == DriveTopology::PerWheel);
 }

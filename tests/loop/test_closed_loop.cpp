@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <vector>
 
-#include "hand_twin.h"
+#include "../config/hand_twin.h"
 #include "loop/closed_loop.h"
 
 using namespace amr;
