@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "io/output_target.h"
+#include "output/output_target.h"
 #include "report/run_writer.h"
 #include "scenario/picture_options.h"
 

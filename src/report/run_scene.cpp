@@ -6,8 +6,8 @@
 #include "render/camera.h"
 #include "report/log_playback.h"
 #include "report/plot.h"
-#include "sim/analytic_backend.h"
-#include "sim/run_accumulator.h"
+#include "results/run_accumulator.h"
+#include "trajectory/commanded_path.h"
 
 namespace amr {
 namespace {
