@@ -150,8 +150,11 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
                       "x supersampling; the limit is " + std::to_string(fit_w) + "x" +
                       std::to_string(fit_h) + ")");
   const int W = cam.width_px * ss, H = cam.height_px * ss;
-  if (W != impl_->width || H != impl_->height) {  // binding a buffer reallocates the depth buffer
-    impl_->buffer.assign(static_cast<size_t>(W) * H * 4, 0);
+  // Binding a new size reallocates the depth buffer; another renderer on this thread (the
+  // video's overview patch and its views) made its own context current.
+  const bool resized = W != impl_->width || H != impl_->height;
+  if (resized || OSMesaGetCurrentContext() != impl_->ctx) {
+    if (resized) impl_->buffer.assign(static_cast<size_t>(W) * H * 4, 0);
     if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, W, H))
       throw RenderError("OSMesa could not make its context current for a " + std::to_string(W) +
                         "x" + std::to_string(H) + " buffer");

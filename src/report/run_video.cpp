@@ -1,9 +1,11 @@
 #include "report/run_video.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "common/interrupt.h"
@@ -27,6 +29,11 @@ constexpr double kChaseFloorReach = 4.0;
 // The commanded path's points at least 2 cm apart: under a pixel of the overview of a 1 m square
 // (3 mm a pixel), a line segment fewer for every 20 ms of a route logged every 10 ms.
 constexpr double kPathStep_m = 0.02;
+// The overview redraws only a square of this side around the robots when they all fit in it, over
+// the same square of its background: llvmpipe's cost is per pixel, and the robots cover few. The
+// robots' bounding circles get 2 px more: the rasteriser's rounding at their edges.
+constexpr int kOverviewPatch_px = 96;
+constexpr double kPatchMargin_px = 2.0;
 // Ghosts: the other backends' robots, see-through enough to show the solid one inside them.
 constexpr double kGhostOpacity = 0.35;
 // The text strip: white 5×7 text, doubled, on dark grey; the views' labels undoubled on a panel.
@@ -64,11 +71,61 @@ void label(Image& view, const std::string& text) {
   drawText(view, pad, pad, text, kLabelScale, kTextRgb);
 }
 
-// Copies `view` into `frame` with its top-left corner at column x0.
-void place(const Image& view, Image& frame, int x0) {
-  for (int y = 0; y < view.height; ++y)
-    std::copy_n(view.at(0, y), 3 * view.width,
-                &frame.rgb[(static_cast<size_t>(y) * frame.width + x0) * 3]);
+// The top-left corner of the kOverviewPatch_px square of `overview`'s image that holds every
+// robot's bounding circle, if one does.
+std::optional<std::array<int, 2>> robotsPatch(const Camera& overview, const Scene& scene,
+                                              double radius_m) {
+  const double m_per_px = 2 * overview.top_down_half_height_m / overview.height_px;
+  const double r = radius_m / m_per_px + kPatchMargin_px;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  const auto take = [&](const RobotPose& p) {
+    double x, y;
+    overview.project({p.x_m, p.y_m, 0.0}, x, y);
+    lo = lo.cwiseMin(Eigen::Vector2d(x - r, y - r));
+    hi = hi.cwiseMax(Eigen::Vector2d(x + r, y + r));
+  };
+  for (const auto& p : scene.robots) take(p);
+  for (const auto& g : scene.ghosts) take(g.pose);
+  if ((hi - lo).maxCoeff() > kOverviewPatch_px) return std::nullopt;
+  const auto corner = [](double mid, int size) {
+    return std::clamp(static_cast<int>(std::lround(mid - 0.5 * kOverviewPatch_px)), 0,
+                      size - kOverviewPatch_px);
+  };
+  return std::array<int, 2>{corner(0.5 * (lo.x() + hi.x()), overview.width_px),
+                            corner(0.5 * (lo.y() + hi.y()), overview.height_px)};
+}
+
+// The camera that draws the patch at `corner` of `overview`'s image: the same scale, pixel for
+// pixel.
+Camera patchCamera(const Camera& overview, const std::array<int, 2>& corner) {
+  Camera c = overview;
+  const double m_per_px = 2 * overview.top_down_half_height_m / overview.height_px;
+  c.width_px = c.height_px = kOverviewPatch_px;
+  c.top_down_half_height_m = 0.5 * kOverviewPatch_px * m_per_px;
+  // Image x runs along world x, image y against world y.
+  const double dx = (corner[0] + 0.5 * kOverviewPatch_px - 0.5 * overview.width_px) * m_per_px,
+               dy = -(corner[1] + 0.5 * kOverviewPatch_px - 0.5 * overview.height_px) * m_per_px;
+  c.target_m += Eigen::Vector3d(dx, dy, 0);
+  c.eye_m += Eigen::Vector3d(dx, dy, 0);
+  return c;
+}
+
+// The w × h block of `img` at (x0, y0).
+Image crop(const Image& img, int x0, int y0, int w, int h) {
+  Image out;
+  out.width = w;
+  out.height = h;
+  out.rgb.resize(static_cast<size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(img.at(x0, y0 + y), 3 * w, &out.rgb[static_cast<size_t>(y) * w * 3]);
+  return out;
+}
+
+// Copies `part` into `img` with its top-left corner at (x0, y0).
+void paste(const Image& part, Image& img, int x0, int y0) {
+  for (int y = 0; y < part.height; ++y)
+    std::copy_n(part.at(0, y), 3 * part.width,
+                &img.rgb[(static_cast<size_t>(y0 + y) * img.width + x0) * 3]);
 }
 
 }  // namespace
@@ -108,11 +165,11 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, con
   const std::string name = std::string("run.") + videoFormat().extension;
   std::filesystem::create_directories(dir);
   VideoEncoder video(dir + "/" + name, kVideoWidth_px, kVideoHeight_px, kVideoFps);
-  OffscreenRenderer renderer(kVideoSupersample);
+  OffscreenRenderer renderer(kVideoSupersample), patch_renderer(kVideoSupersample);
 
   const Image backdrop = renderer.render(scene, plan.overview);  // the overview without robots
   scene.floor_extent_m = std::min(scene.floor_extent_m, kChaseFloorReach * chase_m);  // chase only
-  Image view, frame;
+  Image view, patch, frame;
   frame.width = kVideoWidth_px;
   frame.height = kVideoHeight_px;
   frame.rgb.resize(static_cast<size_t>(frame.width) * frame.height * 3);  // every pixel drawn
@@ -125,11 +182,20 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, con
     for (size_t g = 0; g < ghosts.size(); ++g)
       scene.ghosts.push_back({ghosts[g].poseAt(t), ghost_rgb[g], kGhostOpacity});
 
-    scene.backdrop = &backdrop;
-    renderer.render(scene, plan.overview, view);
+    if (const auto corner = robotsPatch(plan.overview, scene, rs.robot_radius_m)) {
+      const Image behind =
+          crop(backdrop, (*corner)[0], (*corner)[1], kOverviewPatch_px, kOverviewPatch_px);
+      scene.backdrop = &behind;
+      patch_renderer.render(scene, patchCamera(plan.overview, *corner), patch);
+      view = backdrop;
+      paste(patch, view, (*corner)[0], (*corner)[1]);
+    } else {
+      scene.backdrop = &backdrop;
+      renderer.render(scene, plan.overview, view);
+    }
     scene.backdrop = nullptr;
     label(view, "from above");
-    place(view, frame, 0);
+    paste(view, frame, 0, 0);
 
     scene.floor_centre_m = Eigen::Vector2d(p.x_m, p.y_m);
     renderer.render(
@@ -138,7 +204,7 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, con
                     opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
         view);
     label(view, "following the robot");
-    place(view, frame, kVideoViewWidth_px);
+    paste(view, frame, kVideoViewWidth_px, 0);
 
     fillRect(frame, 0, kVideoViewHeight_px, frame.width, kVideoStripHeight_px, kStripRgb, 1);
     drawText(frame, 6, kVideoViewHeight_px + (kVideoStripHeight_px - kGlyphHeight * 2) / 2,
