@@ -230,9 +230,12 @@ else()
 endif()
 target_compile_definitions(amrtwin_report PUBLIC AMRTWIN_PICTURES=$<BOOL:${AMRTWIN_PICTURES}>)
 
-add_executable(amrtwin src/cli/main.cpp src/cli/sweep_commands.cpp src/cli/characterize_command.cpp
-               src/cli/replay_command.cpp src/cli/run_verdicts.cpp src/cli/init_command.cpp
-               src/cli/log_flags.cpp src/cli/calibrate_command.cpp src/cli/vehicle_command.cpp)
+add_executable(amrtwin src/cli/main.cpp src/cli/run_command.cpp src/cli/inverse_command.cpp
+               src/cli/params_command.cpp src/cli/motor_command.cpp src/cli/sweep_command.cpp
+               src/cli/merge_sweeps_command.cpp src/cli/sweep_output.cpp
+               src/cli/characterize_command.cpp src/cli/init_command.cpp src/cli/replay_command.cpp
+               src/cli/calibrate_command.cpp src/cli/vehicle_command.cpp src/cli/run_verdicts.cpp
+               src/cli/log_flags.cpp)
 target_link_libraries(amrtwin PRIVATE amrtwin_report amrtwin_calibrate amrtwin_vehicle CLI11::CLI11)
 
 add_executable(amrtwin_bench tests/bench/bench_analytic.cpp)

@@ -11,6 +11,12 @@ namespace amr {
 
 const char* variantName(Variant v) { return v == Variant::Paper ? "paper" : "extended"; }
 
+Variant variantNamed(const std::string& name) {
+  for (Variant v : {Variant::Paper, Variant::Extended})
+    if (name == variantName(v)) return v;
+  throw std::invalid_argument("'" + name + "': not an analytic variant (paper, extended)");
+}
+
 double sgn(double x) { return (x > 0) - (x < 0); }
 
 namespace {

@@ -32,6 +32,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "analytic/contact_law.h"
 #include "model/drive_topology.h"
@@ -40,6 +41,8 @@ namespace amr {
 
 enum class Variant { Paper, Extended };
 const char* variantName(Variant v);
+// The variant variantName calls `name`; std::invalid_argument for any other name.
+Variant variantNamed(const std::string& name);
 
 struct AnalyticParams {
   Variant variant = Variant::Paper;

@@ -119,30 +119,7 @@ const char* verdict(const FitReport& r, bool any_identifiable) {
   return any_identifiable ? "calibrated" : "nothing_identifiable";
 }
 
-}  // namespace
-
-CLI::App* addCalibrateCommand(CLI::App& app) {
-  CLI::App* c = app.add_subcommand(
-      "calibrate", "fit a scenario's parameters to measured drive logs (Ceres Solver)");
-  c->add_option("scenario", args.scenario, "scenario file (the robot to calibrate)")->required();
-  c->add_option("logs", args.logs, "drive-log CSV files (README: Replaying a measured log)")
-      ->required();
-  c->add_option("--fit", args.fit,
-                "NAME,...: the parameters to fit (README: Calibrating the twin); default: what "
-                "the log's columns determine");
-  c->add_option("--holdout", args.holdout,
-                "fraction of the segments held out of the fit to test it on, in [0, 1)");
-  c->add_option("--seed", args.seed, "the held-out segments' shuffle");
-  c->add_option("--max-iterations", args.max_iterations, "Ceres' iteration limit");
-  c->add_option("--out", args.out, "output folder");
-  c->add_flag("--strict", args.strict, "exit 3 when the fit does not converge or misses the log");
-  addLogFlags(c, args.log);
-  c->add_flag("--allow-large", args.load.allow_large,
-              "accept runs above the work bounds (steps, log rows) x1000");
-  return c;
-}
-
-int calibrateCommand(const std::string& command) {
+int runCalibrate(const std::string& command) {
   const CalibrateArgs& a = args;
   const InputLocation holdout_at{"command line", 0, "--holdout"};
   if (!(a.holdout >= 0 && a.holdout < 1))
@@ -292,6 +269,28 @@ int calibrateCommand(const std::string& command) {
         !r.converged ? "the fit did not converge" : "the log determines none of the parameters");
   std::printf("wrote %s/\n", a.out.c_str());
   return a.strict && (!r.converged || r.misfit) ? 3 : 0;
+}
+
+}  // namespace
+
+Command addCalibrateCommand(CLI::App& app) {
+  CLI::App* c = app.add_subcommand(
+      "calibrate", "fit a scenario's parameters to measured drive logs (Ceres Solver)");
+  c->add_option("scenario", args.scenario, "scenario file (the robot to calibrate)")->required();
+  c->add_option("logs", args.logs, "drive-log CSV files (README: Replaying a measured log)")
+      ->required();
+  c->add_option("--fit", args.fit,
+                "NAME,...: the parameters to fit (README: Calibrating the twin); default: what "
+                "the log's columns determine");
+  c->add_option("--holdout", args.holdout,
+                "fraction of the segments held out of the fit to test it on, in [0, 1)");
+  c->add_option("--seed", args.seed, "the held-out segments' shuffle");
+  c->add_option("--max-iterations", args.max_iterations, "Ceres' iteration limit");
+  c->add_option("--out", args.out, "output folder");
+  c->add_flag("--strict", args.strict, "exit 3 when the fit does not converge or misses the log");
+  addLogFlags(c, args.log);
+  c->add_flag("--allow-large", args.load.allow_large, kAllowLargeHelp);
+  return {c, runCalibrate};
 }
 
 }  // namespace amr::cli

@@ -3,15 +3,11 @@
 // calibrated.yaml.
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <string>
+#include "cli/command.h"
 
 namespace amr::cli {
 
-// Registers the subcommand on `app`; run it with calibrateCommand when it was given.
-CLI::App* addCalibrateCommand(CLI::App& app);
-// `command` is the command line, recorded in the output folder's marker. Exit 0, 2 (bad input),
-// 3 under --strict when the fit did not converge or the model misses the log.
-int calibrateCommand(const std::string& command);
+// Registers `amrtwin calibrate` on `app`; the Command runs it.
+Command addCalibrateCommand(CLI::App& app);
 
 }  // namespace amr::cli

@@ -17,6 +17,17 @@
 namespace amr::cli {
 namespace {
 
+struct CharacterizeArgs {
+  std::string scenario;  // empty: the default robot
+  std::vector<double> radii_m = {0.1, 0.2, 0.5, 1, 2, 5};
+  double speed_m_s = 0.2;
+  double yaw_rate_rad_s = 1.0;  // in place
+  std::string out = "characterize";
+  LoadOptions load;
+  bool allow_undersized = false;  // drive the circles even when motor sizing fails
+};
+CharacterizeArgs args;
+
 struct Field {
   const char* name;
   double CircleFigures::*member;
@@ -122,9 +133,8 @@ std::vector<std::string> circleSizing(const Scenario& sc, const SkidpadOptions& 
   return reports;
 }
 
-}  // namespace
-
-int characterizeCommand(const CharacterizeArgs& a, const std::string& command) {
+int runCharacterize(const std::string& command) {
+  const CharacterizeArgs& a = args;
   const Scenario sc = loadScenario(a.scenario.empty() ? kDefaultScenario : a.scenario, a.load);
   const auto at = [](const char* flag) { return InputLocation{"command line", 0, flag}; };
   SkidpadOptions o;
@@ -167,6 +177,26 @@ int characterizeCommand(const CharacterizeArgs& a, const std::string& command) {
                "(exit status %d)\n",
                r.circles.front().whyNotUsable().c_str(), kExitInvalidMeasurement);
   return kExitInvalidMeasurement;
+}
+
+}  // namespace
+
+Command addCharacterizeCommand(CLI::App& app) {
+  CharacterizeArgs& a = args;
+  CLI::App* c = app.add_subcommand(
+      "characterize",
+      "skidpad: steady circles in physics, effective track, ROS diff_drive parameters");
+  c->add_option("scenario", a.scenario, "scenario file (default: the default robot)");
+  c->add_option("--radii", a.radii_m, "circle radii [m], comma-separated (in place is added)")
+      ->delimiter(',');
+  c->add_option("--speed", a.speed_m_s, "speed on the circles [m/s]");
+  c->add_option("--yaw-rate", a.yaw_rate_rad_s, "yaw rate in place [rad/s]");
+  c->add_option("--out", a.out, "output folder");
+  c->add_flag("--allow-large", a.load.allow_large, kAllowLargeHelp);
+  c->add_flag("--allow-undersized", a.allow_undersized,
+              "drive the circles even when motor sizing finds the motor undersized for them "
+              "(flagged, exit status 3 if the in-place circle saturates)");
+  return {c, runCharacterize};
 }
 
 }  // namespace amr::cli

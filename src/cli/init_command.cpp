@@ -17,6 +17,12 @@ namespace amr::cli {
 namespace fs = std::filesystem;
 namespace {
 
+struct InitArgs {
+  std::string urdf, motor, out = "scenario.yaml";
+  bool overwrite = false;
+};
+InitArgs args;
+
 constexpr const char* kFirstLine = "# A scenario written by amrtwin init.";
 // The route and limits of the paper's square (worlds/square_sharp_corners.yaml).
 const MotionLimits kSquareLimits{0.3, 0.5, 2.7, 6.0};
@@ -129,20 +135,8 @@ bool sizedAt(Scenario sc, double scale) {
   return !sizeMotors(sc.run).undersized();
 }
 
-}  // namespace
-
-CLI::App* addInitCommand(CLI::App& app, InitArgs& a) {
-  CLI::App* init = app.add_subcommand(
-      "init", "write a commented scenario for a URDF: the square route and a motor sized for it");
-  init->add_option("--urdf", a.urdf, "the robot's URDF")->required();
-  init->add_option("--motor", a.motor,
-                   "motor datasheet YAML (default: the first bundled one sized for it)");
-  init->add_option("--out", a.out, "the scenario file to write");
-  init->add_flag("--overwrite", a.overwrite, "replace --out even if amrtwin did not write it");
-  return init;
-}
-
-int initCommand(const InitArgs& a, const std::string& command) {
+int runInit(const std::string& command) {
+  const InitArgs& a = args;
   const fs::path out = fs::absolute(a.out).lexically_normal(), folder = out.parent_path();
   const OutputTarget target{out.string(), {a.urdf}, command};
   OutputFile file(target, {kFirstLine, a.overwrite});  // checked before the work
@@ -205,6 +199,20 @@ int initCommand(const InitArgs& a, const std::string& command) {
               sc.run.name.c_str(), choice.motor_name.c_str(), sc.motor_path.c_str(),
               number(choice.scale).c_str());
   return 0;
+}
+
+}  // namespace
+
+Command addInitCommand(CLI::App& app) {
+  InitArgs& a = args;
+  CLI::App* init = app.add_subcommand(
+      "init", "write a commented scenario for a URDF: the square route and a motor sized for it");
+  init->add_option("--urdf", a.urdf, "the robot's URDF")->required();
+  init->add_option("--motor", a.motor,
+                   "motor datasheet YAML (default: the first bundled one sized for it)");
+  init->add_option("--out", a.out, "the scenario file to write");
+  init->add_flag("--overwrite", a.overwrite, "replace --out even if amrtwin did not write it");
+  return {init, runInit};
 }
 
 }  // namespace amr::cli

@@ -4,19 +4,11 @@
 // the bundled urdf/motors/ that passes motor sizing, weakest first).
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <string>
+#include "cli/command.h"
 
 namespace amr::cli {
 
-struct InitArgs {
-  std::string urdf, motor, out = "scenario.yaml";
-  bool overwrite = false;
-};
-
-// Adds the `init` subcommand to `app`, filling `a`.
-CLI::App* addInitCommand(CLI::App& app, InitArgs& a);
-// `command` is the command line, written into the scenario's header.
-int initCommand(const InitArgs& a, const std::string& command);
+// Registers `amrtwin init` on `app`; the Command runs it.
+Command addInitCommand(CLI::App& app);
 
 }  // namespace amr::cli

@@ -109,27 +109,7 @@ void progress(bool on, size_t done, long skipped) {
   if (on) std::fprintf(stderr, "\rreplay: %zu segments replayed, %ld too short", done, skipped);
 }
 
-}  // namespace
-
-CLI::App* addReplayCommand(CLI::App& app) {
-  CLI::App* r = app.add_subcommand(
-      "replay", "replay measured drive logs on a scenario's robot, against the log");
-  r->add_option("scenario", args.scenario, "scenario file (its robot, motors, floor)")->required();
-  r->add_option("logs", args.logs, "drive-log CSV files (README: Replaying a measured log)")
-      ->required();
-  r->add_option("--out", args.out, "output folder");
-  r->add_option("--backend", args.backend, "analytic (extended and paper), physics or both")
-      ->check(CLI::IsMember({"analytic", "physics", "both"}));
-  r->add_option("--input", args.input,
-                "wheels: the wheels follow the measured speeds; commands: the log's commands")
-      ->check(CLI::IsMember({"wheels", "commands"}));
-  addLogFlags(r, args.log);
-  r->add_flag("--allow-large", args.load.allow_large,
-              "accept runs above the work bounds (steps, log rows) x1000");
-  return r;
-}
-
-int replayCommand(const std::string& command) {
+int runReplay(const std::string& command) {
   const ReplayArgs& a = args;
   const Scenario sc = loadScenario(a.scenario, a.load);
   const RunConfig& cfg = sc.run;
@@ -240,6 +220,25 @@ int replayCommand(const std::string& command) {
   std::printf("wrote %s/ (replay.csv, replay.json%s)\n", a.out.c_str(),
               kPicturesBuilt ? ", report.html, mean_yaw_rate.png, yaw_rate.png, path.png" : "");
   return 0;
+}
+
+}  // namespace
+
+Command addReplayCommand(CLI::App& app) {
+  CLI::App* r = app.add_subcommand(
+      "replay", "replay measured drive logs on a scenario's robot, against the log");
+  r->add_option("scenario", args.scenario, "scenario file (its robot, motors, floor)")->required();
+  r->add_option("logs", args.logs, "drive-log CSV files (README: Replaying a measured log)")
+      ->required();
+  r->add_option("--out", args.out, "output folder");
+  r->add_option("--backend", args.backend, "analytic (extended and paper), physics or both")
+      ->check(CLI::IsMember({"analytic", "physics", "both"}));
+  r->add_option("--input", args.input,
+                "wheels: the wheels follow the measured speeds; commands: the log's commands")
+      ->check(CLI::IsMember({"wheels", "commands"}));
+  addLogFlags(r, args.log);
+  r->add_flag("--allow-large", args.load.allow_large, kAllowLargeHelp);
+  return {r, runReplay};
 }
 
 }  // namespace amr::cli

@@ -2,14 +2,11 @@
 // in physics, against the log and ideal differential drive.
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <string>
+#include "cli/command.h"
 
 namespace amr::cli {
 
-// Registers the subcommand on `app`; run it with replayCommand when it was given.
-CLI::App* addReplayCommand(CLI::App& app);
-// `command` is the command line, recorded in the output folder's marker.
-int replayCommand(const std::string& command);
+// Registers `amrtwin replay` on `app`; the Command runs it.
+Command addReplayCommand(CLI::App& app);
 
 }  // namespace amr::cli

@@ -56,46 +56,7 @@ double wallSeconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-}  // namespace
-
-CLI::App* addVehicleCommand(CLI::App& app) {
-  VehicleArgs& a = args;
-  CLI::App* v = app.add_subcommand(
-      "vehicle", "be a VDA 5050 2.0 vehicle on an MQTT broker, driving orders on the twin");
-  v->add_option("scenario", a.scenario, "scenario file (its robot, battery, limits, start)")
-      ->required();
-  v->add_option("--broker", a.broker, "mqtt://HOST[:PORT] or mqtts://HOST[:PORT]")->required();
-  v->add_option("--manufacturer", a.manufacturer, "the topics' manufacturer")->required();
-  v->add_option("--serial", a.serial, "the topics' serial number (with --fleet: S-1..S-N)")
-      ->required();
-  v->add_option("--interface-name", a.interface_name, "the topics' interface name");
-  v->add_option("--time-scale", a.time_scale, "twin seconds per wall second")
-      ->check(CLI::Range(1.0, 100.0));
-  v->add_option("--backend", a.backend, "analytic or physics")
-      ->check(CLI::IsMember({"analytic", "physics"}));
-  v->add_option("--fleet", a.fleet, "run N vehicles, serials SERIAL-1..SERIAL-N")
-      ->check(CLI::Range(1, 1000));
-  v->add_option("--visualization-interval", a.visualization_s, "[s] visualization period")
-      ->check(CLI::Range(0.01, 3600.0));
-  v->add_option("--state-interval", a.state_s, "[s] a state at least this often")
-      ->check(CLI::Range(0.1, 30.0));
-  v->add_option("--map-id", a.map_id, "agvPosition's mapId before an order names one");
-  v->add_option("--charge-current", a.charge_current_A,
-                "[A] the charger's current (default 0.5 C of the battery)")
-      ->check(CLI::Range(0.0, 1000.0));
-  v->add_option("--connect-attempts", a.connect_attempts,
-                "tries to reach the broker at start, with back-off, before giving up")
-      ->check(CLI::Range(1, 100));
-  v->add_option("--duration", a.duration_s, "[s] wall: stop (OFFLINE) after this; 0: never")
-      ->check(CLI::Range(0.0, 1e9));
-  v->add_option("--password-file", a.password_file,
-                std::string("the password's file (first line); else $") + kPasswordEnv +
-                    "; the user name from $" + kUserEnv);
-  v->add_option("--cafile", a.cafile, "TLS: the broker's CA certificate (PEM)");
-  return v;
-}
-
-int vehicleCommand() {
+int runVehicle(const std::string&) {
   const VehicleArgs& a = args;
   const Scenario sc = loadScenario(a.scenario);
   const BrokerAddress broker = parseBrokerUrl(a.broker);
@@ -176,6 +137,45 @@ int vehicleCommand() {
                wallSeconds(wall0), worst_lag_s);
   const int sig = pendingSignal();
   return sig != 0 ? Interrupted(sig).exitStatus() : 0;
+}
+
+}  // namespace
+
+Command addVehicleCommand(CLI::App& app) {
+  VehicleArgs& a = args;
+  CLI::App* v = app.add_subcommand(
+      "vehicle", "be a VDA 5050 2.0 vehicle on an MQTT broker, driving orders on the twin");
+  v->add_option("scenario", a.scenario, "scenario file (its robot, battery, limits, start)")
+      ->required();
+  v->add_option("--broker", a.broker, "mqtt://HOST[:PORT] or mqtts://HOST[:PORT]")->required();
+  v->add_option("--manufacturer", a.manufacturer, "the topics' manufacturer")->required();
+  v->add_option("--serial", a.serial, "the topics' serial number (with --fleet: S-1..S-N)")
+      ->required();
+  v->add_option("--interface-name", a.interface_name, "the topics' interface name");
+  v->add_option("--time-scale", a.time_scale, "twin seconds per wall second")
+      ->check(CLI::Range(1.0, 100.0));
+  v->add_option("--backend", a.backend, "analytic or physics")
+      ->check(CLI::IsMember({"analytic", "physics"}));
+  v->add_option("--fleet", a.fleet, "run N vehicles, serials SERIAL-1..SERIAL-N")
+      ->check(CLI::Range(1, 1000));
+  v->add_option("--visualization-interval", a.visualization_s, "[s] visualization period")
+      ->check(CLI::Range(0.01, 3600.0));
+  v->add_option("--state-interval", a.state_s, "[s] a state at least this often")
+      ->check(CLI::Range(0.1, 30.0));
+  v->add_option("--map-id", a.map_id, "agvPosition's mapId before an order names one");
+  v->add_option("--charge-current", a.charge_current_A,
+                "[A] the charger's current (default 0.5 C of the battery)")
+      ->check(CLI::Range(0.0, 1000.0));
+  v->add_option("--connect-attempts", a.connect_attempts,
+                "tries to reach the broker at start, with back-off, before giving up")
+      ->check(CLI::Range(1, 100));
+  v->add_option("--duration", a.duration_s, "[s] wall: stop (OFFLINE) after this; 0: never")
+      ->check(CLI::Range(0.0, 1e9));
+  v->add_option("--password-file", a.password_file,
+                std::string("the password's file (first line); else $") + kPasswordEnv +
+                    "; the user name from $" + kUserEnv);
+  v->add_option("--cafile", a.cafile, "TLS: the broker's CA certificate (PEM)");
+  return {v, runVehicle};
 }
 
 }  // namespace amr::cli

@@ -2,12 +2,11 @@
 // (vehicle/vehicle.h), their twins stepped in real time or time_scale times faster.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include "cli/command.h"
 
 namespace amr::cli {
 
-// Registers the subcommand on `app`; run it with vehicleCommand when it was given.
-CLI::App* addVehicleCommand(CLI::App& app);
-int vehicleCommand();
+// Registers `amrtwin vehicle` on `app`; the Command runs it.
+Command addVehicleCommand(CLI::App& app);
 
 }  // namespace amr::cli

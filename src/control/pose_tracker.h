@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "analytic/kinematics.h"
+#include "common/angles.h"
 #include "trajectory/profile.h"
 
 namespace amr {
@@ -33,7 +34,7 @@ inline Command trackPose(const Command& ref, const Pose2& ref_pose, const Pose2&
   const double ex = deadband(c * dx + s * dy, k.deadband_m),
                ey = deadband(-s * dx + c * dy, k.deadband_m);
   const double eth =
-      deadband(std::remainder(ref_pose.theta_rad - pose.theta_rad, 2 * M_PI), k.deadband_rad);
+      deadband(std::remainder(ref_pose.theta_rad - pose.theta_rad, 2 * kPi), k.deadband_rad);
   Command out = ref;
   out.v_m_s = ref.v_m_s * std::cos(eth) + k.k_x_per_s * ex;
   out.w_rad_s = ref.w_rad_s + ref.v_m_s * (k.k_y_per_m2 * ey + k.k_theta_per_m * std::sin(eth));

@@ -1,12 +1,12 @@
 #include "io/datasheet_loader.h"
 
 #include "common/input_limits.h"
+#include "common/units.h"
 #include "io/embedded.h"
 #include "io/yaml_reader.h"
 
 namespace amr {
 namespace {
-constexpr double kRpmToRadPerS = 2.0 * 3.14159265358979323846 / 60.0;
 constexpr double kKgCmToNm = 0.0980665;  // 1 kgf·cm = 9.80665 N × 0.01 m
 constexpr double kGCm2ToKgM2 = 1e-7;     // 1 g·cm² = 1e-3 kg × 1e-4 m²
 constexpr double kMhToH = 1e-3;
@@ -19,7 +19,7 @@ MotorDatasheet loadMotorDatasheet(const std::string& path) {
   d.name = y.text("name", d.name);
   d.nominal_voltage_V =
       y.number("nominal_voltage_V", d.nominal_voltage_V, limits::kNominalVoltage_V);
-  d.no_load_speed_rad_s = y.number("no_load_speed_rpm", limits::kMotorSpeed_rpm) * kRpmToRadPerS;
+  d.no_load_speed_rad_s = rpmToRadPerS(y.number("no_load_speed_rpm", limits::kMotorSpeed_rpm));
   d.no_load_current_A = y.number("no_load_current_A", d.no_load_current_A, limits::kCurrent_A);
   d.stall_current_A = y.number("stall_current_A", limits::kCurrentLimit_A);
   if (y.has("stall_torque_kgcm") == y.has("stall_torque_Nm"))
@@ -34,7 +34,7 @@ MotorDatasheet loadMotorDatasheet(const std::string& path) {
   if (y.has("max_efficiency_current_A")) {
     OperatingPoint p;
     p.current_A = y.number("max_efficiency_current_A", limits::kCurrentLimit_A);
-    p.speed_rad_s = y.number("max_efficiency_speed_rpm", limits::kMotorSpeed_rpm) * kRpmToRadPerS;
+    p.speed_rad_s = rpmToRadPerS(y.number("max_efficiency_speed_rpm", limits::kMotorSpeed_rpm));
     p.torque_Nm = y.number("max_efficiency_torque_Nm", limits::kStallTorque_Nm);
     d.max_efficiency = p;
   } else {

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "analytic/kinematics.h"
+#include "common/angles.h"
 #include "common/input_error.h"
 
 namespace amr {
@@ -455,7 +456,7 @@ class Reader {
 
   static void unwrap(std::vector<double>& yaw) {
     for (size_t i = 1; i < yaw.size(); ++i)
-      yaw[i] = yaw[i - 1] + std::remainder(yaw[i] - yaw[i - 1], 2 * M_PI);
+      yaw[i] = yaw[i - 1] + std::remainder(yaw[i] - yaw[i - 1], 2 * kPi);
   }
 
   // The samples after which a step exceeds kGapPerMedianStep median steps.

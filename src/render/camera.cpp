@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/units.h"
 #include "urdf/mesh_loader.h"
 
 namespace amr {
@@ -27,7 +28,7 @@ Eigen::Matrix4d Camera::projection() const {
   const double aspect = static_cast<double>(width_px) / height_px;
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
   if (kind == Kind::Perspective) {  // gluPerspective
-    const double f = 1.0 / std::tan(0.5 * fov_y_deg * M_PI / 180.0);
+    const double f = 1.0 / std::tan(degToRad(0.5 * fov_y_deg));
     P(0, 0) = f / aspect;
     P(1, 1) = f;
     P(2, 2) = (far_m + near_m) / (near_m - far_m);
@@ -75,7 +76,7 @@ Camera obliqueView(const Eigen::Vector3d& target, double distance, int w, int h,
   c.height_px = h;
   c.fov_y_deg = fov_y_deg;
   c.target_m = target;
-  const double el = elevation_deg * M_PI / 180.0, az = azimuth_deg * M_PI / 180.0;
+  const double el = degToRad(elevation_deg), az = degToRad(azimuth_deg);
   c.eye_m = target + distance * Eigen::Vector3d(std::cos(el) * std::cos(az),
                                                 std::cos(el) * std::sin(az), std::sin(el));
   return c;
@@ -136,7 +137,7 @@ double robotBoundingRadius(const RobotDescription& robot) {
 
 double framingDistance(double radius, double fov_y_deg, double aspect, double fill) {
   // The narrower half-angle; a sphere seen from d subtends asin(r/d).
-  const double half_y = 0.5 * fov_y_deg * M_PI / 180.0;
+  const double half_y = degToRad(0.5 * fov_y_deg);
   const double half = std::min(half_y, std::atan(std::tan(half_y) * aspect));
   return radius / std::sin(std::atan(fill * std::tan(half)));
 }

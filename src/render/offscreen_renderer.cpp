@@ -10,6 +10,7 @@
 #include <map>
 #include <vector>
 
+#include "common/angles.h"
 #include "urdf/mesh_loader.h"
 
 namespace amr {
@@ -36,7 +37,7 @@ void cylinder(double r, double len, const Eigen::Vector4d& rgba) {
   const double h = 0.5 * len;
   glBegin(GL_QUAD_STRIP);
   for (int i = 0; i <= kSegments; ++i) {
-    const double a = 2 * M_PI * i / kSegments;
+    const double a = 2 * kPi * i / kSegments;
     // A light stripe on the tread makes the wheel's spin visible.
     const double shade = (i % 8 == 0) ? 2.2 : 1.0;
     glColor4d(std::min(1.0, rgba[0] * shade + 0.05 * (shade - 1)),
@@ -53,7 +54,7 @@ void cylinder(double r, double len, const Eigen::Vector4d& rgba) {
     glNormal3d(0, 0, side);
     glVertex3d(0, 0, side * h);
     for (int i = 0; i <= kSegments; ++i) {
-      const double a = side * 2 * M_PI * i / kSegments;
+      const double a = side * 2 * kPi * i / kSegments;
       glVertex3d(r * std::cos(a), r * std::sin(a), side * h);
     }
     glEnd();
@@ -63,11 +64,10 @@ void cylinder(double r, double len, const Eigen::Vector4d& rgba) {
 void sphere(double r) {
   const int stacks = 16;
   for (int s = 0; s < stacks; ++s) {
-    const double p0 = M_PI * (-0.5 + double(s) / stacks),
-                 p1 = M_PI * (-0.5 + double(s + 1) / stacks);
+    const double p0 = kPi * (-0.5 + double(s) / stacks), p1 = kPi * (-0.5 + double(s + 1) / stacks);
     glBegin(GL_QUAD_STRIP);
     for (int i = 0; i <= kSegments; ++i) {
-      const double a = 2 * M_PI * i / kSegments;
+      const double a = 2 * kPi * i / kSegments;
       for (double p : {p0, p1}) {
         const double nx = std::cos(p) * std::cos(a), ny = std::cos(p) * std::sin(a),
                      nz = std::sin(p);
@@ -187,7 +187,7 @@ void drawFloor(const Scene& scene, double ss) {
     glBegin(GL_TRIANGLE_FAN);
     glVertex3d(w.x(), w.y(), 0.004);
     for (int i = 0; i <= kSegments; ++i) {
-      const double a = 2 * M_PI * i / kSegments;
+      const double a = 2 * kPi * i / kSegments;
       glVertex3d(w.x() + 0.035 * std::cos(a), w.y() + 0.035 * std::sin(a), 0.004);
     }
     glEnd();

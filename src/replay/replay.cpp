@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include "common/angles.h"
 #include "common/input_error.h"
 #include "common/interrupt.h"
 #include "config/run_config_check.h"
@@ -84,7 +85,7 @@ class TraceWriter {
     // Unwrapped: the plant's heading (physics: atan2, wrapped) moved by less than π since the
     // last sample.
     double turn = p.theta_rad - plant_yaw_;
-    if (std::abs(turn) > M_PI) turn = std::remainder(turn, 2 * M_PI);
+    if (std::abs(turn) > kPi) turn = std::remainder(turn, 2 * kPi);
     plant_yaw_ += turn;
     const Twist tw = plant.twist();
     tr_.t_s.push_back(t);

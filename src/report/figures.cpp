@@ -47,8 +47,8 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
         "overview_top.png",
         "From above: commanded path (grey) and the driven paths; the " + shown.backend +
             " robot at the end");
-  shoot(obliqueFraming(rs.framed, opt.width_px, opt.height_px, opt.elevation_deg, opt.azimuth_deg,
-                       opt.fov_y_deg, kOverviewMarginFraction),
+  shoot(obliqueFraming(rs.framed, opt.width_px, opt.height_px, opt.camera_elevation_deg,
+                       opt.camera_azimuth_deg, opt.fov_deg, kOverviewMarginFraction),
         "overview_perspective.png", "Perspective overview");
   const double close_up_m =
       closeUpDistance(rs, opt, static_cast<double>(opt.width_px) / opt.height_px);
@@ -66,7 +66,7 @@ std::vector<Figure> writeSnapshots(const ScenarioRun& run, const PictureOptions&
     std::snprintf(caption, sizeof caption, "%s at t = %.2f s (%s)", e.label.c_str(), e.t_s,
                   shown.backend.c_str());
     shoot(obliqueView({p.x_m, p.y_m, 0.05}, close_up_m, opt.width_px, opt.height_px,
-                      opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
+                      opt.camera_elevation_deg, opt.camera_azimuth_deg, opt.fov_deg),
           name, caption);
   }
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/angles.h"
 #include "render/camera.h"
 #include "report/log_playback.h"
 #include "report/plot.h"
@@ -62,7 +63,7 @@ RunScene runScene(const ScenarioRun& run) {
   for (const Polyline& path : scene.paths)
     for (const auto& p : path.points_m) rs.framed.emplace_back(p.x(), p.y(), 0.0);
   for (int k = 0; k < 8; ++k) {
-    const double a = k * M_PI / 4;
+    const double a = k * kPi / 4;
     for (double z : {0.0, rs.robot_radius_m})
       rs.framed.emplace_back(end.x_m + rs.robot_radius_m * std::cos(a),
                              end.y_m + rs.robot_radius_m * std::sin(a), z);
@@ -86,8 +87,8 @@ RunScene runScene(const ScenarioRun& run) {
 }
 
 double closeUpDistance(const RunScene& rs, const PictureOptions& opt, double aspect) {
-  return opt.chase_distance_m.value_or(
-      framingDistance(rs.robot_radius_m, opt.fov_y_deg, aspect, kCloseUpFill));
+  return opt.camera_distance_m.value_or(
+      framingDistance(rs.robot_radius_m, opt.fov_deg, aspect, kCloseUpFill));
 }
 
 }  // namespace amr

@@ -135,7 +135,7 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, con
     renderer.render(
         scene,
         obliqueView({p.x_m, p.y_m, 0.05}, chase_m, kVideoViewWidth_px, kVideoViewHeight_px,
-                    opt.elevation_deg, opt.azimuth_deg, opt.fov_y_deg),
+                    opt.camera_elevation_deg, opt.camera_azimuth_deg, opt.fov_deg),
         view);
     label(view, "following the robot");
     place(view, frame, kVideoViewWidth_px);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/angles.h"
 #include "results/log_spool.h"
 #include "trajectory/commanded_path.h"
 
@@ -229,8 +230,7 @@ BackendResult RunAccumulator::finish(const Pose2& final_pose, const Pose2& cmd_e
   r_.paper_current_figure_As = r_.paper_integrated_torque_Nms / cfg_.paper_torque_constant_Nm_per_A;
   r_.final_pose_error_m =
       std::hypot(r_.final_pose.x_m - cmd_end.x_m, r_.final_pose.y_m - cmd_end.y_m);
-  r_.final_heading_error_rad =
-      std::remainder(r_.final_pose.theta_rad - cmd_end.theta_rad, 2 * M_PI);
+  r_.final_heading_error_rad = std::remainder(r_.final_pose.theta_rad - cmd_end.theta_rad, 2 * kPi);
   r_.path_deviation_rms_m = steps_ ? std::sqrt(sq_dev_sum_ / static_cast<double>(steps_)) : 0.0;
   r_.arrived = outside_until_s_ < r_.duration_s - 0.5 * dt_;  // the last step ended inside
   r_.arrival_time_s = r_.arrived ? outside_until_s_ : 0.0;

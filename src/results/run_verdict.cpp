@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/units.h"
 #include "config/run_config.h"
 #include "results/run_result.h"
 #include "sizing/motor_sizing.h"
@@ -143,8 +144,8 @@ void judgeRun(const RunConfig& cfg, BackendResult& r) {
     r.warnings.push_back(
         {"goal_missed",
          format("ended %.3f m and %.1f deg from the goal (tolerance %.3f m, %.0f deg)",
-                r.final_pose_error_m, r.final_heading_error_rad * 180 / M_PI, tol.position_m,
-                tol.heading_rad * 180 / M_PI)});
+                r.final_pose_error_m, radToDeg(r.final_heading_error_rad), tol.position_m,
+                radToDeg(tol.heading_rad))});
   if (std::abs(r.final_speed_m_s) * kTimeOutHorizon_s > tol.position_m ||
       std::abs(r.final_yaw_rate_rad_s) * kTimeOutHorizon_s > tol.heading_rad)
     r.warnings.push_back(

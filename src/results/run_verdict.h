@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "common/units.h"
 #include "model/robot_model.h"
 #include "trajectory/profile.h"
 
@@ -42,7 +43,7 @@ constexpr double kMinDrivenFraction = 0.5;
 constexpr double kGoalPositionFraction = 0.5;
 // A heading error a user sees at a glance on a docking station, beyond the ±1-2° that a skid-steer
 // robot's odometry-free open-loop corners leave on the paper's experiments.
-constexpr double kGoalHeadingTolerance_rad = 5.0 * M_PI / 180.0;
+constexpr double kGoalHeadingTolerance_rad = degToRad(5.0);
 // At rest: the end speed would not carry the robot out of the tolerance within this time.
 constexpr double kTimeOutHorizon_s = 1.0;
 

@@ -8,6 +8,7 @@
 
 #include "battery/battery_limits.h"
 #include "common/input_limits.h"
+#include "common/units.h"
 #include "io/battery_loader.h"
 #include "scenario/scenario.h"
 
@@ -214,7 +215,7 @@ std::vector<ParamEntry> build() {
           "the floor's slope"),
       number(
           "floor.grade_heading_deg", limits::kHeading_deg,
-          [](const Scenario& s) { return s.run.floor.grade_heading_rad * 180 / M_PI; },
+          [](const Scenario& s) { return radToDeg(s.run.floor.grade_heading_rad); },
           "the uphill direction about +z from +x"),
       // route
       list("route.waypoints_m", "m", &limits::kCoordinate_m, "[[x, y], ...]",
@@ -229,7 +230,7 @@ std::vector<ParamEntry> build() {
           "stop and turn in place at each waypoint, or round the corners"),
       number(
           "route.start_heading_deg", limits::kHeading_deg,
-          [](const Scenario& s) { return *s.route.start_heading_rad * 180 / M_PI; },
+          [](const Scenario& s) { return radToDeg(*s.route.start_heading_rad); },
           "the robot's heading before the route; it turns in place from it")
           .unless("along the first leg (or the first waypoint's heading)"),
       list("route.action_durations_s", "s", &limits::kActionDuration_s,
@@ -433,22 +434,23 @@ std::vector<ParamEntry> build() {
           .flag("--snapshot-times"),
       number(
           "pictures.camera_distance_m", limits::kCameraDistance_m,
-          [](const Scenario& s) { return s.pictures.chase_distance_m.value_or(0); },
+          [](const Scenario& s) { return s.pictures.camera_distance_m.value_or(0); },
           "event views: the camera's distance")
           .flag("--camera-distance")
           .unless("from the robot's size"),
       number(
           "pictures.camera_elevation_deg", limits::kCameraElevation_deg,
-          [](const Scenario& s) { return s.pictures.elevation_deg; }, "the camera's height angle")
+          [](const Scenario& s) { return s.pictures.camera_elevation_deg; },
+          "the camera's height angle")
           .flag("--camera-elevation"),
       number(
           "pictures.camera_azimuth_deg", limits::kCameraAzimuth_deg,
-          [](const Scenario& s) { return s.pictures.azimuth_deg; },
+          [](const Scenario& s) { return s.pictures.camera_azimuth_deg; },
           "the direction it looks from (0: from +x)")
           .flag("--camera-azimuth"),
       number(
           "pictures.fov_deg", limits::kFieldOfView_deg,
-          [](const Scenario& s) { return s.pictures.fov_y_deg; }, "vertical field of view")
+          [](const Scenario& s) { return s.pictures.fov_deg; }, "vertical field of view")
           .flag("--fov"),
       flagValue(
           "pictures.video",

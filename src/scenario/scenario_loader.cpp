@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/input_limits.h"
+#include "common/units.h"
 #include "control/derived_gains.h"
 #include "io/battery_loader.h"
 #include "io/datasheet_loader.h"
@@ -131,7 +132,7 @@ void readFloor(const YamlMap& y, ScenarioSpec& spec) {
   if (floor.has("grade_percent"))  // in the file's units; absent, FloorParams' own
     f.grade_rad = std::atan(0.01 * paramNumber(floor, "grade_percent"));
   if (floor.has("grade_heading_deg"))
-    f.grade_heading_rad = paramNumber(floor, "grade_heading_deg") * M_PI / 180;
+    f.grade_heading_rad = degToRad(paramNumber(floor, "grade_heading_deg"));
   spec.at.run.floor_friction = floor.at("lateral_friction");
   floor.finish();
 }
@@ -143,7 +144,7 @@ void readRoute(const YamlMap& y, ScenarioSpec& spec) {
   spec.route.strategy = paramEnum(route, "strategy", spec.route.strategy, strategyName);
   spec.route.corner_radius_m = paramNumber(route, "corner_radius_m", spec.route.corner_radius_m);
   if (route.has("start_heading_deg"))
-    spec.route.start_heading_rad = paramNumber(route, "start_heading_deg") * M_PI / 180;
+    spec.route.start_heading_rad = degToRad(paramNumber(route, "start_heading_deg"));
   applyActionDurations(route.map("action_durations_s"), spec.route);
   const char* key = route.has("vda5050_order")   ? "vda5050_order"
                     : route.has("waypoints_csv") ? "waypoints_csv"
@@ -192,7 +193,7 @@ void readController(const YamlMap& y, ScenarioSpec& spec) {
   const std::string ff =
       paramChoice(ctl, "feedforward", run.use_feedforward ? variantName(run.feedforward) : "none");
   run.use_feedforward = ff != "none";
-  if (run.use_feedforward) run.feedforward = ff == "paper" ? Variant::Paper : Variant::Extended;
+  if (run.use_feedforward) run.feedforward = variantNamed(ff);
   const YamlMap trk = ctl.map("pose_tracking");
   PoseTrackingGains& t = run.tracking;
   t.k_x_per_s = paramNumber(trk, "k_x_per_s", t.k_x_per_s);
@@ -233,10 +234,11 @@ void readPictures(const YamlMap& y, PictureOptions& pictures) {
   pictures.height_px = paramInteger(pic, "height_px", pictures.height_px);
   pictures.extra_times_s = paramNumbers(pic, "times_s");
   if (pic.has("camera_distance_m"))  // absent: from the robot's size
-    pictures.chase_distance_m = paramNumber(pic, "camera_distance_m");
-  pictures.elevation_deg = paramNumber(pic, "camera_elevation_deg", pictures.elevation_deg);
-  pictures.azimuth_deg = paramNumber(pic, "camera_azimuth_deg", pictures.azimuth_deg);
-  pictures.fov_y_deg = paramNumber(pic, "fov_deg", pictures.fov_y_deg);
+    pictures.camera_distance_m = paramNumber(pic, "camera_distance_m");
+  pictures.camera_elevation_deg =
+      paramNumber(pic, "camera_elevation_deg", pictures.camera_elevation_deg);
+  pictures.camera_azimuth_deg = paramNumber(pic, "camera_azimuth_deg", pictures.camera_azimuth_deg);
+  pictures.fov_deg = paramNumber(pic, "fov_deg", pictures.fov_deg);
   pictures.video = pic.flag("video", pictures.video);
   pictures.video_speed = paramNumber(pic, "video_speed", pictures.video_speed);
   pic.finish();

@@ -5,11 +5,10 @@
 #include <cstdio>
 
 #include "analytic/kinematics.h"
+#include "common/units.h"
 
 namespace amr {
 namespace {
-
-constexpr double kRpmPerRadS = 60.0 / (2.0 * M_PI);
 
 // The profile's peaks: what the commanded motion asks at most (accelerations are constant over a
 // piece, so speeds peak at piece ends).
@@ -146,12 +145,12 @@ std::string sizingReport(const MotorSizing& s, const std::string& scenario,
                   "at %.3g V it gives %.3f N*m at that speed",
                   scenario.c_str(), sizingCaseName(p.kind), p.v_m_s, p.w_rad_s, p.dv_m_s2,
                   p.dw_rad_s2, p.torque_needed_Nm, p.speed_needed_rad_s,
-                  p.speed_needed_rad_s * kRpmPerRadS, s.supply_V, p.torque_available_Nm);
+                  radPerSToRpm(p.speed_needed_rad_s), s.supply_V, p.torque_available_Nm);
     out += b;
     if (p.speed_available_rad_s > 0)
       std::snprintf(b, sizeof b, ", and %.3f N*m only up to %.2f rad/s (%.0f rpm)\n",
                     p.torque_needed_Nm, p.speed_available_rad_s,
-                    p.speed_available_rad_s * kRpmPerRadS);
+                    radPerSToRpm(p.speed_available_rad_s));
     else
       std::snprintf(b, sizeof b, "; %.3f N*m is beyond its stall torque\n", p.torque_needed_Nm);
     out += b;
@@ -162,7 +161,7 @@ std::string sizingReport(const MotorSizing& s, const std::string& scenario,
                 "(%.0f rpm), %d motors; check a larger one with `amrtwin motor DATASHEET.yaml`, "
                 "or lower the limits or raise driver.supply_V\n",
                 scenario.c_str(), motor_file.c_str(), s.supply_V, s.stall_torque_Nm,
-                s.no_load_speed_rad_s, s.no_load_speed_rad_s * kRpmPerRadS, s.motors);
+                s.no_load_speed_rad_s, radPerSToRpm(s.no_load_speed_rad_s), s.motors);
   return out + b;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/angles.h"
+#include "common/units.h"
 #include "trajectory/trapezoid.h"
 
 namespace amr {
@@ -14,7 +15,7 @@ namespace {
 
 // Collinear legs need no corner; a smooth corner this close to a U-turn has no finite tangent.
 constexpr double kStraightTurn_rad = 1e-9;
-constexpr double kMaxSmoothTurn_rad = 175.0 * kPi / 180.0;
+constexpr double kMaxSmoothTurn_rad = degToRad(175.0);
 
 // A trapezoid's phases: a turn in place (sign: its direction) or a straight drive (sign: -1 in
 // reverse).
