@@ -276,9 +276,8 @@ int runCalibrate(const std::string& command) {
 Command addCalibrateCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "calibrate", "fit a scenario's parameters to measured drive logs (Ceres Solver)");
-  c->add_option("scenario", args.scenario, "scenario file (the robot to calibrate)")->required();
-  c->add_option("logs", args.logs, "drive-log CSV files (README: Replaying a measured log)")
-      ->required();
+  addLogInputs(c, "scenario file (the robot to calibrate)", args.scenario, args.logs, args.log,
+               args.load);
   c->add_option("--fit", args.fit,
                 "NAME,...: the parameters to fit (README: Calibrating the twin); default: what "
                 "the log's columns determine");
@@ -288,8 +287,6 @@ Command addCalibrateCommand(CLI::App& app) {
   c->add_option("--max-iterations", args.max_iterations, "Ceres' iteration limit");
   c->add_option("--out", args.out, "output folder");
   c->add_flag("--strict", args.strict, "exit 3 when the fit does not converge or misses the log");
-  addLogFlags(c, args.log);
-  c->add_flag("--allow-large", args.load.allow_large, kAllowLargeHelp);
   return {c, runCalibrate};
 }
 

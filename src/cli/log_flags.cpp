@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "cli/command.h"
 #include "common/input_error.h"
 #include "io/csv_format.h"
 
@@ -27,13 +28,17 @@ std::map<std::string, std::string> pairs(const std::string& text, const char* fl
 
 }  // namespace
 
-void addLogFlags(CLI::App* r, LogFlags& flags) {
+void addLogInputs(CLI::App* r, const char* scenario_help, std::string& scenario,
+                  std::vector<std::string>& logs, LogFlags& flags, LoadOptions& load) {
+  r->add_option("scenario", scenario, scenario_help)->required();
+  r->add_option("logs", logs, "drive-log CSV files (README: Replaying a measured log)")->required();
   r->add_option("--columns", flags.columns,
                 "NAME=HEADER,...: the log's headers for canonical names");
   r->add_option("--column-scale", flags.column_scale,
                 "NAME=FACTOR,...: to SI (rpm to rad/s: 0.10471975512)");
   r->add_flag("--skip-bad-rows", flags.skip_bad_rows,
               "skip and count bad rows instead of refusing");
+  r->add_flag("--allow-large", load.allow_large, kAllowLargeHelp);
 }
 
 LogReadOptions logReadOptions(const LogFlags& a, const RunConfig& cfg) {

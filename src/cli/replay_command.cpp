@@ -227,17 +227,14 @@ int runReplay(const std::string& command) {
 Command addReplayCommand(CLI::App& app) {
   CLI::App* r = app.add_subcommand(
       "replay", "replay measured drive logs on a scenario's robot, against the log");
-  r->add_option("scenario", args.scenario, "scenario file (its robot, motors, floor)")->required();
-  r->add_option("logs", args.logs, "drive-log CSV files (README: Replaying a measured log)")
-      ->required();
+  addLogInputs(r, "scenario file (its robot, motors, floor)", args.scenario, args.logs, args.log,
+               args.load);
   r->add_option("--out", args.out, "output folder");
   r->add_option("--backend", args.backend, "analytic (extended and paper), physics or both")
       ->check(CLI::IsMember({"analytic", "physics", "both"}));
   r->add_option("--input", args.input,
                 "wheels: the wheels follow the measured speeds; commands: the log's commands")
       ->check(CLI::IsMember({"wheels", "commands"}));
-  addLogFlags(r, args.log);
-  r->add_flag("--allow-large", args.load.allow_large, kAllowLargeHelp);
   return {r, runReplay};
 }
 
