@@ -109,11 +109,11 @@ int runRun(const std::string& command) {
   opt.physics = a.backend != "analytic" && a.tracking != "on";
   opt.physics_tracked = a.backend != "analytic" && a.tracking != "off";
   opt.feasibility = !a.no_feasibility;
-  std::vector<ScenarioRun> runs;
+  // Each scenario's video is drawn on another core while the next one runs.
+  RunFolderWriter folder(target, a.pictures, loaded.size(), stderr);
   for (const auto& sc : loaded) {
     std::fprintf(stderr, "running %s\n", sc.run.name.c_str());
-    runs.push_back(runScenario(sc, opt));
-    for (const auto& r : runs.back().results)
+    for (const auto& r : folder.add(runScenario(sc, opt)).results)
       if (!ledgerResidualWithinBound(r.ledger))
         std::fprintf(stderr,
                      "warning: %s %s: energy ledger residual %.1f%% exceeds %.0f%%: the time step "
@@ -121,7 +121,8 @@ int runRun(const std::string& command) {
                      sc.run.name.c_str(), r.backend.c_str(), 100 * r.ledger.residualFraction(),
                      100 * kLedgerResidualBound);
   }
-  writeRunFolder(runs, target, a.pictures, stderr);
+  folder.write();
+  const std::vector<ScenarioRun>& runs = folder.runs();
   std::cout << comparisonTable(runs) << std::flush;
   const int status = cli::reportVerdicts(runs, a.strict, stdout);
   std::cout << "wrote " << a.out << "/\n";
