@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/angles.h"
+
 namespace amr {
 namespace {
 
@@ -97,8 +99,8 @@ void cylinder(Shaper& s, double r, double len, const Eigen::Vector4d& rgba) {
 void sphere(Shaper& s, double r) {
   const auto& circle = unitCircle();
   for (int k = 0; k < kSphereStacks; ++k) {
-    const double p0 = M_PI * (-0.5 + double(k) / kSphereStacks),
-                 p1 = M_PI * (-0.5 + double(k + 1) / kSphereStacks);
+    const double p0 = kPi * (-0.5 + double(k) / kSphereStacks),
+                 p1 = kPi * (-0.5 + double(k + 1) / kSphereStacks);
     std::uint32_t first = 0;
     for (int i = 0; i <= kCircleSegments; ++i) {
       const Eigen::Vector2d& u = circle[static_cast<size_t>(i)];
@@ -148,7 +150,7 @@ const std::vector<Eigen::Vector2d>& unitCircle() {
   static const std::vector<Eigen::Vector2d> circle = [] {
     std::vector<Eigen::Vector2d> c;
     for (int i = 0; i <= kCircleSegments; ++i) {
-      const double a = 2 * M_PI * i / kCircleSegments;
+      const double a = 2 * kPi * i / kCircleSegments;
       c.emplace_back(std::cos(a), std::sin(a));
     }
     return c;
