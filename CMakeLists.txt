@@ -19,7 +19,11 @@ if(AMRTWIN_SANITIZE OR AMRTWIN_FUZZ)
   endif()
 else()
   # Whole-program optimisation: the per-step loop crosses small files (motor, controller, model).
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  # A checked build that only compiles and tests may turn it off (tools/check_no_pictures.sh):
+  # the results do not depend on it (-ffp-contract=off; the golden run passes either way).
+  if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
 endif()
 
 # Determinism: no fused multiply-add contraction, so the same inputs give the same bits.

@@ -7,8 +7,10 @@
 # Usage: tools/check_no_pictures.sh      (after tools/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Without link-time optimisation: this build checks what compiles, links and passes, and LTO's
+# link of the test binary is most of its time.
 cmake -S . -B build-nopictures -DCMAKE_BUILD_TYPE=Release -DAMRTWIN_PICTURES=OFF -DAMRTWIN_WERROR=ON \
-  >/dev/null
+  -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF >/dev/null
 cmake --build build-nopictures -j "$(nproc)" --target amrtwin amrtwin_tests amrtwin_core_tests
 # Linked without them, not merely not called (a binary not where it is looked for fails too).
 for bin in amrtwin tests/amrtwin_tests tests/amrtwin_core_tests; do

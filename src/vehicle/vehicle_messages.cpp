@@ -21,7 +21,7 @@ std::string isoTime(double unix_s) {
   const std::time_t t = static_cast<std::time_t>(whole);
   std::tm tm{};
   gmtime_r(&t, &tm);
-  char buf[40];
+  char buf[96];  // room for any int the fields could hold (-Wformat-truncation)
   const int ms = std::min(999, static_cast<int>(std::lround((unix_s - whole) * 1000.0)));
   std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
                 tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
