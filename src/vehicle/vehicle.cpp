@@ -98,7 +98,7 @@ void Vehicle::refuse(VdaError e) {
   state_due_ = true;
 }
 
-bool Vehicle::unfinished(const ActionState& a) const {
+bool Vehicle::unfinished(const ActionState& a) {
   return a.status != "FINISHED" && a.status != "FAILED";
 }
 
@@ -352,13 +352,13 @@ void Vehicle::setAction(const std::string& id, const std::string& status,
     }
 }
 
-void Vehicle::holdActions(const std::string& status) {
+void Vehicle::holdActions(bool pause) {
   const double tau = twin_.planTime();
   for (ActionState& a : actions_) {
     if (!(a.node || a.edge) || !unfinished(a)) continue;
     if (a.status == "RUNNING") {
       if (a.end_s < kNever) a.remaining_s = std::max(a.end_s - tau, 0.0);
-      setAction(a.id, status);
+      if (pause) setAction(a.id, "PAUSED");
     }
     a.start_s = a.end_s = kNever;
   }
@@ -491,14 +491,14 @@ void Vehicle::instantAction(const VdaAction& a) {
   if (a.type == "cancelOrder") {
     if (!orderActive() || cancelled_) return fail("no order to cancel", "noOrderToCancel");
     cancel_action_ = a.id;
-    holdActions("RUNNING");
+    holdActions(false);
     if (!braking_) twin_.brake(sc_.limits);
     braking_ = true;
   } else if (a.type == "startPause") {
     if (paused_) return setAction(a.id, "FINISHED", "already paused");
     paused_ = true;
     pause_action_ = a.id;
-    holdActions("PAUSED");
+    holdActions(true);
     if (!braking_) twin_.brake(sc_.limits);
     braking_ = true;
   } else if (a.type == "stopPause") {

@@ -116,11 +116,11 @@ class Vehicle {
   void appendNodes(const VdaOrder& o, std::size_t from);
   // The order's actions of nodes_[first_node...] and edges_[first_edge...], WAITING.
   void listActions(std::size_t first_node, std::size_t first_edge);
-  // Before a brake: the running actions' time left kept, their schedule dropped; `status` for
-  // those running (PAUSED for a pause).
-  void holdActions(const std::string& status);
+  // Before a brake: the running actions' time left kept, their schedule dropped; for a pause
+  // they are PAUSED (for a cancel they run on until the stop fails them).
+  void holdActions(bool pause);
   void updateActions();  // after each step: started and ended by the plan's schedule
-  bool unfinished(const ActionState& a) const;
+  static bool unfinished(const ActionState& a);
   bool standingForActions() const;  // a blocking action of the order running
   bool newBaseRequest() const;
   bool orderActive() const;      // base nodes left to reach, or the horizon waiting
