@@ -1,4 +1,5 @@
-// Angles in radians: π once, and a heading wrapped to (−π, π].
+// Angles in radians: π once, and a heading wrapped to [−π, π] (atan2 of its sine and cosine: an odd
+// multiple of π comes back as π or −π, by the sign of its rounded sine).
 #pragma once
 
 #include <cmath>
