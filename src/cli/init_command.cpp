@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 
 #include "common/input_error.h"
 #include "io/datasheet_loader.h"
+#include "loop/state_check.h"
 #include "output/output_file.h"
 #include "scenario/scenario.h"
 #include "sizing/motor_sizing.h"
@@ -30,6 +32,10 @@ const MotionLimits kSquareLimits{0.3, 0.5, 2.7, 6.0};
 // refused: the scenario would not move the robot usefully.
 constexpr double kMinLimitScale = 0.05;
 constexpr int kScaleBisections = 12;  // the scale to 0.03 % of its range
+// The time step the motor is chosen at: below every bundled motor's speed-loop limit on any robot
+// init is meant for (the limit scales with the loop's inertia), and long enough that the square
+// at kMinLimitScale stays under the step budget (limits::kMaxSteps).
+constexpr double kProbeStep_s = 2e-5;
 
 // The package names the URDF's package:// paths and $(find NAME) use.
 std::set<std::string> packageNames(const std::string& xml) {
@@ -93,7 +99,25 @@ struct Choice {
   std::string motor_path, motor_name;
   double scale = 1;  // of kSquareLimits
   std::string why;
+  double dt_s = kProbeStep_s;  // the scenario's time step [s]
+  std::string dt_why;
 };
+
+// The longest step, in two significant digits rounded down, that the run's fastest dynamics
+// allow (StepLimit, loop/state_check.h), and the run's default when that is shorter.
+void chooseStep(const RunConfig& run, Choice& c) {
+  const StepLimit tightest = timeStepLimits(run, true).front();
+  const double dt_default = RunConfig{}.dt_s;
+  if (tightest.dt_max_s >= dt_default) {
+    c.dt_s = dt_default;
+    c.dt_why = "the default; at most " + number(tightest.dt_max_s) + " s for this robot";
+    return;
+  }
+  const double unit = std::pow(10.0, std::floor(std::log10(tightest.dt_max_s)) - 1);
+  c.dt_s = std::floor(tightest.dt_max_s / unit) * unit;
+  if (c.dt_s > tightest.dt_max_s) c.dt_s -= unit;  // the rounding of the division
+  c.dt_why = "at most " + number(tightest.dt_max_s) + " s, set by " + tightest.reason;
+}
 
 std::string scenarioText(const std::string& file, const std::string& name, const std::string& urdf,
                          const std::vector<std::pair<std::string, std::string>>& packages,
@@ -124,7 +148,9 @@ std::string scenarioText(const std::string& file, const std::string& name, const
        "\n  w_max_rad_s: " + number(l.w_max_rad_s) +
        "\n  alpha_max_rad_s2: " + number(l.alpha_max_rad_s2) +
        "\n# driver.supply_V: the motor's rated voltage; controller gains: derived from the motor "
-       "and the wheels.\n";
+       "and the wheels.\n"
+       "sim:\n  dt_s: " +
+       number(c.dt_s) + "   # the time step [s]: " + c.dt_why + "\n";
   return s;
 }
 
@@ -186,6 +212,7 @@ int runInit(const std::string& command) {
                  "motor; undersized for the paper's limits, so the limits are scaled down";
   }
   const Scenario probe = load(choice, "init");
+  chooseStep(probe.run, choice);
   std::string name = probe.run.robot.description.name + "_square";
   for (char& ch : name)
     if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.')

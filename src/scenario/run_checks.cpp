@@ -67,12 +67,13 @@ void checkContact(const RunConfig& run, const RunCheckSites& at) {
 }
 
 // The time step against the run's fastest dynamics.
-void checkStepLimits(const RunConfig& run, const InputLocation& dt_site) {
+void checkStepLimits(const RunConfig& run, const RunCheckSites& at) {
+  const bool default_step = at.dt_default && run.dt_s == RunConfig{}.dt_s;
   for (const StepLimit& l : timeStepLimits(run, true))
     if (run.dt_s > l.dt_max_s)
-      throw InputError(dt_site,
-                       "a time step <= " + showNumber(l.dt_max_s) + " s, set by " + l.reason,
-                       showNumber(run.dt_s));
+      throw InputError(at.dt, "a time step <= " + showNumber(l.dt_max_s) + " s, set by " + l.reason,
+                       showNumber(run.dt_s) +
+                           (default_step ? " (the default: the file does not set sim.dt_s)" : ""));
 }
 
 // Every motion of the profile, rest to rest, long enough for the steps to sample it.
@@ -125,7 +126,7 @@ void checkWork(const RunConfig& run, const RunCheckSites& at, bool allow_large) 
 void checkRun(const RunConfig& run, const RunCheckSites& at, bool allow_large) {
   checkFloorPairs(run, at);
   checkContact(run, at);
-  checkStepLimits(run, at.dt);
+  checkStepLimits(run, at);
   checkMotions(run, at);
   checkWork(run, at, allow_large);
 }

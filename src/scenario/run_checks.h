@@ -24,6 +24,7 @@ constexpr double kMaxContactDampingRatio = 20;
 struct RunCheckSites {
   InputLocation dt, log_interval, leg_limits, turn_limits, contact_stiffness, contact_damping,
       floor_friction;
+  bool dt_default = false;  // the file does not set sim.dt_s: the default is meant
 };
 
 // Throws InputError at the site of the first value that fails. `allow_large`: the work bounds are

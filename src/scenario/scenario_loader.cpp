@@ -245,6 +245,7 @@ void readSim(const YamlMap& y, ScenarioSpec& spec) {
   if (run.log_interval_s < run.dt_s)
     throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
   spec.at.run.dt = sim.at("dt_s");
+  spec.at.run.dt_default = !sim.has("dt_s");
   spec.at.run.log_interval = sim.at("log_interval_s");
   sim.finish();
 }

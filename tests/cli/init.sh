@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `amrtwin init`: a scenario for the default URDF and for the Husky-like package (its package
-# path resolved into the scenario) that `amrtwin run` accepts without further flags (analytic
-# backend: seconds); a URDF given to `run` refused with a pointer to `init`. About 3 s.
+# path resolved into the scenario) and for a motor that needs a shorter time step, that `amrtwin
+# run` accepts without further flags (analytic backend: seconds); a URDF given to `run` refused with a pointer to `init`. About 3 s.
 set -eu
 amrtwin=$(realpath "$1")
 src=$(realpath "$2")
@@ -22,6 +22,19 @@ husky=$src/tests/urdf/husky_like/husky_description
 grep -q "^    husky_description: " husky.yaml || { echo "no package path:"; cat husky.yaml; exit 1; }
 "$amrtwin" run husky.yaml --backend analytic --no-pictures --no-feasibility --out run2 >out 2>err ||
   { echo "run of the husky scenario failed: $(cat err)"; cat husky.yaml; exit 1; }
+# A motor whose speed loop is faster than the default step (the 48 V maxon on the default robot:
+# dt <= 0.00028 s): init writes the step its own check accepts, and run takes it.
+"$amrtwin" init --urdf robot/amr_skid4.urdf --motor "$src/urdf/motors/maxon_re40_48v_gp52c_53to1.yaml" \
+  --out fast.yaml >out 2>err || { echo "init (48 V motor) failed: $(cat err)"; exit 1; }
+grep -q "^  dt_s: 0.00028 " fast.yaml || { echo "no shorter time step:"; cat fast.yaml; exit 1; }
+"$amrtwin" run fast.yaml --backend analytic --no-pictures --no-feasibility --out run4 >out 2>err ||
+  { echo "run of the 48 V scenario failed: $(cat err)"; exit 1; }
+# Without the step, run says the default is meant.
+sed -i '/^sim:/d; /^  dt_s:/d' fast.yaml
+rc=0
+"$amrtwin" run fast.yaml --backend analytic --no-pictures --out run5 >/dev/null 2>err || rc=$?
+[[ $rc == 2 ]] && grep -q "the default: the file does not set sim.dt_s" err ||
+  { echo "default step: exit $rc, $(cat err)"; exit 1; }
 # Its own file again: replaced. A file the user wrote: refused, untouched.
 "$amrtwin" init --urdf robot/amr_skid4.urdf --out mine/skid4.yaml >/dev/null 2>&1 ||
   { echo "init did not replace its own scenario"; exit 1; }
