@@ -188,7 +188,9 @@ int runInit(const std::string& command) {
   Choice choice;
   bool found = false;
   for (const Candidate& m : motors) {
-    choice = {m.path, m.datasheet.name, 1.0, "sized for this robot on the square below"};
+    choice.motor_path = m.path;
+    choice.motor_name = m.datasheet.name;
+    choice.why = "sized for this robot on the square below";
     if (sizedAt(load(choice, "init"), 1.0)) {
       found = true;
       break;

@@ -113,6 +113,9 @@ int runVehicle(const std::string&) {
       u.vehicle->advanceTo(target);
       for (const OutMessage& m : u.vehicle->takeOutbox())
         u.client->publish(m.topic, m.payload, m.retain);
+      for (const std::string& note : u.vehicle->takeNotes())
+        std::fprintf(stderr, "amrtwin vehicle %s: note: %s\n", u.vehicle->topic("").c_str(),
+                     note.c_str());
     }
     const double lag_s = wallSeconds(wall0) - units.back().vehicle->time() / a.time_scale;
     worst_lag_s = std::max(worst_lag_s, lag_s);

@@ -118,8 +118,8 @@ bool backwardsOn(const JsonObject& edge, double edge_heading) {
   const auto o = edge.number("orientation", kOrderAngle_rad);
   if (!o) return false;
   const double off = wrapAngle(*o - (type == "GLOBAL" ? edge_heading : 0.0));
-  if (std::abs(off) <= kHeadingMatch_rad) return false;
-  if (std::abs(std::abs(off) - kPi) <= kHeadingMatch_rad) return true;
+  if (std::abs(off) <= kEdgeOrientationMatch_rad) return false;
+  if (std::abs(std::abs(off) - kPi) <= kEdgeOrientationMatch_rad) return true;
   throw InputError(edge.at("orientation"),
                    type == "GLOBAL"
                        ? "the edge's own heading " + showNumber(edge_heading) +

@@ -35,6 +35,11 @@ namespace amr {
 // theta matches a leg's heading within this when the node gives no allowedDeviationTheta: an
 // order written with 4 decimals (1.5708 for pi/2) is 4e-6 rad off.
 constexpr double kHeadingMatch_rad = 1e-3;
+// An edge's orientation names forwards (0) or backwards (pi) within this: a fleet manager's pi
+// written with 2 decimals (3.14) is 1.6e-3 rad off, and a GLOBAL orientation set from node
+// positions rounded to 5 mm is up to 0.05 rad off the robot's 0.1 m edge. Further off it asks
+// the robot to drive sideways, which a skid-steer cannot; the twin drives along the edge.
+constexpr double kEdgeOrientationMatch_rad = 0.05;
 
 // A node of the order, base or horizon, as a vehicle reports it in nodeStates.
 struct Vda5050Node {

@@ -62,7 +62,7 @@ double toNumber(const YAML::Node& n, const InputLocation& where) {
   } catch (const YAML::Exception&) {
     throw InputError(where, "a number", "'" + n.Scalar() + "'");
   }
-  return requireFinite(x, where, "a finite number");
+  return requireFinite(x, where, "not .inf or .nan");
 }
 }  // namespace
 

@@ -79,10 +79,7 @@ void applyActionDurations(const YamlMap& durations, ScenarioSpec& spec) {
   durations.finish();
   Route& route = spec.route;
   for (const std::string& type : setActionDurations(spec.action_durations_s, route.actions))
-    route.notes.push_back("action '" + type +
-                          "' blocks the robot but is given no time: it takes 0 s here (set "
-                          "route.action_durations_s." +
-                          type + ")");
+    route.notes.push_back(timelessActionNote(type));
 }
 
 // robot.motor_params: the datasheet's derived values replaced where given.

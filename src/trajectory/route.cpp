@@ -141,6 +141,13 @@ std::set<std::string> setActionDurations(const std::map<std::string, double>& by
   return timeless;
 }
 
+std::string timelessActionNote(const std::string& type) {
+  return "action '" + type +
+         "' blocks the robot but is given no time: it takes 0 s here (set "
+         "route.action_durations_s." +
+         type + ")";
+}
+
 Profile buildProfile(const Route& route, const MotionLimits& lim) {
   const auto& W = route.waypoints_m;
   if (W.empty()) throw RouteError("a route needs at least 1 waypoint");

@@ -115,5 +115,7 @@ double dwellAt(const Route& route, std::size_t waypoint);
 // blocking actions given none (they take 0 s).
 std::set<std::string> setActionDurations(const std::map<std::string, double>& by_type_s,
                                          std::vector<RouteAction>& actions);
+// The note for one of those types: it takes 0 s, and the scenario key that gives it time.
+std::string timelessActionNote(const std::string& type);
 
 }  // namespace amr

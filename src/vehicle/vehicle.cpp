@@ -84,6 +84,12 @@ std::vector<OutMessage> Vehicle::takeOutbox() {
   return out;
 }
 
+std::vector<std::string> Vehicle::takeNotes() {
+  std::vector<std::string> out;
+  out.swap(notes_);
+  return out;
+}
+
 void Vehicle::receive(const std::string& subtopic, const std::string& payload) {
   const std::string serial = messageSerial(payload);
   if (!serial.empty() && serial != opt_.serial) return;  // another vehicle's
@@ -132,7 +138,8 @@ void Vehicle::appendNodes(const VdaOrder& o, std::size_t from) {
   std::size_t base_index = 0;  // the route's waypoint of a released node
   for (std::size_t i = 0; i < o.nodes.size(); ++i) {
     OrderNode n{o.nodes[i], {}, std::nullopt, false};
-    setActionDurations(sc_.action_durations_s, n.node.actions);
+    for (const std::string& type : setActionDurations(sc_.action_durations_s, n.node.actions))
+      if (timeless_noted_.insert(type).second) notes_.push_back(timelessActionNote(type));
     if (n.node.released) {
       const Route& r = o.route.route;
       if (base_index > 0 && !r.legs.empty()) n.leg_in = r.legs[base_index - 1];
@@ -270,15 +277,31 @@ void Vehicle::startPlan() {
   try {
     if (next < base) {
       p = buildProfile(r, sc_.limits);
-    } else {  // nothing to drive: the robot stands for the actions left, if they take time
+    } else {  // nothing to drive: the turn to the node's heading, then the actions left
+      std::optional<WaypointHeading> want;
+      if (next > 0 && nodes_[next - 1].heading) {
+        want = nodes_[next - 1].heading;
+        want->theta_rad = wrapAngle(want->theta_rad + twin_from_map.theta_rad);
+      }
+      const bool turns =
+          want && std::abs(wrapAngle(want->theta_rad - here.theta_rad)) > want->tolerance_rad;
       double end = 0;
       for (const ActionSlot& s : actionSchedule(r, 0)) end = std::max(end, s.end_s);
-      if (end <= 0) {
-        for (const std::size_t k : of) setAction(actions_[k].id, "FINISHED");
+      if (!turns && end <= 0) {
+        for (const std::size_t k : of) finishAction(actions_[k]);
         return;
       }
-      p.addEvent("actions at waypoint 0", 0);
-      p.append(end, 0.0, 0.0, 0.0, 0.0);
+      if (turns) {  // in place, as buildProfile turns at a waypoint
+        Route turn = r;
+        turn.actions.clear();
+        turn.start_heading_rad = here.theta_rad;
+        turn.headings = {want};
+        p = buildProfile(turn, sc_.limits);
+      }
+      if (end > 0) {
+        p.addEvent("actions at waypoint 0", 0);
+        p.append(end, 0.0, 0.0, 0.0, 0.0);
+      }
     }
   } catch (const RouteError& e) {
     const int w = e.waypoint;
@@ -369,17 +392,20 @@ void Vehicle::updateActions() {
   for (ActionState& a : actions_) {
     if (!unfinished(a)) continue;
     if (a.end_s <= tau) {
-      a.remaining_s = 0;
-      const bool timeless =
-          a.blocking != ActionBlocking::None && a.node && !sc_.action_durations_s.count(a.type);
-      setAction(a.id, "FINISHED",
-                timeless
-                    ? "0 s: the scenario's route.action_durations_s gives '" + a.type + "' no time"
-                    : "");
+      finishAction(a);
     } else if (a.start_s <= tau && a.status != "RUNNING") {
       setAction(a.id, "RUNNING");
     }
   }
+}
+
+void Vehicle::finishAction(ActionState& a) {
+  a.remaining_s = 0;
+  const bool timeless =
+      a.blocking != ActionBlocking::None && a.node && !sc_.action_durations_s.count(a.type);
+  setAction(a.id, "FINISHED",
+            timeless ? "0 s: the scenario's route.action_durations_s gives '" + a.type + "' no time"
+                     : "");
 }
 
 bool Vehicle::standingForActions() const {

@@ -34,6 +34,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,9 @@ class Vehicle {
   void announce();
   nlohmann::json connectionMessage(const std::string& state);  // ONLINE, OFFLINE, ...
   std::vector<OutMessage> takeOutbox();
+  // Notes for the terminal since the last call: a blocking action type the scenario gives no
+  // time (once a type), as `amrtwin run` notes it.
+  std::vector<std::string> takeNotes();
 
   const VehicleTwin& twin() const { return twin_; }
   nlohmann::json state() const;  // the state message as it would be published now
@@ -119,7 +123,8 @@ class Vehicle {
   // Before a brake: the running actions' time left kept, their schedule dropped; for a pause
   // they are PAUSED (for a cancel they run on until the stop fails them).
   void holdActions(bool pause);
-  void updateActions();  // after each step: started and ended by the plan's schedule
+  void updateActions();               // after each step: started and ended by the plan's schedule
+  void finishAction(ActionState& a);  // FINISHED, and why when its type was given no time
   static bool unfinished(const ActionState& a);
   bool standingForActions() const;  // a blocking action of the order running
   bool newBaseRequest() const;
@@ -146,6 +151,8 @@ class Vehicle {
   double epoch_unix_s_;
   std::map<std::string, long long> header_ids_;
   std::vector<OutMessage> outbox_;
+  std::vector<std::string> notes_;
+  std::set<std::string> timeless_noted_;  // the action types noted given no time
   // The map's frame: map pose = map_from_twin_ ∘ twin pose (initPosition moves it).
   Pose2 map_from_twin_;
   std::string map_id_;

@@ -83,6 +83,13 @@ TEST_CASE("an edge with orientation pi is driven backwards: the robot faces away
                     twoNodeOrder(R"(, "orientation": 0, "orientationType": "GLOBAL")", "")))
           .route;
   CHECK_FALSE(r.legs[0].backwards);
+  // Pi as fleet managers write it (2 decimals, 1.6e-3 rad off) is backwards; 0.1 rad off either
+  // is sideways (kEdgeOrientationMatch_rad).
+  r = readVda5050Order(dir.write("p.json", twoNodeOrder(R"(, "orientation": 3.14)", ""))).route;
+  CHECK(r.legs[0].backwards);
+  CHECK_THROWS_AS(
+      readVda5050Order(dir.write("q.json", twoNodeOrder(R"(, "orientation": 3.04)", ""))),
+      InputError);
   // Sideways is refused: a skid-steer robot cannot drive it.
   try {
     readVda5050Order(dir.write("s.json", twoNodeOrder(R"(, "orientation": 1.5708)", "")));

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "../io/temp_dir.h"
+#include "common/angles.h"
 #include "loop/analytic_backend.h"
 #include "scenario/scenario.h"
 #include "vehicle/vehicle.h"
@@ -393,4 +394,35 @@ TEST_CASE(
   const double resumed = w.time();
   const double done = stepUntil(w, "drop-1", "FINISHED", kSlice_s);
   CHECK(done - resumed == Approx(3.0).margin(3 * kSlice_s));
+}
+
+TEST_CASE("a one-node order turns the robot to the node's heading, then runs its actions",
+          "[vehicle]") {
+  // Standing at the dock (0, 0) facing +x; the node there asks a quarter turn and a HARD pick,
+  // which the default scenario gives no time.
+  Vehicle v = makeVehicle();
+  json o = shippedOrder();
+  o["orderId"] = "turn-1";
+  o["edges"] = json::array();
+  json node = o["nodes"][0];
+  node["nodePosition"]["theta"] = kPi / 2;
+  node["nodePosition"]["allowedDeviationTheta"] = 0.05;
+  node["actions"] = {{{"actionId", "p1"}, {"actionType", "pick"}, {"blockingType", "HARD"}}};
+  o["nodes"] = {node};
+  v.receive("order", o.dump());
+  CHECK(v.state()["driving"] == true);
+  driveOut(v, 30);
+  const json s = v.state();
+  CHECK(s["errors"].empty());
+  CHECK(s["agvPosition"]["theta"].get<double>() == Approx(kPi / 2).margin(0.05));
+  CHECK(actionStatus(s, "p1") == "FINISHED");
+  bool said_why = false;
+  for (const json& a : s["actionStates"])
+    if (a["actionId"] == "p1")
+      said_why = a.value("resultDescription", "").find("no time") != std::string::npos;
+  CHECK(said_why);
+  const std::vector<std::string> notes = v.takeNotes();  // once, for the terminal
+  REQUIRE(notes.size() == 1);
+  CHECK(notes[0].find("'pick'") != std::string::npos);
+  CHECK(v.takeNotes().empty());
 }
