@@ -27,6 +27,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 
 #include "analytic/dynamics.h"
@@ -89,6 +90,15 @@ class SkidSolver {
   // b_eff = (b² + k²a²)/b, k = μ_lat/μ_long: the sides' centres of rotation with equal loads
   // (b for the pyramid).
   double equalLoadHalfTrack() const { return b_eff_; }
+
+  // Wheel k's torque at its axle over R [N] in solution s: its friction force, its rolling
+  // resistance μr·N·sgn(ω) and its bearing drag, the motor's output torque over R that the
+  // per_wheel rows balance (their `force`); a side's two sum to its motor's when chained.
+  double axleForce(const SkidSolution& s, int k) const {
+    const double u = s.slip.u_wheel_m_s[k];
+    const double sg = std::clamp(u * inv_friction_eps_m_s_, -1.0, 1.0);
+    return s.Fx_N[k] + mu_r_ * s.normal_N[k] * sg + bearing_N_s_m_ * u;
+  }
 
  private:
   struct Eval;

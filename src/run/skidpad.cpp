@@ -1,7 +1,9 @@
 #include "run/skidpad.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "analytic/skid_solution.h"
 #include "physics/physics_backend.h"
@@ -108,24 +110,40 @@ std::string SkidpadCircle::whyNotUsable() const {
 
 CircleFigures modelCircle(const RunConfig& cfg, double v, double w) {
   const AnalyticParams p = lumpedAnalytic(cfg, Variant::Extended);
-  const SideSlip slip = sideSlip(p, v, w, 0, 0, SideSlip{});
-  const InverseResult inv = inverseDynamics(p, v, w, 0, 0);
+  const SkidSolver solver(p, kSlipRegularisation_m_s);
+  const SkidSolution s = solver.solve(v, w, 0, 0, 0, nullptr);
   const double R = p.R_m;
+  // Each wheel's axle torque on the circle: the per-wheel solution's, on the robot's own loads.
+  // The pyramid's solution is the unicycle kinematics without forces; its torques are the
+  // inverse dynamics' (exact for it), the side's shared by its two wheels.
+  std::array<double, kWheels> tau{};
+  if (p.contact_law == ContactLaw::Pyramid) {
+    const InverseResult inv = inverseDynamics(p, v, w, 0, 0);
+    for (int k = 0; k < kWheels; ++k)
+      tau[k] = 0.5 * (isLeft(k) ? inv.tau_left_Nm : inv.tau_right_Nm);
+  } else {
+    for (int k = 0; k < kWheels; ++k) tau[k] = R * solver.axleForce(s, k);
+  }
   CircleFigures f;
   f.v_m_s = v;
   f.w_rad_s = w;
-  f.v_lateral_m_s = slip.v_lateral_m_s;
-  f.u_left_m_s = slip.u_left_m_s;
-  f.u_right_m_s = slip.u_right_m_s;
-  f.tau_left_Nm = inv.tau_left_Nm;
-  f.tau_right_Nm = inv.tau_right_Nm;
+  f.v_lateral_m_s = s.slip.v_lateral_m_s;
+  f.u_left_m_s = s.slip.u_left_m_s;
+  f.u_right_m_s = s.slip.u_right_m_s;
   const MotorParams& m = cfg.motor;
-  for (const auto& [tau, u] :
-       {std::pair{f.tau_left_Nm, f.u_left_m_s}, std::pair{f.tau_right_Nm, f.u_right_m_s}}) {
-    const double per_side = motorsPerSide(cfg.drive);  // the side's motors share its torque
-    const double omega = u / R, i = currentForTorque(m, tau / per_side, omega);
-    f.wheel_power_W += tau * omega;
-    f.bus_power_W += per_side * (m.Ra_ohm * i + m.Ke_V_s_per_rad * omega) * i;
+  auto busPower = [&m](double torque, double omega) {
+    const double i = currentForTorque(m, torque, omega);
+    return (m.Ra_ohm * i + m.Ke_V_s_per_rad * omega) * i;
+  };
+  for (const auto& [front, rear] :
+       {std::pair{kFrontLeft, kRearLeft}, std::pair{kFrontRight, kRearRight}}) {
+    const double om_f = s.slip.u_wheel_m_s[front] / R, om_r = s.slip.u_wheel_m_s[rear] / R;
+    (front == kFrontLeft ? f.tau_left_Nm : f.tau_right_Nm) = tau[front] + tau[rear];
+    f.wheel_power_W += tau[front] * om_f + tau[rear] * om_r;
+    // A motor a wheel at its own speed, or one a side carrying both wheels (chained, one speed).
+    f.bus_power_W += cfg.drive == DriveTopology::PerWheel
+                         ? busPower(tau[front], om_f) + busPower(tau[rear], om_r)
+                         : busPower(tau[front] + tau[rear], 0.5 * (om_f + om_r));
   }
   return derive(f, 0.5 * p.L_m, R);
 }

@@ -67,8 +67,11 @@ SkidpadResult runSkidpad(const RunConfig& base, const SkidpadOptions& o);
 // ramps onto the circle and the hold (what motor sizing checks before the circles are driven).
 RunConfig circleRun(const RunConfig& base, const SkidpadOptions& o, double radius);
 
-// The extended model's steady figures on a circle at v, ω (side slip from sideSlip, torques from
-// the inverse dynamics, bus power from the motor law).
+// The extended model's steady figures on a circle at v, ω from its per-wheel quasi-static Coulomb
+// solution on the robot's own wheel loads (SkidSolver: the rim speeds, the side slip and each
+// wheel's axle torque, the side torques their sums, as physics' are), the bus power from the motor
+// law at each motor's torque and speed. Under the pyramid law the torques are the inverse
+// dynamics'.
 CircleFigures modelCircle(const RunConfig& cfg, double v, double w);
 
 }  // namespace amr

@@ -297,3 +297,28 @@ TEST_CASE(
       CHECK(slidingMoment(phys) == Approx(model_moment).epsilon(kAxleLoads));
     }
 }
+
+TEST_CASE(
+    "CoM off the axle midline, on characterize's circles (in place, 0.1 m, 0.2 m), both drives: "
+    "the resistance moment b·(τR − τL)/R as the model's per-wheel solution gives it") {
+  // characterize's own circles and columns: physics' side torques over its steady window against
+  // the side torques the model's motors give on the robot's loads. On the 0.1 m circle at 2 rad/s
+  // the centripetal load moves load across the axles as well as the sides; on the 0.2 m circle the
+  // inner wheels of a motor a wheel brake and stop (the lumped in-place figures were off there by
+  // up to 7 %, chained on the 0.1 m circle by up to 10 %).
+  SkidpadOptions o;
+  o.radii_m = {0.1, 0.2};
+  for (const DriveTopology drive : {DriveTopology::PerSide, DriveTopology::PerWheel})
+    for (const double share : {-0.4, 0.4}) {
+      const RunConfig c = withComAt(share * test::defaultRun().robot.halfWheelbase(), drive);
+      for (const SkidpadCircle& k : runSkidpad(c, o).circles) {
+        INFO(driveName(drive) << ", CoM " << lumpedAnalytic(c, c.variant).com_x_m << " m, circle "
+                              << k.radius_m << " m: resistance moment "
+                              << k.measured.resistance_moment_Nm << " N·m (model "
+                              << k.model.resistance_moment_Nm << ")");
+        REQUIRE(k.usable());
+        CHECK(k.measured.resistance_moment_Nm ==
+              Approx(k.model.resistance_moment_Nm).epsilon(kAxleLoads));
+      }
+    }
+}

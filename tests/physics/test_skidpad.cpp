@@ -18,11 +18,12 @@ constexpr double kInPlaceTrack = 0.02;
 // and the ratio is the in-place one; what is left is the speed loops' residual error against a
 // side-speed difference of only ω·L_eff (17 mm/s at 5 m, 0.2 m/s). Measured: within 0.6 %.
 constexpr double kWideCircleTrack = 0.01;
-// Extended model against physics: the model's side slip carries the centripetal load
-// quasi-steadily (measured within 1.3 % at r = 0.1 m); its torques do not (the README's arc
-// tolerance for the wheel power, 4 %).
+// Extended model against physics: the model's per-wheel solution carries the centripetal load
+// quasi-steadily in its side slip and in its wheels' torques; what is left is the soft contacts'
+// load split and the speed loops' residual (measured: track within 0.6 %, wheel power within
+// 0.2 %; the wheel power within 1.4 % at r = 0.1 m while the torques came from the lumped model).
 constexpr double kModelTrack = 0.02;
-constexpr double kModelWheelPower = 0.04;
+constexpr double kModelWheelPower = 0.02;
 // The tightest circle's centripetal load takes only 8 % of the friction budget: the sides still
 // slip most of the in-place excess over the geometric track, so at least half of it remains.
 constexpr double kTightCircleKeepsOfExcess = 0.5;
