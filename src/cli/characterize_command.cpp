@@ -73,6 +73,7 @@ nlohmann::json resultJson(const SkidpadResult& r, const std::string& scenario, d
                             {"steady", c.steady},
                             {"saturated", c.saturated},
                             {"usable", c.usable()},
+                            {"model_solved", c.model.solved},
                             {"window_start_s", c.window_start_s},
                             {"yaw_rate_ratio", c.measured.w_rad_s / c.w_cmd_rad_s},
                             {"measured", figuresJson(c.measured)},
@@ -98,9 +99,11 @@ std::string resultCsv(const SkidpadResult& r) {
   return s;
 }
 
-// "" for a usable circle, else why its figures are not used: "  (not steady, saturated: ...)".
+// "" for a usable circle with a solved model, else why its figures are not used: "  (not steady,
+// saturated: ...)", and "  (model: not solved ...)" when the model found no solution.
 std::string flags(const SkidpadCircle& c) {
-  return c.usable() ? "" : "  (" + c.whyNotUsable() + ": not used)";
+  const std::string model = c.model.solved ? "" : "  (model: not solved, its figures meaningless)";
+  return (c.usable() ? "" : "  (" + c.whyNotUsable() + ": not used)") + model;
 }
 
 void printTable(const SkidpadResult& r) {

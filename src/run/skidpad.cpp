@@ -127,6 +127,7 @@ CircleFigures modelCircle(const RunConfig& cfg, double v, double w) {
   CircleFigures f;
   f.v_m_s = v;
   f.w_rad_s = w;
+  f.solved = s.converged;
   f.v_lateral_m_s = s.slip.v_lateral_m_s;
   f.u_left_m_s = s.slip.u_left_m_s;
   f.u_right_m_s = s.slip.u_right_m_s;

@@ -33,6 +33,10 @@ struct CircleFigures {
   double tau_left_Nm = 0, tau_right_Nm = 0;  // motor torques at the axles
   double wheel_power_W = 0, bus_power_W = 0;
   double resistance_moment_Nm = 0;
+  // The model's: its per-wheel balances were met (SkidSolver converged); when not, the figures
+  // are its best iterate and say nothing (the floor cannot give what the circle asks). Measured
+  // figures: true.
+  bool solved = true;
 };
 
 struct SkidpadCircle {

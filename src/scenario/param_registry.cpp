@@ -360,7 +360,8 @@ std::vector<ParamEntry> build() {
           [](const Scenario& s) -> std::string {
             return s.run.use_feedforward ? variantName(s.run.feedforward) : "none";
           },
-          "the controller's inverse model"),
+          "the controller's inverse model for the torque feed-forward (none: no torque term; "
+          "the back-EMF term Ke*w of the target speed stays, so zero gains still drive)"),
       number(
           "controller.pose_tracking.k_x_per_s", limits::kTrackingGain,
           [](const Scenario& s) { return s.run.tracking.k_x_per_s; },

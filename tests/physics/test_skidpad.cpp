@@ -65,3 +65,12 @@ TEST_CASE(
   CHECK(r.circles[1].measured.track_ratio < r.circles[2].measured.track_ratio);
   CHECK(r.circles[1].measured.track_ratio > 1.0 + kTightCircleKeepsOfExcess * (coulomb - 1.0));
 }
+
+TEST_CASE("skidpad's model says when it has no solution: a circle the floor cannot hold") {
+  RunConfig c = test::defaultRun();
+  CHECK(modelCircle(c, 0.2, 1.0).solved);
+  // 2.5 m/s² of centripetal acceleration on a floor of μ 0.02 (0.2 m/s² at most): no friction
+  // balances it, so no wheel speeds do.
+  c.floor.lateral_friction = 0.02;
+  CHECK_FALSE(modelCircle(c, 0.5, 5.0).solved);
+}
