@@ -63,6 +63,13 @@ RouteFile routeGeometry(const YamlMap& route, const std::string& scenario_file) 
   RouteFile out;
   if (route.has(keys[0])) {
     out.route.waypoints_m = paramPoints(route, keys[0]);
+    // A list names no heading or action: one waypoint would be a route that does nothing (a
+    // turn or an action in place is a VDA 5050 order of one node).
+    if (out.route.waypoints_m.size() < 2)
+      throw InputError(route.at(keys[0]),
+                       "at least 2 waypoints [[x, y], ...] (a turn or an action in place: a "
+                       "vda5050_order of one node)",
+                       std::to_string(out.route.waypoints_m.size()));
     return out;
   }
   const bool order = route.has(keys[1]);

@@ -186,6 +186,14 @@ TEST_CASE("work beyond the stated bounds is refused before it starts") {
   CHECK(mentions(msg, "at most 40000000 steps"));
 }
 
+TEST_CASE("a waypoint list of one point is refused: it names no heading or action to do there") {
+  TempDir dir("one-point");
+  const std::string msg =
+      refusal(edited(dir, "[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]", "[[0, 0]]"), "scenario.yaml",
+              Line("waypoints_m:"), "route.waypoints_m");
+  CHECK(mentions(msg, "at least 2 waypoints"));
+}
+
 TEST_CASE("integer keys are read as integers") {
   TempDir dir("integer");
   const std::string half = edited(dir, "sim:\n", "physics:\n  solver_iterations: 0.5\nsim:\n");
