@@ -10,6 +10,12 @@ namespace {
 constexpr double kWheelX[4] = {1, -1, 1, -1}, kWheelY[4] = {1, 1, -1, -1};
 constexpr int kFront[2] = {0, 2}, kRear[2] = {1, 3};  // per side: left, right
 using Mat5 = Eigen::Matrix<double, 5, 5>;
+// Newton steps per attempt: from a warm start it takes 3-5, from the equal-load start 10-35.
+constexpr int kNewtonSteps = 40;
+// The continuation's widest regularisation: 10^k·ε with k from this down to 0; 100·ε = 1 mm/s
+// for the targets' ε, where the friction's direction turns over a slip still far below a turn's
+// (ω·a = 0.1-0.3 m/s).
+constexpr int kContinuationDecades = 2;
 }  // namespace
 
 struct SkidSolver::Eval {
@@ -52,30 +58,32 @@ SkidSolver::SkidSolver(const AnalyticParams& p, double eps, bool quasi_static)
   budget_ = 4 * N0_ * std::max(mu_lat, mu_long);
 }
 
-void SkidSolver::evaluate(const double* x, double v, double w, double dv, double dw, double gx,
-                          double gy, Eval& e) const {
-  const double vy = x[4];
-  // The specific force the friction supplies: the CoM's acceleration less the slope's pull.
-  const double ex = inertia_ * (dv - dw * cy_ - w * vy - w * w * cx_) - gx,
-               ey = inertia_ * (dw * cx_ + w * v - w * w * cy_) - gy;
-  const double dex_dvy = -inertia_ * w;
+void SkidSolver::evaluate(const double* x, const Demand& d, Eval& e) const {
+  const double v = d.v, w = d.w, dv = d.dv, dw = d.dw, vy = x[4];
+  // The specific force the friction supplies: the CoM's acceleration less the slope's pull; the
+  // lateral velocity's own change when it is a state (backward Euler over the step).
+  const double dvy = (vy - d.vy_prev) * d.inv_dt;
+  const double ex = inertia_ * (dv - dw * cy_ - w * vy - w * w * cx_) - d.gx,
+               ey = inertia_ * (dvy + dw * cx_ + w * v - w * w * cy_) - d.gy;
+  const double dex_dvy = -inertia_ * w, dey_dvy = inertia_ * d.inv_dt;
   // The centre of pressure and the loads' plane.
   const double px = cx_ - ch_ * ex / gn_, py = cy_ - ch_ * ey / gn_;
-  const double dpx_dvy = -ch_ * dex_dvy / gn_;
+  const double dpx_dvy = -ch_ * dex_dvy / gn_, dpy_dvy = -ch_ * dey_dvy / gn_;
   e.r << -m_ * ex, -m_ * ey, -(inertia_ * Iz_ * dw + m_ * (cx_ * ey - cy_ * ex)), 0, 0;
   e.J.setZero();
   e.dissipation_W = 0;
   e.J(0, 4) = -m_ * dex_dvy;
-  e.J(2, 4) = m_ * cy_ * dex_dvy;
+  e.J(1, 4) = -m_ * dey_dvy;
+  e.J(2, 4) = -m_ * (cx_ * dey_dvy - cy_ * dex_dvy);
   for (int i = 0; i < 4; ++i) {
     const double xi = kWheelX[i] * a_, yi = kWheelY[i] * b_;
     const double N = N0_ * (1 + px * kWheelX[i] / a_ + py * kWheelY[i] / b_);
-    const double dN_dvy = N0_ * dpx_dvy * kWheelX[i] / a_;
+    const double dN_dvy = N0_ * (dpx_dvy * kWheelX[i] / a_ + dpy_dvy * kWheelY[i] / b_);
     // The contact's slip over the floor, and the friction on the robot normal to the friction
     // ellipse against it (the circle when μ_long = μ_lat).
     const double sx = v - w * yi - x[i], sy = vy + w * xi;
     const double g0 = mu_long2_ * sx, g1 = mu_lat2_ * sy;
-    const double n2 = mu_long2_ * sx * sx + mu_lat2_ * sy * sy + eps2_, n = std::sqrt(n2),
+    const double n2 = mu_long2_ * sx * sx + mu_lat2_ * sy * sy + d.eps2, n = std::sqrt(n2),
                  n3 = n2 * n;
     const double fx = -g0 / n, fy = -g1 / n;  // per unit load
     // ∂f/∂s (symmetric); ∂s/∂u_i = (−1, 0), ∂s/∂v_y = (0, 1).
@@ -138,7 +146,7 @@ void SkidSolver::evaluate(const double* x, double v, double w, double dv, double
 }
 
 SkidSolution SkidSolver::solve(double v, double w, double dv, double dw, double heading,
-                               const SideSlip* guess) const {
+                               const SideSlip* guess, double lateral_dt_s) const {
   SkidSolution s;
   const double start[5] = {v - w * b_eff_, v - w * b_eff_, v + w * b_eff_, v + w * b_eff_, 0.0};
   auto finish = [&](const double* x, const Eval* e) {
@@ -162,38 +170,42 @@ SkidSolution SkidSolver::solve(double v, double w, double dv, double dw, double 
   }
   // The slope's pull in body axes (g·sinθ down the slope).
   const double up = heading - grade_dir_;
-  const double gx = g_sin_ != 0 ? -g_sin_ * std::cos(up) : 0.0,
-               gy = g_sin_ != 0 ? g_sin_ * std::sin(up) : 0.0;
+  Demand d{v,
+           w,
+           dv,
+           dw,
+           g_sin_ != 0 ? -g_sin_ * std::cos(up) : 0.0,
+           g_sin_ != 0 ? g_sin_ * std::sin(up) : 0.0,
+           0.0,
+           0.0,
+           eps2_};
+  if (lateral_dt_s > 0 && guess) {
+    d.vy_prev = guess->v_lateral_m_s;
+    d.inv_dt = 1.0 / lateral_dt_s;
+  }
   const Vec5 x_start = Eigen::Map<const Vec5>(start);
-  Vec5 x = x_start;
-  Eval e;
-  evaluate(x.data(), v, w, dv, dw, gx, gy, e);
-  bool from_guess = false;
+  Vec5 x0 = x_start;
   if (guess) {
     const Vec5 xg(guess->u_wheel_m_s[0], guess->u_wheel_m_s[1], guess->u_wheel_m_s[2],
                   guess->u_wheel_m_s[3], guess->v_lateral_m_s);
-    Eval eg;
-    evaluate(xg.data(), v, w, dv, dw, gx, gy, eg);
-    if (eg.r.norm() < e.r.norm()) {
-      x = xg;
-      e = eg;
-      from_guess = true;
-    }
+    Eval e0, eg;
+    evaluate(x0.data(), d, e0);
+    evaluate(xg.data(), d, eg);
+    if (eg.r.norm() < e0.r.norm()) x0 = xg;
   }
-  s.converged = newton(x, e, v, w, dv, dw, gx, gy, s.iterations);
-  if (!s.converged && from_guess) {
-    // The guess led nowhere (a wheel at its sticking point, a guess far off): the equal-load
-    // start instead, and the better of the two answers.
+  // From the better of the guess and the equal-load start; where Newton fails from there, by
+  // continuation from the same point; then the same from the equal-load start. The first
+  // answer that meets the balances, else the one with the smallest residual.
+  Vec5 x = x0;
+  Eval e;
+  s.converged = solveFrom(x, e, d, s.iterations);
+  if (!s.converged && x0 != x_start) {
     Vec5 x2 = x_start;
     Eval e2;
-    evaluate(x2.data(), v, w, dv, dw, gx, gy, e2);
-    int it2 = 0;
-    const bool c2 = newton(x2, e2, v, w, dv, dw, gx, gy, it2);
-    s.iterations += it2;
-    if (c2 || e2.r.norm() < e.r.norm()) {
+    s.converged = solveFrom(x2, e2, d, s.iterations);
+    if (s.converged || e2.r.norm() < e.r.norm()) {
       x = x2;
       e = e2;
-      s.converged = c2;
     }
   }
   // Stalled at rounding (kSkidRoundingFloor): the balances are met.
@@ -201,17 +213,41 @@ SkidSolution SkidSolver::solve(double v, double w, double dv, double dw, double 
   return finish(x.data(), &e);
 }
 
-bool SkidSolver::newton(Vec5& x, Eval& e, double v, double w, double dv, double dw, double gx,
-                        double gy, int& iterations) const {
+bool SkidSolver::solveFrom(Vec5& x, Eval& e, const Demand& d, int& iterations) const {
+  const Vec5 x0 = x;
+  evaluate(x.data(), d, e);
+  if (newton(x, e, d, iterations)) return true;
+  if (d.eps2 <= 0) return false;  // exact Coulomb: valid while every wheel slides
+  // A wheel whose slip passes zero (the pivot crossing its contact in a clothoid, a light wheel
+  // that stops) turns its friction's direction within ε, so Newton's local model holds only
+  // within ε of the root and a warm start a step away can be out of reach. With ε widened the
+  // direction turns smoothly over the step; each narrowing starts within reach of the next root.
+  Vec5 xc = x0;
+  Eval ec;
+  Demand dc = d;
+  bool converged = false;
+  for (int k = kContinuationDecades; k >= 0; --k) {
+    dc.eps2 = d.eps2 * std::pow(100.0, k);
+    evaluate(xc.data(), dc, ec);
+    converged = newton(xc, ec, dc, iterations);
+  }
+  if (converged || ec.r.norm() < e.r.norm()) {
+    x = xc;
+    e = ec;
+  }
+  return converged;
+}
+
+bool SkidSolver::newton(Vec5& x, Eval& e, const Demand& d, int& iterations) const {
   const double tol = kSkidTolerance * budget_;
   double norm = e.r.norm();
   Eval et;
-  for (; iterations < 40 && norm > tol; ++iterations) {
+  for (int taken = 0; taken < kNewtonSteps && norm > tol; ++taken, ++iterations) {
     const Vec5 step = e.J.partialPivLu().solve(-e.r);
     double t = 1;  // halve the step until the residual falls
     for (; t > 1e-6; t *= 0.5) {
       const Vec5 xt = x + t * step;
-      evaluate(xt.data(), v, w, dv, dw, gx, gy, et);
+      evaluate(xt.data(), d, et);
       const double nt = et.r.norm();
       if (nt < norm) {
         x = xt;

@@ -24,6 +24,12 @@
 //    friction τf. On a tight circle the inner side's front wheel brakes and the rear one stops:
 //    without those terms the model there reversed it and gave a track 7-11 % too wide.
 // The pyramid law sticks at the unicycle speeds (a = 0 slip along the wheel): v ∓ ω·b, v_y = 0.
+// In a run the lateral velocity is the body's state (solve's lateral_dt_s): the friction supplies
+// m·dv_y/dt as well, so on a clothoid the side slip builds up behind the turn as the chassis'
+// does in physics (peaking ~0.2 s after the yaw rate on the smooth route). Taken as quasi-steady
+// it was 55 % too large at the peak and jumped where the yaw acceleration changed sign; the
+// per-wheel targets were then 40-70 % too far apart front to rear and the robot under-turned
+// each 90° corner by 1.2°.
 #pragma once
 
 #include <Eigen/Core>
@@ -83,8 +89,10 @@ class SkidSolver {
   // Newton's method from the better of `guess` (e.g. the previous step's answer) and the
   // equal-load kinematics v ∓ ω·b_eff; the best iterate when the demand exceeds the friction.
   // heading_rad: in the floor's frame (the slope's pull and its load transfer).
+  // lateral_dt_s > 0: the lateral velocity is the body's state, `guess` the answer that long ago,
+  // and its change supplies m·dv_y/dt (backward Euler); 0: quasi-static, dv_y/dt = 0.
   SkidSolution solve(double v, double w, double dv_dt, double dw_dt, double heading_rad,
-                     const SideSlip* guess) const;
+                     const SideSlip* guess, double lateral_dt_s = 0) const;
 
   // b_eff = (b² + k²a²)/b, k = μ_lat/μ_long: the sides' centres of rotation with equal loads
   // (b for the pyramid).
@@ -92,12 +100,19 @@ class SkidSolver {
 
  private:
   struct Eval;
+  // What the body asks: its twist and accelerations, the slope's pull in body axes (gx, gy) and,
+  // when the lateral velocity is a state, its previous value and 1/dt (0: quasi-static); the
+  // regularisation μ_lat²·ε² of the friction's direction.
+  struct Demand {
+    double v, w, dv, dw, gx, gy, vy_prev, inv_dt, eps2;
+  };
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   // Newton from x with the line search; true when the balances are met (x, e: the best iterate).
-  bool newton(Vec5& x, Eval& e, double v, double w, double dv, double dw, double gx, double gy,
-              int& iterations) const;
-  void evaluate(const double* x, double v, double w, double dv, double dw, double gx, double gy,
-                Eval& e) const;
+  bool newton(Vec5& x, Eval& e, const Demand& d, int& iterations) const;
+  // Newton from x, then a continuation in the regularisation from x where Newton fails; true
+  // when the balances are met (x, e: the answer, or the better of the two best iterates).
+  bool solveFrom(Vec5& x, Eval& e, const Demand& d, int& iterations) const;
+  void evaluate(const double* x, const Demand& d, Eval& e) const;
 
   ContactLaw law_;
   double m_, Iz_, a_, b_, cx_, cy_, ch_;

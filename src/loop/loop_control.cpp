@@ -13,9 +13,11 @@ void LoopControl::step(Plant& plant, const DriverLimits& driver, const Command& 
                        const Command& ref, double ref_heading) {
   SideSpeeds target;
   if (slip_targets_) {
-    slip_ =
-        slip_solver_.solve(cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, ref_heading, &slip_)
-            .slip;
+    // The lateral velocity is the body's state from step to step (m·dv_y/dt is friction's too).
+    slip_ = slip_solver_
+                .solve(cmd.v_m_s, cmd.w_rad_s, ref.dv_m_s2, ref.dw_rad_s2, ref_heading, &slip_,
+                       cfg_.dt_s)
+                .slip;
     target = {slip_.u_left_m_s / ff_.R_m, slip_.u_right_m_s / ff_.R_m};
   } else {
     target = wheelSpeedsFor(cmd.v_m_s, cmd.w_rad_s, ff_.R_m, ff_.L_m);

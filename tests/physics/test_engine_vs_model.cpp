@@ -1,10 +1,12 @@
 // Contact physics against the lumped model on scripted manoeuvres. Each tolerance is named with
 // the physical reason for its size; the measured agreement is usually far tighter.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <sstream>
 
 #include "analytic/skid_solution.h"
+#include "common/angles.h"
 #include "loop/analytic_backend.h"
 #include "loop/analytic_plant.h"
 #include "maneuvers.h"
@@ -115,6 +117,77 @@ TEST_CASE(
     CHECK(mean(phys, 1.5, 4.0, [](const LogRow& x) { return x.w_rad_s; }) ==
           Approx(0.1 / radius).epsilon(kArcYawRate));
   }
+}
+
+namespace {
+// [rad] The heading through one of the smooth route's corners against the command. What the model
+// leaves: where the inner wheels cross zero speed their motors' friction flips sign and the side's
+// PI lags the target by 3-14 mm/s for ~0.2 s on a 0.42 m track, and the feed-forward's lumped
+// torques ramp away from the wheels' (the integral trails a ramp): measured 0.2-0.25 deg of 90.
+// Twice that is the bound. With the lateral velocity quasi-static (the chassis' side slip
+// following the turn at once, ΣF_y = m·v·ω) the targets' front-rear spread was 0.087 m/s against
+// physics' 0.053 and the robot under-turned each corner by 1.2 deg.
+constexpr double kCornerHeading_rad = 0.5 * kPi / 180;  // 0.5 deg
+}  // namespace
+
+TEST_CASE(
+    "a smooth corner (clothoid up and down at 4 rad/s^2, v = 0.3 m/s, peak 2.5 rad/s), a motor a "
+    "wheel, open loop: physics turns through the commanded angle") {
+  RunConfig c = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/route_smooth_turns.yaml").run;
+  REQUIRE(c.drive == DriveTopology::PerWheel);
+  REQUIRE(c.use_feedforward);
+  constexpr double v = 0.3, a = 0.3, alpha = 4.0, w_peak = 2.5;
+  Profile p;
+  p.append(v / a, 0, a, 0, 0);
+  p.append(0.5, v, 0, 0, 0);
+  p.append(w_peak / alpha, v, 0, 0, alpha);
+  p.append(w_peak / alpha, v, 0, w_peak, -alpha);
+  p.append(0.5, v, 0, 0, 0);
+  p.append(v / a, v, -a, 0, 0);
+  c.profile = p;
+  c.pose_tracking = false;
+  const BackendResult phys = runPhysics(c);
+  const double commanded = w_peak * w_peak / alpha;  // the triangle's area: 1.5625 rad, 89.5 deg
+  const double turned = phys.log.back().pose.theta_rad - phys.log.front().pose.theta_rad;
+  INFO("turned " << turned * 180 / kPi << " deg of " << commanded * 180 / kPi);
+  CHECK(std::abs(turned - commanded) < kCornerHeading_rad);
+}
+
+TEST_CASE(
+    "the wheel-speed targets through that corner: solved at every step, the side slip a state that "
+    "lags the turn and settles on the steady solution") {
+  const RunConfig c = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/route_smooth_turns.yaml").run;
+  const AnalyticParams a = lumpedAnalytic(c, Variant::Extended);
+  const SkidSolver solver(a, kSlipRegularisation_m_s);
+  constexpr double v = 0.3, alpha = 4.0, w_peak = 2.5, w_arc = 1.0, dt = 1e-3;
+  SideSlip slip;
+  int unsolved = 0;
+  double w = 0, peak_vy = 0, peak_vy_steady = 0;
+  // Up and down the clothoid (one inner wheel's slip passes zero on each half: the pivot crosses
+  // its contact), then a steady arc at w_arc.
+  auto step = [&](double dw) {
+    const SkidSolution s = solver.solve(v, w, 0, dw, 0, &slip, dt);
+    unsolved += s.converged ? 0 : 1;
+    slip = s.slip;
+    peak_vy = std::max(peak_vy, std::abs(slip.v_lateral_m_s));
+    peak_vy_steady = std::max(peak_vy_steady,
+                              std::abs(solver.solve(v, w, 0, dw, 0, nullptr).slip.v_lateral_m_s));
+  };
+  for (; w < w_peak; w += alpha * dt) step(alpha);
+  for (; w > 0; w -= alpha * dt) step(-alpha);
+  CHECK(unsolved == 0);
+  INFO("peak side slip " << peak_vy << " m/s, quasi-static " << peak_vy_steady);
+  // Physics' chassis peaks at 0.128 m/s, the quasi-static solution at 0.138 m/s with a jump where
+  // the yaw acceleration changes sign.
+  CHECK(peak_vy < peak_vy_steady);
+  w = w_arc;
+  for (int k = 0; k < 3000; ++k) step(0);
+  const SkidSolution steady = solver.solve(v, w_arc, 0, 0, 0, nullptr);
+  // A first-order lag m/(∂ΣF_y/∂v_y), 0.14 s here (a wheel's lateral stiffness μN·s_x²/|s|³ is
+  // small where its slip runs mostly along it): three seconds settle it to rounding.
+  CHECK(slip.v_lateral_m_s == Approx(steady.slip.v_lateral_m_s).margin(1e-9));
+  for (int k = 0; k < 4; ++k)
+    CHECK(slip.u_wheel_m_s[k] == Approx(steady.slip.u_wheel_m_s[k]).margin(1e-9));
 }
 
 TEST_CASE("the 1 m squares: extended charge within 5 % of physics, ledger measured and closing") {

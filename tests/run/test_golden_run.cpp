@@ -49,7 +49,11 @@ std::string hex(std::uint64_t h) {
 // friction, regeneration and the wheels' rolling resistance and bearing drag in the one-voltage
 // rows): on this centred robot front and rear part only under load transfer, the physics charge
 // moving by 2.6e-10 (...08063859 → ...08815084 Ah); the analytic backends' are unchanged.
-constexpr const char* kGoldenHash = "546a6a865fd4e71f";
+// Changed from 546a6a865fd4e71f by the chassis' lateral velocity as a state in the wheel-speed
+// targets (m·dv_y/dt, skid_solution.h's lateral_dt_s): on this square's straights and in-place
+// turns it is zero but for rounding, the physics charge moving by 7e-18 (...088150840 →
+// ...088150766 Ah); the analytic backends' are unchanged.
+constexpr const char* kGoldenHash = "225527600aa38ced";
 }  // namespace
 
 TEST_CASE("golden run: the sharp-cornered square gives the same figures and log, bit for bit") {
