@@ -147,6 +147,7 @@ if(AMRTWIN_PICTURES)
   add_library(amrtwin_render STATIC
     src/render/camera.cpp
     src/render/offscreen_renderer.cpp
+    src/render/floor_checker.cpp
     src/render/png_writer.cpp
     src/render/bitmap_text.cpp
     src/render/scale_bar.cpp

@@ -77,6 +77,7 @@ if(AMRTWIN_PICTURES)
   target_sources(amrtwin_tests PRIVATE render/test_renderer.cpp render/test_mesh_visuals.cpp
                                        render/test_camera_framing.cpp report/test_ledger_table.cpp
                                        render/test_bitmap_text.cpp render/test_scale_bar.cpp
+                                       render/test_robot_triangles.cpp
                                        video/test_run_video.cpp)
   target_link_libraries(amrtwin_tests PRIVATE PkgConfig::LIBAV)  # video/decoded_video.h
   catch_discover_tests(amrtwin_tests EXTRA_ARGS --warn NoTests)

@@ -103,13 +103,18 @@ void drawText(Image& img, int x, int y, const std::string& text, int scale,
 }
 
 void fillRect(Image& img, int x, int y, int w, int h, const Eigen::Vector3i& rgb, double opacity) {
-  const int x1 = std::min(img.width, x + w), y1 = std::min(img.height, y + h);
-  for (int py = std::max(0, y); py < y1; ++py)
-    for (int px = std::max(0, x); px < x1; ++px) {
-      std::uint8_t* p = &img.rgb[(static_cast<size_t>(py) * img.width + px) * 3];
-      for (int c = 0; c < 3; ++c)
-        p[c] = static_cast<std::uint8_t>(std::lround((1 - opacity) * p[c] + opacity * rgb[c]));
-    }
+  // Each channel's 256 blended values, once: a video frame's panels are thousands of pixels.
+  std::uint8_t blended[3][256];
+  for (int c = 0; c < 3; ++c)
+    for (int v = 0; v < 256; ++v)
+      blended[c][v] = static_cast<std::uint8_t>(std::lround((1 - opacity) * v + opacity * rgb[c]));
+  const int x0 = std::max(0, x), x1 = std::min(img.width, x + w), y1 = std::min(img.height, y + h);
+  if (x0 >= x1) return;
+  for (int py = std::max(0, y); py < y1; ++py) {
+    std::uint8_t* p = &img.rgb[(static_cast<size_t>(py) * img.width + x0) * 3];
+    for (int px = x0; px < x1; ++px, p += 3)
+      for (int c = 0; c < 3; ++c) p[c] = blended[c][p[c]];
+  }
 }
 
 }  // namespace amr

@@ -1,74 +1,26 @@
 #include "render/offscreen_renderer.h"
 
+#define GL_GLEXT_PROTOTYPES  // glBlendFuncSeparate (OpenGL 1.4)
 #include <GL/osmesa.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <optional>
 #include <vector>
 
+#include "render/floor_checker.h"
 #include "render/robot_triangles.h"
 
 namespace amr {
 namespace {
 
-// The floor's squares, greys 0.86 and 0.80 (blue 2 % more), as the scene's light draws them: the
-// ambient 0.2 + 0.38 and the directional 0.7 × 0.84 (its cosine to the floor's normal) scale them
-// to 1.0 (clamped) and 0.93. The floor is flat and the light directional, so its shading is the
-// same everywhere: it is drawn unlit, one quad with a 2×2 texture, where thousands of lit squares
-// cost more than the rest of a video frame.
-const std::uint8_t kFloorTexels[2][2][3] = {{{255, 255, 255}, {238, 238, 243}},
-                                            {{238, 238, 243}, {255, 255, 255}}};
 // The waypoints: discs of this radius [m], just above the paths.
 constexpr double kWaypointRadius_m = 0.035;
 
-GLuint floorTexture() {
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, kFloorTexels);
-  for (GLenum f : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
-    glTexParameteri(GL_TEXTURE_2D, f, GL_NEAREST);
-  for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
-    glTexParameteri(GL_TEXTURE_2D, w, GL_REPEAT);
-  return t;
-}
-
-// Draws the bound texture unlit over the quad with corners `lo` and `hi` (x, y at height z),
-// texture coordinates `tlo` and `thi` at them.
-void texturedQuad(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z,
-                  const Eigen::Vector2d& tlo, const Eigen::Vector2d& thi) {
-  glDisable(GL_LIGHTING);
-  glEnable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  glBegin(GL_QUADS);
-  glTexCoord2d(tlo.x(), tlo.y());
-  glVertex3d(lo.x(), lo.y(), z);
-  glTexCoord2d(thi.x(), tlo.y());
-  glVertex3d(hi.x(), lo.y(), z);
-  glTexCoord2d(thi.x(), thi.y());
-  glVertex3d(hi.x(), hi.y(), z);
-  glTexCoord2d(tlo.x(), thi.y());
-  glVertex3d(lo.x(), hi.y(), z);
-  glEnd();
-  glDisable(GL_TEXTURE_2D);
-  glEnable(GL_LIGHTING);
-}
-
-void drawFloor(const Scene& scene, double ss, GLuint floor_texture) {
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& w : scene.waypoints_m) c += w / static_cast<double>(scene.waypoints_m.size());
-  if (scene.floor_centre_m) c = *scene.floor_centre_m;
-  const double tile = kFloorTile_m;
-  const double n = std::ceil(scene.floor_extent_m / tile);
-  // Whole squares on the world's grid, so the floor's pattern is the same wherever it is
-  // centred: a texel a square, texture coordinates of the world's.
-  const Eigen::Vector2d corner = (c / tile).array().floor() * tile, lo = corner.array() - n * tile,
-                        hi = corner.array() + n * tile;
-  glBindTexture(GL_TEXTURE_2D, floor_texture);
-  texturedQuad(lo, hi, 0, lo / (2 * tile), hi / (2 * tile));
+// The paths and the waypoints, unlit, opaque, just above the floor (painted under them later).
+void drawFloorMarks(const Scene& scene, double ss) {
   glDisable(GL_LIGHTING);
   std::vector<float> line;
   glEnableClientState(GL_VERTEX_ARRAY);
@@ -92,19 +44,41 @@ void drawFloor(const Scene& scene, double ss, GLuint floor_texture) {
   glEnable(GL_LIGHTING);
 }
 
+// The closed shapes' far sides culled (half their triangles: llvmpipe's cost is per triangle as
+// much as per pixel), the meshes' triangles drawn from both sides.
 void drawBatch(const TriangleBatch& b) {
-  if (b.index.empty()) return;
+  if (b.index.empty() && b.mesh_index.empty()) return;
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, b.xyz.data());
   glNormalPointer(GL_FLOAT, 0, b.normal.data());
   glColorPointer(4, GL_FLOAT, 0, b.rgba.data());
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(b.index.size()), GL_UNSIGNED_INT,
-                 b.index.data());
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  for (const auto* index : {&b.index, &b.mesh_index}) {
+    if (!index->empty())
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index->size()), GL_UNSIGNED_INT,
+                     index->data());
+    glDisable(GL_CULL_FACE);
+  }
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+// Premultiplied RGBA `layer` over RGB `behind`, n pixels, into `out` (`kOutStep` bytes a pixel:
+// 3 for RGB, 4 for the layer itself).
+template <int kOutStep>
+void compositeRow(const std::uint8_t* layer, const std::uint8_t* behind, std::uint8_t* out, int n) {
+  for (int x = 0; x < n; ++x, layer += 4, behind += 3, out += kOutStep) {
+    const int clear = 255 - layer[3];  // most pixels: the floor's (255) or a solid robot's (0)
+    for (int c = 0; c < 3; ++c)        // a premultiplied colour rounds to at most 1 over its alpha
+      out[c] = clear == 255 ? behind[c]
+               : clear == 0 ? layer[c]
+                            : static_cast<std::uint8_t>(
+                                  std::min(255, layer[c] + (clear * behind[c] + 127) / 255));
+  }
 }
 
 }  // namespace
@@ -116,11 +90,31 @@ struct OffscreenRenderer::Impl {
   std::vector<unsigned char> buffer;
   std::vector<int> accumulator;  // one output row of sums
   MeshCache meshes;
-  TriangleBatch batch;  // this frame's robots, reused
-  GLuint floor_texture = 0;
-  // The backdrop as last uploaded, and its texture: uploaded again only when it changes.
-  std::vector<std::uint8_t> backdrop_rgb;
-  GLuint backdrop_texture = 0;
+  TriangleBatch batch;               // this frame's robots, reused
+  std::vector<std::uint8_t> behind;  // a row of the floor's picture
+
+  // Lays the drawn layer in `buffer` over the backdrop or the floor, row by row: into `out`'s RGB
+  // (the picture, when not supersampled), else in place.
+  void composite(const Scene& scene, const Eigen::Matrix4d& clip_from_world, Image* out) {
+    const std::optional<FloorChecker> floor =
+        scene.backdrop ? std::nullopt
+                       : std::optional<FloorChecker>(std::in_place, clip_from_world, width, height,
+                                                     floorSquare(scene));
+    behind.resize(static_cast<size_t>(width) * 3);
+    for (int y = 0; y < height; ++y) {  // GL's rows bottom-up, an Image's top-down
+      const std::uint8_t* bg = behind.data();
+      if (floor)
+        floor->row(y, behind.data());
+      else
+        bg = scene.backdrop->at(0, height - 1 - y);
+      std::uint8_t* layer = &buffer[static_cast<size_t>(y) * width * 4];
+      if (out)
+        compositeRow<3>(layer, bg, &out->rgb[static_cast<size_t>(height - 1 - y) * width * 3],
+                        width);
+      else
+        compositeRow<4>(layer, bg, layer, width);
+    }
+  }
 };
 
 OffscreenRenderer::OffscreenRenderer(int supersample) : impl_(std::make_unique<Impl>()) {
@@ -161,12 +155,10 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
     impl_->width = W;
     impl_->height = H;
   }
-  if (!impl_->floor_texture) {
-    impl_->floor_texture = floorTexture();
-    glGenTextures(1, &impl_->backdrop_texture);
-  }
   glViewport(0, 0, W, H);
-  glClearColor(0.93f, 0.95f, 0.98f, 1.0f);
+  // A layer over the floor painted later: transparent where nothing is drawn, its colours
+  // premultiplied by their opacity (composite() lays it over the floor or the backdrop).
+  glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glMatrixMode(GL_PROJECTION);
@@ -188,49 +180,31 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
                 GL_TRUE);  // meshes wound either way are lit on their visible side
   glShadeModel(GL_SMOOTH);
 
-  if (!scene.backdrop) {
-    drawFloor(scene, ss, impl_->floor_texture);
-  } else {
+  if (scene.backdrop) {
     const Image& b = *scene.backdrop;
     if (b.width != W || b.height != H)
       throw RenderError("a backdrop of " + std::to_string(b.width) + "x" +
                         std::to_string(b.height) + " behind a " + std::to_string(W) + "x" +
                         std::to_string(H) + " frame");
-    glBindTexture(GL_TEXTURE_2D, impl_->backdrop_texture);
-    if (b.rgb != impl_->backdrop_rgb) {
-      impl_->backdrop_rgb = b.rgb;
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, W, H, 0, GL_RGB, GL_UNSIGNED_BYTE, b.rgb.data());
-      for (GLenum f : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
-        glTexParameteri(GL_TEXTURE_2D, f, GL_NEAREST);  // a texel a pixel: its centre's
-    }
-    // Over the whole buffer, behind everything and no depth written; the image's first row at
-    // the top.
-    glDisable(GL_DEPTH_TEST);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    texturedQuad({-1, -1}, {1, 1}, 0, {0, 1}, {1, 0});
-    glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(P.data());
-    glMatrixMode(GL_MODELVIEW);
-    glLoadMatrixd(V.data());
-    glEnable(GL_DEPTH_TEST);
+  } else {
+    drawFloorMarks(scene, ss);
   }
   if (scene.robot) {
     TriangleBatch& batch = impl_->batch;
     batch.clear();
-    for (const RobotPose& r : scene.robots) appendRobot(batch, *scene.robot, r, impl_->meshes);
+    for (const RobotPose& r : scene.robots)
+      appendRobot(batch, *scene.robot, r, impl_->meshes, nullptr, scene.circle_segments);
     drawBatch(batch);
     // Ghosts after the solids, blended over them and the floor, hiding nothing behind them.
     batch.clear();
     for (const GhostRobot& g : scene.ghosts) {
       const Eigen::Vector4d tint(g.rgb[0], g.rgb[1], g.rgb[2], g.opacity);
-      appendRobot(batch, *scene.robot, g.pose, impl_->meshes, &tint);
+      appendRobot(batch, *scene.robot, g.pose, impl_->meshes, &tint, scene.circle_segments);
     }
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // "Over" on premultiplied colours: a ghost of opacity a over the layer (c, A) gives
+    // (a·ghost + (1 - a)·c, a + (1 - a)·A).
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_LEQUAL);  // a ghost where the solid robot is tints it, not hides behind it
     drawBatch(batch);
@@ -240,21 +214,17 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
   }
   glFinish();
 
-  // Box filter ss×ss blocks, row by row over contiguous memory; GL rows run bottom-up, image rows
-  // top-down.
+  // Over the floor or the backdrop; then a box filter of ss×ss blocks, row by row over contiguous
+  // memory; GL rows run bottom-up, image rows top-down.
   img.width = cam.width_px;
   img.height = cam.height_px;
   img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
-  const size_t src_stride = static_cast<size_t>(W) * 4;
-  if (ss == 1) {  // no filter: each row's RGB of its RGBA
-    for (int y = 0; y < img.height; ++y) {
-      const unsigned char* src = &impl_->buffer[static_cast<size_t>(H - 1 - y) * src_stride];
-      unsigned char* dst = &img.rgb[static_cast<size_t>(y) * img.width * 3];
-      for (int x = 0; x < img.width; ++x)
-        for (int c = 0; c < 3; ++c) dst[3 * x + c] = src[4 * x + c];
-    }
+  if (ss == 1) {
+    impl_->composite(scene, P * V, &img);
     return;
   }
+  impl_->composite(scene, P * V, nullptr);
+  const size_t src_stride = static_cast<size_t>(W) * 4;
   if (ss == 2) {  // the default: a straight 2×2 average the compiler vectorises
     for (int y = 0; y < img.height; ++y) {
       const unsigned char* r0 = &impl_->buffer[static_cast<size_t>(H - 1 - 2 * y) * src_stride];

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "common/angles.h"
 
@@ -15,6 +17,22 @@ constexpr int kStripeEvery = 8;
 constexpr double kStripeShade = 2.2;
 // A cylinder's caps are lighter than its tread: the wheel's face reads as one.
 constexpr double kCapShade = 1.6;
+
+// A circle of `segments` of unitCircle()'s: its points i = 0 … segments, every kCircleSegments /
+// segments'th of the table.
+class Circle {
+ public:
+  explicit Circle(int segments) : segments_(segments), stride_(kCircleSegments / segments) {}
+  int segments() const { return segments_; }
+  const Eigen::Vector2d& operator[](int i) const {
+    return unitCircle()[static_cast<size_t>(i * stride_)];
+  }
+  // The table's index of point i: the stripes stay at the same angles at every count.
+  int tableIndex(int i) const { return i * stride_; }
+
+ private:
+  int segments_, stride_;
+};
 
 // Writes a shape's vertices into a batch, from the shape's frame to the world's.
 class Shaper {
@@ -30,16 +48,21 @@ class Shaper {
                    {float(rgba_[0]), float(rgba_[1]), float(rgba_[2]), float(rgba_[3])});
     return static_cast<std::uint32_t>(b_.vertices() - 1);
   }
+  // A closed shape's triangle, counter-clockwise seen from outside.
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     b_.index.insert(b_.index.end(), {a, b, c});
   }
-  // GL_QUAD_STRIP's quads of the vertex pairs first, first + 2, …: (a_i, b_i, b_i+1, a_i+1),
-  // wound as GL winds them (two-sided lighting lights the side the winding says is in front).
-  void quadStrip(std::uint32_t first, int quads) {
+  void meshTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    b_.mesh_index.insert(b_.mesh_index.end(), {a, b, c});
+  }
+  // The quads between vertex pairs (a_i, b_i) at first + 2i, i = 0 … quads, where a_i → a_i+1
+  // runs counter-clockwise seen from outside and b_i lies beyond a_i the same way for every i
+  // (a band: a_i below b_i, the circle counter-clockwise seen from above).
+  void band(std::uint32_t first, int quads) {
     for (int i = 0; i < quads; ++i) {
       const std::uint32_t a = first + 2 * static_cast<std::uint32_t>(i);
-      triangle(a, a + 1, a + 3);
-      triangle(a, a + 3, a + 2);
+      triangle(a, a + 2, a + 3);
+      triangle(a, a + 3, a + 1);
     }
   }
 
@@ -66,51 +89,50 @@ void box(Shaper& s, const Eigen::Vector3d& size) {
   }
 }
 
-void cylinder(Shaper& s, double r, double len, const Eigen::Vector4d& rgba) {
+void cylinder(Shaper& s, double r, double len, const Eigen::Vector4d& rgba, const Circle& circle) {
   const double h = 0.5 * len;
-  const auto& circle = unitCircle();
+  const int segments = circle.segments();
   std::uint32_t first = 0;
-  for (int i = 0; i <= kCircleSegments; ++i) {
-    const double shade = (i % kStripeEvery == 0) ? kStripeShade : 1.0;
+  for (int i = 0; i <= segments; ++i) {
+    const double shade = (circle.tableIndex(i) % kStripeEvery == 0) ? kStripeShade : 1.0;
     Eigen::Vector4d c = rgba;
     for (int k = 0; k < 3; ++k) c[k] = std::min(1.0, rgba[k] * shade + 0.05 * (shade - 1));
     s.colour(c);
-    const Eigen::Vector2d& u = circle[static_cast<size_t>(i)];
+    const Eigen::Vector2d& u = circle[i];
     const Eigen::Vector3d n(u.x(), u.y(), 0);
     const std::uint32_t a = s.vertex({r * u.x(), r * u.y(), -h}, n);
     s.vertex({r * u.x(), r * u.y(), h}, n);
     if (i == 0) first = a;
   }
-  s.quadStrip(first, kCircleSegments);
+  s.band(first, segments);
   Eigen::Vector4d cap = rgba;
   cap.head<3>() *= kCapShade;
   s.colour(cap);
   for (double side : {-1.0, 1.0}) {  // fans about the cap's centre, each wound facing out
     const Eigen::Vector3d n(0, 0, side);
     const std::uint32_t centre = s.vertex({0, 0, side * h}, n);
-    for (int i = 0; i <= kCircleSegments; ++i) {
-      const Eigen::Vector2d& u = circle[static_cast<size_t>(i)];
+    for (int i = 0; i <= segments; ++i) {
+      const Eigen::Vector2d& u = circle[i];
       s.vertex({r * u.x(), side * r * u.y(), side * h}, n);
       if (i > 0) s.triangle(centre, centre + static_cast<std::uint32_t>(i), centre + 1 + i);
     }
   }
 }
 
-void sphere(Shaper& s, double r) {
-  const auto& circle = unitCircle();
+void sphere(Shaper& s, double r, const Circle& circle) {
   for (int k = 0; k < kSphereStacks; ++k) {
     const double p0 = kPi * (-0.5 + double(k) / kSphereStacks),
                  p1 = kPi * (-0.5 + double(k + 1) / kSphereStacks);
     std::uint32_t first = 0;
-    for (int i = 0; i <= kCircleSegments; ++i) {
-      const Eigen::Vector2d& u = circle[static_cast<size_t>(i)];
+    for (int i = 0; i <= circle.segments(); ++i) {
+      const Eigen::Vector2d& u = circle[i];
       for (double p : {p0, p1}) {
         const Eigen::Vector3d n(std::cos(p) * u.x(), std::cos(p) * u.y(), std::sin(p));
         const std::uint32_t v = s.vertex(r * n, n);
         if (i == 0 && p == p0) first = v;
       }
     }
-    s.quadStrip(first, kCircleSegments);
+    s.band(first, circle.segments());
   }
 }
 
@@ -120,7 +142,7 @@ void mesh(Shaper& s, const TriangleMesh& m, const Eigen::Vector3d& scale) {
     for (size_t k = 0; k < 3; ++k)
       t[k] = s.vertex(m.positions[i + k].cast<double>().cwiseProduct(scale),
                       m.normals[i + k].cast<double>().cwiseQuotient(scale));
-    s.triangle(t[0], t[1], t[2]);
+    s.meshTriangle(t[0], t[1], t[2]);
   }
 }
 
@@ -138,6 +160,7 @@ void TriangleBatch::clear() {
   normal.clear();
   rgba.clear();
   index.clear();
+  mesh_index.clear();
 }
 
 const TriangleMesh& MeshCache::get(const std::string& path) {
@@ -159,7 +182,11 @@ const std::vector<Eigen::Vector2d>& unitCircle() {
 }
 
 void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose& pose,
-                 MeshCache& meshes, const Eigen::Vector4d* tint) {
+                 MeshCache& meshes, const Eigen::Vector4d* tint, int circle_segments) {
+  if (circle_segments <= 0 || kCircleSegments % circle_segments)
+    throw std::invalid_argument("a circle of " + std::to_string(circle_segments) +
+                                " segments: not a divisor of " + std::to_string(kCircleSegments));
+  const Circle circle(circle_segments);
   const RobotDescription& d = robot.description;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() =
@@ -172,17 +199,19 @@ void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose&
         X_WL = X_WL * Eigen::AngleAxisd(pose.wheel_angle_rad[k], Eigen::Vector3d::UnitY());
     for (const Shape& shape : l.visuals) {
       Shaper s(batch, X_WL * isometry(shape.origin));
-      const Eigen::Vector4d rgba = tint ? *tint : shape.rgba;
+      // A solid robot is opaque whatever its material's alpha: the renderer blends only ghosts.
+      const Eigen::Vector4d rgba =
+          tint ? *tint : Eigen::Vector4d(shape.rgba.x(), shape.rgba.y(), shape.rgba.z(), 1.0);
       s.colour(rgba);
       switch (shape.type) {
         case ShapeType::Box:
           box(s, shape.box_size_m);
           break;
         case ShapeType::Cylinder:
-          cylinder(s, shape.radius_m, shape.length_m, rgba);
+          cylinder(s, shape.radius_m, shape.length_m, rgba, circle);
           break;
         case ShapeType::Sphere:
-          sphere(s, shape.radius_m);
+          sphere(s, shape.radius_m, circle);
           break;
         case ShapeType::Mesh:
           mesh(s, meshes.get(shape.mesh_file), shape.mesh_scale);

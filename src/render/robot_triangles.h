@@ -17,7 +17,10 @@ namespace amr {
 
 struct TriangleBatch {
   std::vector<float> xyz, normal, rgba;  // 3, 3 and 4 a vertex
-  std::vector<std::uint32_t> index;      // 3 a triangle
+  // 3 a triangle: the closed shapes' (boxes, cylinders, spheres), wound counter-clockwise seen from
+  // outside, so their far sides can be culled; and the meshes' as their files wind them (either
+  // way: drawn from both sides).
+  std::vector<std::uint32_t> index, mesh_index;
   void clear();
   std::size_t vertices() const { return xyz.size() / 3; }
 };
@@ -31,15 +34,13 @@ class MeshCache {
   std::map<std::string, TriangleMesh> meshes_;
 };
 
-// Appends every visual of `robot` at `pose`: in its visuals' colours, or a ghost's with every
-// shape in `tint` (RGBA).
-void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose& pose,
-                 MeshCache& meshes, const Eigen::Vector4d* tint = nullptr);
-
-// The segments a circle is drawn with: the cylinders' treads and caps, the spheres' rings and the
-// waypoint discs.
-constexpr int kCircleSegments = 32;
 // cos and sin of 2π·i/kCircleSegments, i = 0 … kCircleSegments (the last is the first again).
 const std::vector<Eigen::Vector2d>& unitCircle();
+
+// Appends every visual of `robot` at `pose`: in its visuals' colours, or a ghost's with every
+// shape in `tint` (RGBA). Circles get `circle_segments` segments, a divisor of kCircleSegments.
+void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose& pose,
+                 MeshCache& meshes, const Eigen::Vector4d* tint = nullptr,
+                 int circle_segments = kCircleSegments);
 
 }  // namespace amr

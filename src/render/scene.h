@@ -16,6 +16,9 @@ namespace amr {
 // The floor's checker squares [m] (the snapshots' scale) and the waypoints' colour (RGB, 0-1).
 constexpr double kFloorTile_m = 0.25;
 constexpr double kWaypointRgb[3] = {0.95, 0.45, 0.05};
+// The segments a circle is drawn with: the cylinders' treads and caps, the spheres' rings and the
+// waypoint discs (Scene::circle_segments: fewer for a small robot's).
+constexpr int kCircleSegments = 32;
 
 struct Polyline {
   std::vector<Eigen::Vector2d> points_m;
@@ -50,6 +53,9 @@ struct Scene {
   // camera at the renderer's full (supersampled) size; not owned. A fixed camera's frames then
   // draw only the robots: the floor of a long route is thousands of squares.
   const Image* backdrop = nullptr;
+  // The robots' circles (wheels, spheres) in this many segments, a divisor of kCircleSegments:
+  // fewer where a robot is small in the picture.
+  int circle_segments = kCircleSegments;
 };
 
 }  // namespace amr

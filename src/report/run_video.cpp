@@ -34,6 +34,9 @@ constexpr double kPathStep_m = 0.02;
 // robots' bounding circles get 2 px more: the rasteriser's rounding at their edges.
 constexpr int kOverviewPatch_px = 96;
 constexpr double kPatchMargin_px = 2.0;
+// The wheels' circles in 16 segments: a wheel of the default robot is 15 px in radius in the chase
+// view, where 16 segments stray 0.3 px from the circle; half the triangles of the snapshots' 32.
+constexpr int kVideoCircleSegments = 16;
 // Ghosts: the other backends' robots, see-through enough to show the solid one inside them.
 constexpr double kGhostOpacity = 0.35;
 // The text strip: white 5×7 text, doubled, on dark grey; the views' labels undoubled on a panel.
@@ -146,6 +149,7 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, con
   const VideoPlan plan = videoPlan(run, opt);
   RunScene rs = runScene(run);
   Scene& scene = rs.scene;
+  scene.circle_segments = kVideoCircleSegments;
   scene.paths.resize(1);  // the commanded path: the driven ones would show where a robot goes
   scene.paths[0].points_m = decimated(scene.paths[0].points_m);
   const double chase_m =

@@ -1,5 +1,5 @@
-// A video file written frame by frame through FFmpeg's libraries (libavcodec, libavformat,
-// libswscale): H.264 in MP4 where libavcodec has libx264, else VP9 in WebM. The only code that
+// A video file written frame by frame through FFmpeg's libraries (libavcodec, libavformat):
+// H.264 in MP4 where libavcodec has libx264, else VP9 in WebM. The only code that
 // includes libav*. Output is deterministic: one encoder thread, bit-exact flags, no dates.
 #pragma once
 
