@@ -90,6 +90,7 @@ add_library(amrtwin_core STATIC
   src/sizing/inverse_run.cpp
   src/sizing/motor_sizing.cpp
   src/results/run_verdict.cpp
+  src/results/traction_check.cpp
   src/results/run_accumulator.cpp
   src/results/log_spool.cpp
   src/loop/analytic_backend.cpp

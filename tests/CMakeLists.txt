@@ -38,7 +38,9 @@ add_executable(amrtwin_tests
   sizing/test_motor_sizing.cpp
   loop/test_drive_topology.cpp
   results/test_run_verdict.cpp
+  results/test_traction_check.cpp
   run/test_golden_run.cpp
+  run/test_feasibility.cpp
   config/test_run_config_check.cpp
   scenario/test_bad_input.cpp
   io/test_yaml_reader.cpp

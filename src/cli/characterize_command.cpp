@@ -150,8 +150,12 @@ int runCharacterize(const std::string& command) {
   std::fprintf(stderr, "characterize: %s, %zu circles, then the feasibility search on its route\n",
                sc.run.name.c_str(), o.radii_m.size() + 1);
   const SkidpadResult r = runSkidpad(sc.run, o);
-  const std::string yaml = diffDriveYaml(r, sc.run.robot, findFeasibility(sc),
-                                         limitsSource(sc.run.name, sc.run.profile));
+  // Limits contact physics follows on the route, below any motion a circle saturated at.
+  std::string circle;
+  const double cap = saturatedCircleCap(r, sc.limits, circle);
+  const Feasibility f = physicsFollowed(sc, findFeasibility(sc, cap, circle));
+  const LimitsSource limits = limitsSource(sc.run.name, sc.run.profile);
+  const std::string yaml = diffDriveYaml(r, sc.run.robot, f, limits);
   OutputDir out(target);
   writeTextFile(out.path("characterize.json"),
                 resultJson(r, sc.source, o.speed_m_s).dump(2) + "\n");
@@ -171,7 +175,15 @@ int runCharacterize(const std::string& command) {
     if (!c.usable() && &c != &r.circles.front())
       std::fprintf(stderr, "warning: the circle of %.3g m was %s: its figures are not used\n",
                    c.radius_m, c.whyNotUsable().c_str());
-  if (r.circles.front().usable()) return 0;
+  int status = 0;
+  if (f.max_scale <= 0 && (limits.drives || limits.turns)) {
+    std::fprintf(stderr,
+                 "amrtwin: error: no velocity or acceleration limits: %s stops the route even at "
+                 "%.2g x its limits (exit status %d)\n",
+                 f.bound_by.c_str(), kMinScale, kExitInvalidMeasurement);
+    status = kExitInvalidMeasurement;
+  }
+  if (r.circles.front().usable()) return status;
   std::fprintf(stderr,
                "amrtwin: error: the in-place circle was %s: no wheel_separation_multiplier "
                "(exit status %d)\n",

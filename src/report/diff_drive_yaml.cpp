@@ -1,7 +1,9 @@
 #include "report/diff_drive_yaml.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace amr {
 namespace {
@@ -14,6 +16,14 @@ std::string rosDouble(double x, const char* format = "%.6g") {
   std::string s = b;
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
+}
+
+// x > 0 to 6 significant digits, rounded down: a limit written is never above the one measured.
+std::string rosDoubleDown(double x) {
+  const double step = std::pow(10.0, std::floor(std::log10(x)) - 5);
+  double y = std::floor(x / step) * step;
+  while (std::strtod(rosDouble(y).c_str(), nullptr) > x) y -= step;  // the decimal's rounding
+  return rosDouble(y);
 }
 
 std::string quotedList(const RobotModel& robot, bool left) {
@@ -29,32 +39,36 @@ std::string line(int indent, const std::string& key, const std::string& value) {
 }
 
 // A side's limits: max and min velocity, max acceleration and deceleration (the deceleration
-// negative, as the controller's validation asks).
+// negative, as the controller's validation asks), each rounded down in magnitude.
 std::string limitBlock(const char* axis, const char* component, double v_max, double a_max) {
-  return line(4, axis, "") + line(6, component, "") + line(8, "max_velocity", rosDouble(v_max)) +
-         line(8, "min_velocity", rosDouble(-v_max)) +
-         line(8, "max_acceleration", rosDouble(a_max)) +
-         line(8, "max_deceleration", rosDouble(-a_max));
+  return line(4, axis, "") + line(6, component, "") +
+         line(8, "max_velocity", rosDoubleDown(v_max)) +
+         line(8, "min_velocity", "-" + rosDoubleDown(v_max)) +
+         line(8, "max_acceleration", rosDoubleDown(a_max)) +
+         line(8, "max_deceleration", "-" + rosDoubleDown(a_max));
 }
 
 std::string limitsComment(const Feasibility& f, const std::string& source) {
-  char b[512];
+  char b[768];
   if (f.max_scale <= 0) {
     std::snprintf(b, sizeof b,
-                  "# No velocity or acceleration limits: the motors cannot drive %s even at %.2g x "
-                  "its limits.\n",
-                  source.c_str(), kMinScale);
+                  "# No velocity or acceleration limits: %s stops %s even at %.2g x its limits.\n",
+                  f.bound_by.c_str(), source.c_str(), kMinScale);
     return b;
   }
+  const std::string physics = f.physics_failure.empty()
+                                  ? "contact physics followed the route there without a warning"
+                                  : "contact physics did NOT follow the route there (" +
+                                        f.physics_failure + "): lower them";
   std::snprintf(b, sizeof b,
-                "# Velocity and acceleration limits: %s's limits x %.3g, %s\n# (amrtwin's "
-                "feasibility search, extended model)%s.\n",
+                "# Velocity and acceleration limits: %s's limits x %.3g, rounded down: %s\n"
+                "# (checks: motor sizing, the floor's friction, the extended model's motors, "
+                "contact physics);\n# %s.\n%s%s%s",
                 source.c_str(), f.max_scale,
-                f.bounded ? "the fastest the motors follow without saturating"
-                          : "the search's upper bound: the motors did not saturate even there",
-                f.physics_saturates_at_max
-                    ? ";\n# contact physics saturates a motor at these: lower them"
-                    : ", contact physics within the motors' limits there too");
+                f.bounded ? "the fastest that passes every check"
+                          : "the search's upper bound, where every check still passed",
+                physics.c_str(), f.bounded ? "# Above it: " : "",
+                f.bounded ? f.bound_by.c_str() : "", f.bounded ? ".\n" : "");
   return b;
 }
 
@@ -83,7 +97,10 @@ std::string diffDriveYaml(const SkidpadResult& r, const RobotModel& robot, const
   const std::string name = kDiffDriveControllerName;
   std::string s = "# ROS 2 ros2_controllers diff_drive_controller for " + robot.description.name +
                   ", written by amrtwin characterize\n# (contact law " + r.contact_law +
-                  "). Names and types: the controller's diff_drive_controller_parameter.yaml.\n";
+                  "). Names and types: the controller's diff_drive_controller_parameter.yaml\n"
+                  "# (ros2_controllers commit 94e74de: ROS 2 Jazzy and newer). On Humble the "
+                  "limits below are\n# read only beside has_velocity_limits and "
+                  "has_acceleration_limits: true.\n";
   char b[512];
   if (in_place.usable()) {
     std::snprintf(b, sizeof b,

@@ -141,15 +141,18 @@ nlohmann::json backendJson(const BackendResult& r) {
 }
 
 namespace {
-// The arrival time, or why there is none: the goal_missed warning's words, else the battery's.
+// The arrival time, or why there is none: the goal_missed or traction_exceeded warning's words,
+// else the battery's.
 nlohmann::json achievedJson(const BackendResult& r) {
   nlohmann::json j = {{"time_s", r.arrived ? nlohmann::json(r.arrival_time_s) : nlohmann::json()},
                       {"distance_m", r.distance_m}};
   if (r.arrived) return j;
-  std::string why = "the run ended outside the goal tolerance";
+  const std::string outside = "the run ended outside the goal tolerance";
+  std::string why = outside;
   for (const RunWarning& w : r.warnings)
-    if (w.kind == "goal_missed") why = "goal missed: " + w.message;
-  if (why.rfind("goal missed", 0) != 0 && r.battery.emptied)
+    if (w.kind == "goal_missed" || w.kind == "traction_exceeded")
+      why = (w.kind == "goal_missed" ? "goal missed: " : "traction exceeded: ") + w.message;
+  if (why == outside && r.battery.emptied)
     why = "the battery emptied before the robot reached its goal";
   j["time_s_missing"] = why;
   return j;
@@ -209,18 +212,20 @@ nlohmann::json inverseTotalsJson(const InverseTotals& t) {
           {"energy_Wh", t.energy_Wh},
           {"peak_motor_current_A", t.peak_motor_current_A},
           {"peak_motor_voltage_V", t.peak_motor_voltage_V},
-          {"within_supply", t.within_supply}};
+          {"within_supply", t.within_supply},
+          {"within_current_limit", t.within_current_limit}};
 }
 
 nlohmann::json feasibilityJson(const Feasibility& f) {
   nlohmann::json j = {
       {"what",
-       "largest common scale s of the motion limits (v, a, w, alpha) that keeps every motor within "
-       "its voltage and current limits, extended analytic model; checked once with contact "
-       "physics"},
+       "largest common scale s of the motion limits (v, a, w, alpha) at which motor sizing "
+       "passes, the floor's friction carries the route and the extended analytic model keeps "
+       "every motor within its voltage and current limits; checked once with contact physics"},
       {"saturates_as_given", f.saturates_as_given},
       {"max_scale", f.max_scale},
-      {"bounded_by_motors", f.bounded},
+      {"bounded", f.bounded},
+      {"bound_by", f.bound_by},
       {"physics_saturates_at_max_scale", f.physics_saturates_at_max}};
   if (f.max_scale > 0)
     j["limits_at_max_scale"] = {{"v_max_m_s", f.limits_at_max.v_max_m_s},

@@ -7,6 +7,7 @@
 #include "common/units.h"
 #include "config/run_config.h"
 #include "results/run_result.h"
+#include "results/traction_check.h"
 #include "sizing/motor_sizing.h"
 
 namespace amr {
@@ -74,6 +75,28 @@ void judgeBattery(const RunConfig& cfg, BackendResult& r) {
   (as_asked ? r.notes : r.warnings).push_back({"battery_empty", msg});
 }
 
+// An analytic backend drove what the floor cannot carry (results/traction_check.h): its arrival is
+// not believed, and the run did not do what was asked.
+void judgeTraction(const RunConfig& cfg, BackendResult& r) {
+  if (r.id.physics()) return;  // contact physics slips where the floor gives out
+  const AnalyticParams p = lumpedAnalytic(cfg, r.id.variant);
+  const TractionCheck c = checkTraction(p, cfg.profile, cfg.start, cfg.dt_s);
+  if (!c.exceeded()) return;
+  const TractionLimits l = tractionLimits(p);
+  const Command& k = c.first_excess;
+  r.arrived = false;
+  r.warnings.push_back(
+      {"traction_exceeded",
+       format("first at t = %.2f s, where the plan asks dv/dt = %.3g m/s2, v*w = %.3g m/s2, ",
+              c.first_excess_t_s, k.dv_m_s2, k.v_m_s * k.w_rad_s) +
+           format("dw/dt = %.3g rad/s2; at its peak (t = %.2f s) %.3g x what the floor's friction "
+                  "gives",
+                  k.dw_rad_s2, c.peak_t_s, c.peak_demand) +
+           format(" (mu*g = %.3g m/s2 alone, mu*m*g*b/Iz = %.3g rad/s2 alone): this model does not "
+                  "limit it; a robot's wheels slip and it does not follow the route",
+                  l.accel_m_s2, l.yaw_accel_rad_s2)});
+}
+
 }  // namespace
 
 GoalTolerance goalTolerance(const RobotModel& robot) {
@@ -126,6 +149,7 @@ void judgeRun(const RunConfig& cfg, BackendResult& r) {
                               "): the motors could not give what the plan asked" +
                               unseenBySizing(cfg, first.t_start_s)});
   }
+  judgeTraction(cfg, r);
   if (r.battery.emptied) judgeBattery(cfg, r);
   // The end pose and speeds judge the end of what was commanded, which a run stopped by its
   // battery before its drive was delivered never reached.

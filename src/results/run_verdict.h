@@ -1,12 +1,15 @@
 // Did the run do what was asked? A run that failed says so: its warnings are listed in the
 // summary (`verdict`), under the terminal table and in the report, and `--strict` makes them exit
-// status 3. Three checks, each scaled to the robot:
+// status 3. The checks, each scaled to the robot:
 //  - motor saturation: a motor sat at its voltage or current limit (the controller could not
 //    give the torque the plan asked; the figures are those of another motion than commanded);
 //  - goal missed: the end pose is farther from the commanded end pose than half the robot's
 //    larger footprint side (max(wheelbase, track)/2) or kGoalHeadingTolerance_rad;
 //  - time-out: the run's time (the commanded duration) ran out with the robot still moving:
 //    at its end speed it would leave the goal tolerance within kTimeOutHorizon_s;
+//  - traction exceeded (analytic backends): the profile asks more force or yaw moment than the
+//    floor's friction can give (results/traction_check.h); the model drove it, a robot cannot: the
+//    run is not believed to arrive;
 //  - battery empty: the pack's charge ran out, it stayed below its cutoff voltage, or it
 //    collapsed, before the run's end (RunAccumulator sets BatteryReport::emptied). Goal missed
 //    and time-out describe the end of what was commanded, which such a run never reached: they
@@ -54,7 +57,8 @@ struct GoalTolerance {
 GoalTolerance goalTolerance(const RobotModel& robot);
 
 struct RunWarning {
-  // "motor_saturation", "goal_missed", "time_out", "battery_empty", "undersized_motor"
+  // "motor_saturation", "goal_missed", "traction_exceeded", "time_out", "battery_empty",
+  // "undersized_motor"
   std::string kind;
   std::string message;
 };

@@ -94,6 +94,9 @@ InverseTotals InverseStream::finish() {
   T.energy_Wh = drawn_J_ / 3600.0;
   T.charge_Ah = T.energy_Wh / d_.supply_V;
   T.within_supply = T.peak_motor_voltage_V <= d_.supply_V;
+  T.within_current_limit = T.peak_motor_current_A <= d_.current_limit_A;
+  T.supply_V = d_.supply_V;
+  T.current_limit_A = d_.current_limit_A;
   return T;
 }
 

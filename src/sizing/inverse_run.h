@@ -44,6 +44,8 @@ struct InverseTotals {
   double charge_Ah = 0, energy_Wh = 0;     // drawn from the battery (positive bus power)
   double peak_motor_current_A = 0, peak_motor_voltage_V = 0;  // of any one motor
   bool within_supply = true;                                  // |V| <= supply everywhere
+  bool within_current_limit = true;          // |i| <= the driver's current limit everywhere
+  double supply_V = 0, current_limit_A = 0;  // the driver's, what the peaks are judged against
 };
 
 using InverseRowSink = std::function<void(const InverseRow&)>;

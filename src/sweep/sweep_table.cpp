@@ -32,13 +32,14 @@ std::string fnv1a64(const std::string& text) {
   return hex;
 }
 
-// The run did not reach the end asked of it: its end pose missed the goal, or its battery stopped
+// The run did not reach the end asked of it: its end pose missed the goal, its analytic plant drove
+// what the floor cannot carry (a real robot's wheels slip), or its battery stopped
 // it before the drives asked were done (a warning; an until-empty shift's emptying is a note) or
 // before it completed one (its Wh per metre of a part-mission ranks nothing).
 bool goalMissed(const BackendResult& r) {
   if (r.battery.present && r.battery.missions_completed < 1) return true;
   return std::any_of(r.warnings.begin(), r.warnings.end(), [](const RunWarning& w) {
-    return w.kind == "goal_missed" || w.kind == "battery_empty";
+    return w.kind == "goal_missed" || w.kind == "battery_empty" || w.kind == "traction_exceeded";
   });
 }
 

@@ -154,3 +154,33 @@ TEST_CASE("diff_drive_controller.yaml: no separation multiplier from a saturated
   CHECK(text.find("the in-place circle was saturated") != std::string::npos);
   checkAgainstDefinition(params, definition()["diff_drive_controller"], "");
 }
+
+TEST_CASE("diff_drive_controller.yaml: limits rounded down, never past the one measured") {
+  const RunConfig c = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml").run;
+  Feasibility f = feasibility();
+  // %.6g gives 1.40792 and 7.60272: each above the limit measured.
+  f.limits_at_max = {0.6076769, 1.407915, 7.602716, 12.15359};
+  f.bound_by = "the floor's friction";
+  const std::string text = diffDriveYaml(skidpad(c, true), c.robot, f, {"square_sharp_corners"});
+  const YAML::Node params = YAML::Load(text)[kDiffDriveControllerName]["ros__parameters"];
+  CHECK(params["linear"]["x"]["max_acceleration"].as<std::string>() == "1.40791");
+  CHECK(params["linear"]["x"]["max_deceleration"].as<std::string>() == "-1.40791");
+  CHECK(params["angular"]["z"]["max_velocity"].as<std::string>() == "7.60271");
+  CHECK(params["angular"]["z"]["min_velocity"].as<std::string>() == "-7.60271");
+  CHECK(params["linear"]["x"]["max_velocity"].as<std::string>() == "0.607676");
+  CHECK(text.find("Above it: the floor's friction") != std::string::npos);
+  checkAgainstDefinition(params, definition()["diff_drive_controller"], "");
+}
+
+TEST_CASE("diff_drive_controller.yaml: no limits when nothing passes, and why") {
+  const RunConfig c = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml").run;
+  Feasibility f;
+  f.max_scale = 0;
+  f.bound_by = "contact physics (goal_missed at every scale down to 0.05 x)";
+  const std::string text = diffDriveYaml(skidpad(c, true), c.robot, f, {"square_sharp_corners"});
+  const YAML::Node params = YAML::Load(text)[kDiffDriveControllerName]["ros__parameters"];
+  CHECK_FALSE(params["linear"]);
+  CHECK_FALSE(params["angular"]);
+  CHECK(text.find("No velocity or acceleration limits: contact physics (goal_missed") !=
+        std::string::npos);
+}

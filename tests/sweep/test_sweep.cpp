@@ -156,6 +156,23 @@ TEST_CASE("a case that missed its goal is marked and is never the optimum", "[ve
   CHECK(optimumRow(parseSweepCsv(csv, "c"), "x") == 1);  // the lower Wh of case 0 missed its goal
 }
 
+TEST_CASE("a case the floor cannot carry is marked missed and is never the optimum", "[verdict]") {
+  // On a floor without friction the analytic models still drive the square, at the least energy;
+  // their traction check marks it (results/traction_check.h).
+  const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
+  const std::vector<SweepAxis> axes{{sweepParam("floor_friction"), {1e-9, 1}}};
+  const SweepTable t = sweepTable(
+      axes, runSweep(sc, axes, sweepCases(axes), SweepBackends{true, false}, 1, nullptr));
+  for (const char* b : {"analytic:paper", "analytic:extended"}) {
+    INFO(b);
+    const int missed = t.column(std::string(b) + ".goal_missed");
+    REQUIRE(missed >= 0);
+    CHECK(t.rows[0][missed] == 1);
+    CHECK(t.rows[1][missed] == 0);
+    CHECK(optimumRow(t, b) == 1);
+  }
+}
+
 TEST_CASE("an optimum whose lead is below the models' disagreement is within noise") {
   // Three speeds; physics ranks 0.8 lowest by 0.02 Wh/m over 0.6, but the extended model and
   // physics differ by 0.05 Wh/m at 0.6: the two cases cannot be told apart. At 1.0 the lead is
