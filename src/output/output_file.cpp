@@ -5,6 +5,7 @@
 
 #include "common/interrupt.h"
 #include "output/output_dir.h"
+#include "output/result_marker.h"
 #include "output/staging_names.h"
 
 namespace amr {
@@ -62,6 +63,13 @@ void OutputFile::commit() {
   if (ec)
     throw std::runtime_error("cannot write '" + destination_.string() + "' (" + ec.message() + ")");
   committed_ = true;
+  // What amrtwin wrote, so that the next writer replaces it only as it was written.
+  const std::string name = destination_.filename().string();
+  ResultMarker m;
+  m.command = target_.command;
+  m.entries = {name};
+  m.hashes = contentHashes(destination_.parent_path(), m.entries);
+  writeTextFile(fileMarkerPath(destination_).string(), markerText(m));
 }
 
 }  // namespace amr

@@ -1,6 +1,8 @@
 // One output file that appears whole or not at all (inverse --out): streamed by write() into a
 // hidden sibling (`.NAME.amrtwin-partial-PID`), so no more of it is held than one piece, and
-// renamed over the destination by commit(). The destination is
+// renamed over the destination by commit(), which then writes its marker beside it
+// (`.NAME.amrtwin-result`, output/result_marker.h: the file's content hash), so that a file the
+// user edited since is not replaced without --overwrite. The destination is
 // checked (checkFileTarget) before the work and again before the rename; an uncommitted
 // OutputFile removes its partial file, and the next one into the same destination removes the
 // partial files of processes that no longer run.

@@ -172,14 +172,31 @@ void checkFileTarget(const OutputTarget& t, const FileTargetRules& rules) {
   const fs::path dest = destinationOf(t);
   checkCommon(t, dest, false);
   std::error_code ec;
+  // The marker amrtwin keeps beside the file: never a file of the user's under its name.
+  const fs::path marker_path = fileMarkerPath(dest);
+  const std::optional<ResultMarker> marker = readMarkerFile(marker_path);
+  if (fs::exists(fs::symlink_status(marker_path, ec)) && !marker)
+    refuse(t, "a path whose marker name amrtwin may write",
+           "'" + marker_path.string() + "', a file amrtwin did not write, beside it");
   const fs::file_status st = fs::symlink_status(dest, ec);
   if (!fs::exists(st)) return;
   if (!fs::is_regular_file(st))
     refuse(t, "a file path", fs::is_directory(st) ? "a folder" : "a special file");
+  if (rules.overwrite) return;
+  const std::string name = dest.filename().string();
+  if (marker && marker->hashes.count(name)) {
+    if (marker->hashes.at(name) == contentHash(dest)) return;
+    refuse(t, "a new file or one amrtwin wrote, as it wrote it (give --overwrite to replace it)",
+           "a file amrtwin wrote, edited since (its content differs from the hash in '" +
+               marker_path.string() + "')");
+  }
   std::ifstream in(dest, std::ios::binary);
   std::string first;
   std::getline(in, first);
-  if (first == rules.own_first_line || rules.overwrite) return;
+  if (first == rules.own_first_line)
+    refuse(t, "a new file or one amrtwin wrote, as it wrote it (give --overwrite to replace it)",
+           "a file that begins as amrtwin's but has no record of its content beside it (no '" +
+               marker_path.string() + "': an older amrtwin's, or it was removed)");
   refuse(t, "a new file or one amrtwin wrote (give --overwrite to replace another)",
          "a file amrtwin did not write");
 }

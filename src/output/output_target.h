@@ -7,8 +7,10 @@
 // result that holds nothing its marker does not list. Never: `/`, the home folder, the current
 // folder or one that contains it, a folder that contains one of the command's inputs, a symbolic
 // link, a mount point, or an existing file.
-// A file destination (inverse --out) may be replaced only when it is a CSV amrtwin wrote (its
-// first line is amrtwin's header) or the user said --overwrite; never when it is an input.
+// A file destination (inverse --out, init --out) may be replaced only when amrtwin wrote it and
+// it is unchanged since (the content hash in its marker beside it, output/output_file.h), or the
+// user said --overwrite; never when it is an input. A file that begins with amrtwin's first line
+// but has no marker is refused with a message saying so.
 #pragma once
 
 #include <string>

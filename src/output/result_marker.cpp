@@ -49,8 +49,15 @@ std::map<std::string, std::string> contentHashes(const fs::path& folder,
   return h;
 }
 
+fs::path fileMarkerPath(const fs::path& file) {
+  return file.parent_path() / ("." + file.filename().string() + kMarkerFile);
+}
+
 std::optional<ResultMarker> readMarker(const fs::path& folder) {
-  const fs::path p = folder / kMarkerFile;
+  return readMarkerFile(folder / kMarkerFile);
+}
+
+std::optional<ResultMarker> readMarkerFile(const fs::path& p) {
   std::error_code ec;
   if (!fs::is_regular_file(fs::symlink_status(p, ec)) || fs::file_size(p, ec) > kMaxMarkerBytes ||
       ec)

@@ -1,5 +1,6 @@
 // The marker file every output folder amrtwin writes carries (`.amrtwin-result`): who wrote the
-// folder, with which command, and every file and folder in it. A folder is amrtwin's to replace
+// folder, with which command, and every file and folder in it (a single output file has one
+// beside it, `.NAME.amrtwin-result`, listing that file). A folder is amrtwin's to replace
 // only when its marker is valid and it holds nothing the marker does not list. Staging folders
 // carry a marker from their first moment, so a killed run's leftovers are recognisable as such.
 #pragma once
@@ -33,6 +34,10 @@ std::map<std::string, std::string> contentHashes(const std::filesystem::path& fo
 std::string markerText(const ResultMarker& m);
 // The folder's marker, or nothing when it has none, it is not a regular file, or not amrtwin's.
 std::optional<ResultMarker> readMarker(const std::filesystem::path& folder);
+// A single output file's marker (inverse --out, init --out): `.NAME.amrtwin-result` beside it,
+// listing the file alone with its hash; read as a folder's is.
+std::filesystem::path fileMarkerPath(const std::filesystem::path& file);
+std::optional<ResultMarker> readMarkerFile(const std::filesystem::path& marker);
 // Every entry below `folder` as a marker lists it (symbolic links and special files are listed
 // with a trailing '@', so they never match a marker: amrtwin writes neither).
 std::vector<std::string> listEntries(const std::filesystem::path& folder);

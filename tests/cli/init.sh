@@ -25,6 +25,15 @@ grep -q "^    husky_description: " husky.yaml || { echo "no package path:"; cat 
 # Its own file again: replaced. A file the user wrote: refused, untouched.
 "$amrtwin" init --urdf robot/amr_skid4.urdf --out mine/skid4.yaml >/dev/null 2>&1 ||
   { echo "init did not replace its own scenario"; exit 1; }
+# Its own file edited since: refused (exit 2), the edit kept; --overwrite replaces it.
+sed -i 's/^  v_max_m_s: .*/  v_max_m_s: 0.123/' mine/skid4.yaml
+grep -q "v_max_m_s: 0.123" mine/skid4.yaml || { echo "the test's edit did not apply"; exit 1; }
+rc=0
+"$amrtwin" init --urdf robot/amr_skid4.urdf --out mine/skid4.yaml >/dev/null 2>err || rc=$?
+[[ $rc == 2 ]] && grep -q "edited since" err && grep -q "v_max_m_s: 0.123" mine/skid4.yaml ||
+  { echo "edited scenario: exit $rc, $(cat err)"; exit 1; }
+"$amrtwin" init --urdf robot/amr_skid4.urdf --out mine/skid4.yaml --overwrite >/dev/null 2>&1 &&
+  ! grep -q "v_max_m_s: 0.123" mine/skid4.yaml || { echo "--overwrite kept the edit"; exit 1; }
 echo "name: mine" >theirs.yaml
 rc=0
 "$amrtwin" init --urdf "$src/urdf/amr_skid4.urdf" --out theirs.yaml >/dev/null 2>err || rc=$?

@@ -18,7 +18,8 @@ scenario=$src/worlds/square_sharp_corners.yaml
 
 # A folder's content as one fingerprint: names, types and bytes of everything in it.
 fingerprint() { (cd "$1" && find . -printf '%p %y %s\n' | LC_ALL=C sort && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 cat | sha256sum); }
-no_litter() { ! compgen -G "$(dirname "$1")/.$(basename "$1").amrtwin-*" >/dev/null; }
+# A writer's leftovers (.NAME.amrtwin-TAG-PID); the file's marker (.NAME.amrtwin-result) is not one.
+no_litter() { ! compgen -G "$(dirname "$1")/.$(basename "$1").amrtwin-*-*" >/dev/null; }
 
 expect() {  # name, wanted exit status, wanted stderr part, command...
   local name=$1 want_rc=$2 want=$3
@@ -151,6 +152,17 @@ expect inverse-foreign 2 "--overwrite" "$amrtwin" inverse "$work/prof.csv" --out
   [[ $(cat "$work/notes.txt") == text ]] && ok inverse-foreign
 "$amrtwin" inverse "$work/prof.csv" --out "$work/inv.csv" >/dev/null && "$amrtwin" inverse "$work/prof.csv" --out "$work/inv.csv" >/dev/null &&
   no_litter "$work/inv.csv" && ok inverse-replaces-own || bad inverse-replaces-own
+# Its own CSV with a line appended since: refused, the line kept; --overwrite replaces it.
+echo "appended by hand" >>"$work/inv.csv"
+expect inverse-edited 2 "edited since" "$amrtwin" inverse "$work/prof.csv" --out "$work/inv.csv" &&
+  [[ $(tail -n 1 "$work/inv.csv") == "appended by hand" ]] && ok inverse-edited
+"$amrtwin" inverse "$work/prof.csv" --out "$work/inv.csv" --overwrite >/dev/null &&
+  [[ $(tail -n 1 "$work/inv.csv") != "appended by hand" ]] && ok inverse-edited-overwrite ||
+  bad inverse-edited-overwrite
+# A CSV that begins as amrtwin's without its marker beside it: refused, it says why.
+cp "$work/inv.csv" "$work/copied.csv"
+expect inverse-no-marker 2 "no record of its content" "$amrtwin" inverse "$work/prof.csv" --out "$work/copied.csv" &&
+  ok inverse-no-marker
 "$amrtwin" inverse "$work/prof.csv" --out "$work/notes.txt" --overwrite >/dev/null && grep -q '^t,v,w,dv_dt' "$work/notes.txt" &&
   ok inverse-overwrite || bad inverse-overwrite
 expect inverse-folder 2 "a folder" "$amrtwin" inverse "$work/prof.csv" --out "$work/mine" && ok inverse-folder
