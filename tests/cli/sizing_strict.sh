@@ -5,6 +5,7 @@
 # exits 3; with an adequate motor it runs clean. A shift on a 0.1 Ah pack (empty in its third
 # mission, under a second to run): until empty it did what was asked (a note, --strict exits 0);
 # asked for 5 missions it failed (a battery_empty warning, exit 3), without time_out or goal_missed.
+# inverse on a profile beyond the supply: a warning, --strict exits 3.
 amrtwin=$1
 src=$2
 source "$src/tests/cli/refusal_lib.sh"
@@ -76,4 +77,15 @@ check_run five-missions 3 "$amrtwin" run "$work/tiny5.yaml" --out "$work/o6" --s
 grep -q "^warning: shift_route_sharp analytic:extended: battery_empty: .* of the 5 asked" \
   "$work/stdout" || { echo "FAIL five-missions: no battery_empty warning"; cat "$work/stdout"; fail=1; }
 grep -qE "time_out|goal_missed" "$work/stdout" && { echo "FAIL five-missions: end judged"; fail=1; }
+
+# inverse: a profile the 12 V supply cannot drive (5 m/s) warns on the terminal, exit 0, and with
+# --strict exits 3 as run does; a profile within the supply is silent.
+printf 't,v,w\n0,0,0\n1,5,0\n2,5,0\n' >"$work/v5.csv"
+check_run inverse-beyond 0 "$amrtwin" inverse "$work/v5.csv" --out "$work/v5o.csv"
+grep -q "^warning: inverse: a motor needs .* V at its peak, beyond the 12 V supply" "$work/stderr" ||
+  { echo "FAIL inverse-beyond: no supply warning"; cat "$work/stderr"; fail=1; }
+check_run inverse-beyond-strict 3 "$amrtwin" inverse "$work/v5.csv" --out "$work/v5o.csv" --strict
+printf 't,v,w\n0,0,0\n1,0.1,0\n2,0.1,0\n' >"$work/slow.csv"
+check_run inverse-within 0 "$amrtwin" inverse "$work/slow.csv" --out "$work/slowo.csv" --strict
+grep -q "warning" "$work/stderr" && { echo "FAIL inverse-within: warned"; cat "$work/stderr"; fail=1; }
 exit $fail
