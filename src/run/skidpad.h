@@ -33,6 +33,10 @@ struct CircleFigures {
   double tau_left_Nm = 0, tau_right_Nm = 0;  // motor torques at the axles
   double wheel_power_W = 0, bus_power_W = 0;
   double resistance_moment_Nm = 0;
+  // The model's: its per-wheel balances were met (SkidSolver converged); when not, the figures
+  // are its best iterate and say nothing (the floor cannot give what the circle asks). Measured
+  // figures: true.
+  bool solved = true;
 };
 
 struct SkidpadCircle {
@@ -67,8 +71,11 @@ SkidpadResult runSkidpad(const RunConfig& base, const SkidpadOptions& o);
 // ramps onto the circle and the hold (what motor sizing checks before the circles are driven).
 RunConfig circleRun(const RunConfig& base, const SkidpadOptions& o, double radius);
 
-// The extended model's steady figures on a circle at v, ω (side slip from sideSlip, torques from
-// the inverse dynamics, bus power from the motor law).
+// The extended model's steady figures on a circle at v, ω from its per-wheel quasi-static Coulomb
+// solution on the robot's own wheel loads (SkidSolver: the rim speeds, the side slip and each
+// wheel's axle torque, the side torques their sums, as physics' are), the bus power from the motor
+// law at each motor's torque and speed. Under the pyramid law the torques are the inverse
+// dynamics'.
 CircleFigures modelCircle(const RunConfig& cfg, double v, double w);
 
 }  // namespace amr
