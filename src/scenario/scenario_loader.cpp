@@ -63,6 +63,13 @@ RouteFile routeGeometry(const YamlMap& route, const std::string& scenario_file) 
   RouteFile out;
   if (route.has(keys[0])) {
     out.route.waypoints_m = paramPoints(route, keys[0]);
+    // A list names no heading or action: one waypoint would be a route that does nothing (a
+    // turn or an action in place is a VDA 5050 order of one node).
+    if (out.route.waypoints_m.size() < 2)
+      throw InputError(route.at(keys[0]),
+                       "at least 2 waypoints [[x, y], ...] (a turn or an action in place: a "
+                       "vda5050_order of one node)",
+                       std::to_string(out.route.waypoints_m.size()));
     return out;
   }
   const bool order = route.has(keys[1]);
@@ -79,10 +86,7 @@ void applyActionDurations(const YamlMap& durations, ScenarioSpec& spec) {
   durations.finish();
   Route& route = spec.route;
   for (const std::string& type : setActionDurations(spec.action_durations_s, route.actions))
-    route.notes.push_back("action '" + type +
-                          "' blocks the robot but is given no time: it takes 0 s here (set "
-                          "route.action_durations_s." +
-                          type + ")");
+    route.notes.push_back(timelessActionNote(type));
 }
 
 // robot.motor_params: the datasheet's derived values replaced where given.
@@ -245,6 +249,7 @@ void readSim(const YamlMap& y, ScenarioSpec& spec) {
   if (run.log_interval_s < run.dt_s)
     throw InputError(sim.at("log_interval_s"), "a log interval >= dt_s");
   spec.at.run.dt = sim.at("dt_s");
+  spec.at.run.dt_default = !sim.has("dt_s");
   spec.at.run.log_interval = sim.at("log_interval_s");
   sim.finish();
 }
