@@ -59,7 +59,8 @@ TEST_CASE("traction: each axis alone at the floor's edge, and shared", "[tractio
   CHECK(check(p, 1.0, 0, kAbove * l.accel_m_s2, 0).exceeded());
 }
 
-TEST_CASE("traction: a frictionless floor carries rest only; slope and ellipse", "[traction]") {
+TEST_CASE("traction: a frictionless floor carries rest only, on a slope and an ellipse too",
+          "[traction]") {
   AnalyticParams p = roundRobot();
   p.mu_s = 0.5e-9;  // lateral_friction 1e-9 on the wheels' 0.5
   CHECK_FALSE(check(p, 0, 0, 0, 0).exceeded());

@@ -42,7 +42,7 @@ TEST_CASE("feasibility: a slippery floor lowers the limits, physics follows what
   CHECK(r.warnings.empty());
 }
 
-TEST_CASE("feasibility: a saturated circle caps the scale; below the search's floor, no limits",
+TEST_CASE("feasibility: a saturated circle caps the scale, and below the search's floor, no limits",
           "[feasibility]") {
   const Scenario sc = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/square_sharp_corners.yaml");
   SkidpadResult r;
@@ -56,7 +56,7 @@ TEST_CASE("feasibility: a saturated circle caps the scale; below the search's fl
   r.circles = {in_place, arc};
   std::string why;
   CHECK(saturatedCircleCap(r, sc.limits, why) == 2 * kMaxScale);  // none saturated
-  r.circles[0].saturated = true;  // at 1 rad/s of the square's 2.7
+  r.circles[0].saturated = true;                                  // at 1 rad/s of the square's 2.7
   CHECK(saturatedCircleCap(r, sc.limits, why) == Approx(1.0 / sc.limits.w_max_rad_s));
   CHECK(why == "the in-place skidpad circle, which saturated");
   r.circles[1].saturated = true;  // v 0.2 of 0.3, ω 0.4 of 2.7: within them from 2/3
