@@ -89,31 +89,39 @@ void FloorChecker::row(int y, std::uint8_t* rgb) const {
   hi = std::max(hi, lo);
   fill(rgb, 0, lo, kBackgroundRgb);
   fill(rgb, hi, width_, kBackgroundRgb);
-  // Along each axis: the square at a column, and the first column past it in another.
-  struct Run {
-    int square, ends;
-  };
-  const auto run = [&](int axis, int x) {
-    const double at = (a[axis] * x + b[axis]) / (a[2] * x + b[2]);
-    const int k =
-        std::clamp(static_cast<int>(std::floor((at - lo_[axis]) / kFloorTile_m)), 0, squares_ - 1);
-    double next = hi;
-    for (int edge : {k, k + 1}) {  // where q_axis − edge·q2 = 0
-      const double e = lo_[axis] + edge * kFloorTile_m, slope = a[axis] - e * a[2];
-      const double cross = slope != 0 ? -(b[axis] - e * b[2]) / slope : next;
-      if (cross > x && cross < next) next = cross;
-    }
-    return Run{k, std::max(x + 1, static_cast<int>(std::ceil(next)))};
-  };
   if (lo >= hi) return;
-  Run along_x = run(0, lo), along_y = run(1, lo);
+  // Along each axis the floor point moves one way along the row (d(q_axis/q2)/dx has the sign of
+  // a_axis·b2 − a2·b_axis at every x): from the square at the row's first floor pixel, each edge
+  // crossed is the next square's, at the column where q_axis − edge·q2 = 0.
+  struct Axis {
+    int square, step, ends;
+  };
+  const auto edgeColumn = [&](int axis, const Axis& s) {
+    const double e = lo_[axis] + (s.square + (s.step > 0)) * kFloorTile_m,
+                 slope = a[axis] - e * a[2];
+    const double cross = slope != 0 ? -(b[axis] - e * b[2]) / slope : hi;
+    return static_cast<int>(std::ceil(std::clamp(cross, -1.0, static_cast<double>(hi))));
+  };
+  const auto start = [&](int axis) {
+    const double at = (a[axis] * lo + b[axis]) / (a[2] * lo + b[2]);
+    Axis s{std::clamp(static_cast<int>(std::floor((at - lo_[axis]) / kFloorTile_m)), 0,
+                      squares_ - 1),
+           a[axis] * b[2] - a[2] * b[axis] >= 0 ? 1 : -1, 0};
+    s.ends = std::max(lo + 1, edgeColumn(axis, s));
+    return s;
+  };
+  Axis along[2] = {start(0), start(1)};
   for (int x = lo; x < hi;) {
-    const int to = std::min({hi, along_x.ends, along_y.ends});
+    const int to = std::min({hi, along[0].ends, along[1].ends});
     fill(rgb, x, to,
-         ((along_x.square + along_y.square + parity_) & 1) ? kFloorDarkRgb : kFloorLightRgb);
+         ((along[0].square + along[1].square + parity_) & 1) ? kFloorDarkRgb : kFloorLightRgb);
     x = to;
-    if (x == along_x.ends) along_x = run(0, x);
-    if (x == along_y.ends) along_y = run(1, x);
+    for (int axis : {0, 1}) {
+      Axis& s = along[axis];
+      if (x != s.ends) continue;
+      s.square = std::clamp(s.square + s.step, 0, squares_ - 1);
+      s.ends = std::max(x + 1, edgeColumn(axis, s));
+    }
   }
 }
 

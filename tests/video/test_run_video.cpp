@@ -40,7 +40,7 @@ constexpr double kDifferentFrames = 2.0;
 // The overview's label panel, left out of the robot search.
 constexpr int kLabelRows = 12;
 // A flat patch's colour through the encoder's RGB to 4:2:0 conversion, H.264 and the decoder's
-// conversion back: each 8-bit conversion rounds by a level or two, H.264 at CRF 23 keeps a flat
+// conversion back: each 8-bit conversion rounds by a level or two, H.264 at CRF 28 keeps a flat
 // block within a few more. A wrong coefficient or a swapped Cb/Cr is off by tens.
 constexpr int kColourRoundTrip = 8;
 
