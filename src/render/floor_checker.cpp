@@ -104,9 +104,9 @@ void FloorChecker::row(int y, std::uint8_t* rgb) const {
   };
   const auto start = [&](int axis) {
     const double at = (a[axis] * lo + b[axis]) / (a[2] * lo + b[2]);
-    Axis s{std::clamp(static_cast<int>(std::floor((at - lo_[axis]) / kFloorTile_m)), 0,
-                      squares_ - 1),
-           a[axis] * b[2] - a[2] * b[axis] >= 0 ? 1 : -1, 0};
+    Axis s{
+        std::clamp(static_cast<int>(std::floor((at - lo_[axis]) / kFloorTile_m)), 0, squares_ - 1),
+        a[axis] * b[2] - a[2] * b[axis] >= 0 ? 1 : -1, 0};
     s.ends = std::max(lo + 1, edgeColumn(axis, s));
     return s;
   };

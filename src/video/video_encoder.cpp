@@ -21,7 +21,8 @@ struct Codec {
 };
 // ultrafast: a frame encodes in well under a millisecond at the videos' size. CRF 28, not x264's
 // default 23: the flat-shaded frames keep their text and edges sharp at about half the file size,
-// and x264 spends a tenth less time a frame. VP9: libvpx's realtime mode at its fastest, CRF 32 (its scale is not x264's).
+// and x264 spends a tenth less time a frame. VP9: libvpx's realtime mode at its fastest, CRF 32
+// (its scale is not x264's).
 const Codec kCodecs[] = {
     {{"libx264", "mp4", "mp4", "video/mp4"},
      {{"preset", "ultrafast"}, {"crf", "28"}, {nullptr, nullptr}, {nullptr, nullptr}}},
