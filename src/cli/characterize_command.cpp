@@ -50,9 +50,21 @@ constexpr Field kFields[] = {
     {"resistance_moment_Nm", &CircleFigures::resistance_moment_Nm},
 };
 
-nlohmann::json figuresJson(const CircleFigures& f) {
+// The figures divided by the yaw rate: none for a circle that saturated or did not turn.
+bool perYawRate(const Field& x) {
+  return x.member == &CircleFigures::track_m || x.member == &CircleFigures::track_ratio ||
+         x.member == &CircleFigures::icr_left_m || x.member == &CircleFigures::icr_right_m ||
+         x.member == &CircleFigures::icr_x_m;
+}
+
+// The value, or null when it is divided by a yaw rate the circle did not give (`ratios` false).
+nlohmann::json figure(const Field& x, double value, bool ratios) {
+  return ratios || !perYawRate(x) ? nlohmann::json(value) : nlohmann::json();
+}
+
+nlohmann::json figuresJson(const CircleFigures& f, bool ratios = true) {
   nlohmann::json j;
-  for (const Field& x : kFields) j[x.name] = f.*(x.member);
+  for (const Field& x : kFields) j[x.name] = figure(x, f.*(x.member), ratios);
   return j;
 }
 
@@ -65,8 +77,10 @@ nlohmann::json resultJson(const SkidpadResult& r, const std::string& scenario, d
                    {"wheel_radius_m", r.wheel_radius_m},
                    {"half_wheelbase_m", r.half_wheelbase_m}};
   for (const SkidpadCircle& c : r.circles) {
+    const bool ratios = !c.saturated && c.turned();
     nlohmann::json d;
-    for (const Field& x : kFields) d[x.name] = c.measured.*(x.member) - c.model.*(x.member);
+    for (const Field& x : kFields)
+      d[x.name] = figure(x, c.measured.*(x.member) - c.model.*(x.member), ratios);
     j["circles"].push_back({{"radius_m", c.radius_m},
                             {"v_cmd_m_s", c.v_cmd_m_s},
                             {"w_cmd_rad_s", c.w_cmd_rad_s},
@@ -76,7 +90,7 @@ nlohmann::json resultJson(const SkidpadResult& r, const std::string& scenario, d
                             {"model_solved", c.model.solved},
                             {"window_start_s", c.window_start_s},
                             {"yaw_rate_ratio", c.measured.w_rad_s / c.w_cmd_rad_s},
-                            {"measured", figuresJson(c.measured)},
+                            {"measured", figuresJson(c.measured, ratios)},
                             {"model", figuresJson(c.model)},
                             {"measured_minus_model", d}});
   }

@@ -101,6 +101,9 @@ void linePlot(const std::string& path, const PlotFrame& f, const std::vector<Ser
       y0 = std::min(y0, s.y[i]);
       y1 = std::max(y1, s.y[i]);
     }
+  // No point at all (every circle left out): an empty unit frame, not one at ±DBL_MAX, where
+  // PLplot's axis ticks never end.
+  if (x1 < x0) x0 = y0 = 0, x1 = y1 = 1;
   if (!(x1 > x0)) x1 = x0 + 1;
   if (!(y1 > y0)) y1 = y0 + 1;
   const double pad = 0.06 * (y1 - y0);

@@ -9,7 +9,8 @@ Series curve(const SkidpadResult& r, const std::string& label, double CircleFigu
              bool model, const Eigen::Vector3i& rgb) {
   Series s{label, {}, {}, rgb, 2.0, model};
   for (const SkidpadCircle& c : r.circles) {
-    if (!model && !c.usable()) continue;  // a saturated or unsettled window measures no circle
+    if (!model && !c.usable()) continue;     // a saturated or unsettled window measures no circle
+    if (model && !c.model.solved) continue;  // nor a model without a solution
     s.x.push_back(c.radius_m);
     s.y.push_back((model ? c.model : c.measured).*field);
   }

@@ -104,7 +104,9 @@ SkidpadCircle driveCircle(const RunConfig& base, const SkidpadOptions& o, double
 
 std::string SkidpadCircle::whyNotUsable() const {
   std::string s = steady ? "" : "not steady";
-  if (saturated) s += s.empty() ? "saturated" : ", saturated";
+  for (const auto& [bad, why] :
+       {std::pair{saturated, "saturated"}, std::pair{!turned(), "not turning"}})
+    if (bad) s += s.empty() ? why : std::string(", ") + why;
   return s;
 }
 

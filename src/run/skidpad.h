@@ -8,6 +8,7 @@
 // b·(F_R − F_L), the sides' drive forces about the centre on the geometric half-track b.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ struct CircleFigures {
   bool solved = true;
 };
 
+// Half the commanded yaw rate: a robot that turns slower than that on a steady circle is not
+// described by a track ratio (the default robot's circles turn at 0.996-1.012 of the command; a
+// floor of friction 1e-9 gives 6e-8).
+constexpr double kMinYawFollowed = 0.5;
+
 struct SkidpadCircle {
   double radius_m = 0;  // 0: in place
   double v_cmd_m_s = 0, w_cmd_rad_s = 0;
@@ -47,10 +53,17 @@ struct SkidpadCircle {
   double window_start_s = 0;  // the window measured, in the profile's time
   CircleFigures measured, model;
 
-  // Its measured figures describe the robot on the circle: steady and within the motors' reach
-  // (a saturated or unsettled window measures the motors' limit or a transient).
-  bool usable() const { return steady && !saturated; }
-  // Why it is not usable ("not steady", "saturated", "not steady, saturated"); "" when usable.
+  // The robot turned at least kMinYawFollowed of the commanded yaw rate: else its wheels spun on
+  // the floor (no grip, a stalled motor) and the figures divided by ω (the track, its ratio, the
+  // ICRs) are the wheels' speeds over next to nothing.
+  bool turned() const {
+    return std::abs(measured.w_rad_s) >= kMinYawFollowed * std::abs(w_cmd_rad_s);
+  }
+  // Its measured figures describe the robot on the circle: steady, within the motors' reach and
+  // turning (a saturated or unsettled window measures the motors' limit or a transient).
+  bool usable() const { return steady && !saturated && turned(); }
+  // Why it is not usable ("not steady", "saturated", "not turning", joined by ", "); "" when
+  // usable.
   std::string whyNotUsable() const;
 };
 

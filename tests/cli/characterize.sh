@@ -2,7 +2,8 @@
 # `amrtwin characterize`: exit 0, its files written and the diff_drive block printed; a foreign
 # --out folder (a file amrtwin did not write) refused with exit 2 and left as it was. A robot whose
 # motor cannot turn it: refused by motor sizing before the circles (exit 2), and with
-# --allow-undersized its saturated circles flagged, never used, no multiplier written (exit 3).
+# --allow-undersized its saturated circles flagged, never used, no multiplier written (exit 3); a
+# floor that holds nothing: no circle used (the robot does not turn), exit 3.
 set -eu
 amrtwin=$(realpath "$1")
 work=$(mktemp -d)
@@ -66,3 +67,15 @@ import json, sys
 c = json.load(open(sys.argv[1]))["circles"][0]
 assert c["radius_m"] == 0 and c["saturated"] is True and c["usable"] is False, c
 EOF
+# A floor that holds nothing (friction 1e-9): the robot does not turn, so no circle is used, no
+# multiplier or limits are written, the charts are drawn without physics points (they hung with
+# none), and characterize exits 3.
+sed -e "s|../urdf/|$src/urdf/|" -e 's/lateral_friction: 1.0/lateral_friction: 1e-9/' \
+  "$src/worlds/square_sharp_corners.yaml" >"$work/slick.yaml"
+rc=0
+timeout 60 "$amrtwin" characterize "$work/slick.yaml" --radii 0.5 --out "$work/slick" >"$work/stdout" 2>"$work/err" || rc=$?
+[[ $rc == 3 ]] || { echo "slick floor: exit $rc, $(cat "$work/err")"; exit 1; }
+grep -q "not turning" "$work/err" || { echo "slick floor, no reason: $(cat "$work/err")"; exit 1; }
+! grep -q "^ *wheel_separation_multiplier:" "$work/slick/diff_drive_controller.yaml" ||
+  { echo "a multiplier from a robot that did not turn"; cat "$work/slick/diff_drive_controller.yaml"; exit 1; }
+test -s "$work/slick/track_ratio.png"

@@ -106,6 +106,7 @@ SkidpadResult skidpad(const RunConfig& c, bool in_place_usable) {
   in_place.steady = true;
   in_place.saturated = !in_place_usable;
   in_place.measured.track_ratio = 1.51;
+  in_place.measured.w_rad_s = 1.0;  // it turned as commanded
   SkidpadCircle arc = in_place;
   arc.radius_m = 1.0;
   arc.saturated = false;
