@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -11,6 +12,7 @@
 
 #include "cli/sweep_output.h"
 #include "output/output_dir.h"
+#include "report/summary_json.h"
 #include "scenario/param_registry.h"
 #include "scenario/scenario.h"
 #include "sweep/sweep.h"
@@ -28,6 +30,19 @@ struct SweepArgs {
   LoadOptions load;
 };
 SweepArgs args;
+
+// shard.json, its input files named relative to the output folder as summary.json names them (a
+// shard's folder is copied off the cluster node it ran on).
+std::string manifestText(const Scenario& base, const std::vector<SweepAxis>& axes, int k, int n,
+                         const SweepTable& t, const OutputTarget& target) {
+  ShardManifest m = shardManifest(base, axes, k, n, t);
+  std::filesystem::path from = std::filesystem::absolute(target.path).lexically_normal();
+  if (from.filename().empty()) from = from.parent_path();
+  for (auto& path : m.files) path = shownPath(path.get<std::string>(), from.string());
+  nlohmann::json j = manifestJson(m);
+  j["paths_relative_to"] = "the output folder (--out)";
+  return j.dump(2) + "\n";
+}
 
 int runSweep(const std::string& command) {
   const SweepArgs& a = args;
@@ -68,9 +83,7 @@ int runSweep(const std::string& command) {
         std::fflush(stderr);
       });
   const SweepTable t = sweepTable(axes, rows, &layout);
-  writeSweepOutputs(
-      t, target,
-      a.shard.empty() ? "" : manifestJson(shardManifest(base, axes, k, n, t)).dump(2) + "\n");
+  writeSweepOutputs(t, target, a.shard.empty() ? "" : manifestText(base, axes, k, n, t, target));
   return 0;
 }
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Each shard writes shard.json; merge-sweeps refuses (exit 2, naming the file and the problem)
 # shards of different sweeps, missing or repeated cases, a CSV cut short or not matching its
-# manifest; a re-run shard replaces only itself.
+# manifest; a re-run shard replaces only itself. Its input files are named relative to its folder.
 set -eu
 amrtwin=$(realpath "$1") src=$(realpath "$2")
 work=$(mktemp -d)
@@ -36,6 +36,9 @@ for k in 1 2 3; do shard "$k/3" "s$k"; done
 test ! -e "$work/whole/shard.json"
 grep -q '"shard": 2' "$work/s2/shard.json"
 grep -q '"cases": 6' "$work/s2/shard.json"
+# Its input files relative to the shard's folder, as summary.json names them: no machine's path.
+grep -q '"scenario": "../worlds/square_rounded_corners.yaml"' "$work/s2/shard.json" &&
+  ! grep -qF "$work" "$work/s2/shard.json" || { echo "shard.json paths: $(cat "$work/s2/shard.json")"; exit 1; }
 cd "$work"
 
 refused "s1/shard.json: 'cases': expected all 6 cases of the sweep, got no shard with case 1, 4 (shards given: 1 (s1/sweep.csv), 3 (s3/sweep.csv) of 3)" s1 s3
