@@ -178,11 +178,19 @@ std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs,
                                           const std::string& dir) {
   static const Eigen::Vector3i kPalette[] = {{214, 39, 40},   {31, 119, 180}, {44, 160, 44},
                                              {148, 103, 189}, {255, 127, 14}, {140, 86, 75}};
+  // One backend shown for every experiment: named in the titles, so that the legend's labels
+  // are the experiments' names alone and fit beside the box.
+  bool one_backend = true;
+  for (const ScenarioRun& run : runs)
+    one_backend = one_backend && shownBackend(run).backend == shownBackend(runs[0]).backend;
+  const std::string of =
+      one_backend && !runs.empty() ? " (" + shownBackend(runs[0]).backend + ")" : "";
   std::vector<Series> current, charge;
   for (size_t i = 0; i < runs.size(); ++i) {
     const BackendResult& r = shownBackend(runs[i]);
     const Eigen::Vector3i c = kPalette[i % 6];
-    Series a{runs[i].scenario->run.name + " (" + r.backend + ")", {}, {}, c, 1.6};
+    Series a{
+        runs[i].scenario->run.name + (one_backend ? "" : " (" + r.backend + ")"), {}, {}, c, 1.6};
     Series q = a;
     for (const auto& row : r.log) {
       a.x.push_back(row.t_s);
@@ -195,9 +203,9 @@ std::vector<Figure> writeComparisonCharts(const std::vector<ScenarioRun>& runs,
   }
   std::filesystem::create_directories(dir);
   linePlot(dir + "/current_strategies.png",
-           {"Battery current, every experiment", "time [s]", "battery current [A]"}, current);
+           {"Battery current, every experiment" + of, "time [s]", "battery current [A]"}, current);
   linePlot(dir + "/charge_strategies.png",
-           {"Charge drawn from the battery", "time [s]", "charge [mAh]"}, charge);
+           {"Charge drawn from the battery" + of, "time [s]", "charge [mAh]"}, charge);
   return {{"current_strategies.png",
            "Battery current of every experiment (the paper's Figs. 4 and 7, with real currents)"},
           {"charge_strategies.png", "Cumulative charge drawn from the battery"}};
