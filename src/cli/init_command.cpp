@@ -107,7 +107,7 @@ struct Choice {
 // allow (StepLimit, loop/state_check.h), and the run's default when that is shorter.
 void chooseStep(const RunConfig& run, Choice& c) {
   const StepLimit tightest = timeStepLimits(run, true).front();
-  const double dt_default = RunConfig{}.dt_s;
+  const double dt_default = RunSettings{}.dt_s;
   if (tightest.dt_max_s >= dt_default) {
     c.dt_s = dt_default;
     c.dt_why = "the default; at most " + number(tightest.dt_max_s) + " s for this robot";

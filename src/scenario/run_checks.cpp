@@ -68,7 +68,7 @@ void checkContact(const RunConfig& run, const RunCheckSites& at) {
 
 // The time step against the run's fastest dynamics.
 void checkStepLimits(const RunConfig& run, const RunCheckSites& at) {
-  const bool default_step = at.dt_default && run.dt_s == RunConfig{}.dt_s;
+  const bool default_step = at.dt_default && run.dt_s == RunSettings{}.dt_s;
   for (const StepLimit& l : timeStepLimits(run, true))
     if (run.dt_s > l.dt_max_s)
       throw InputError(at.dt, "a time step <= " + showNumber(l.dt_max_s) + " s, set by " + l.reason,
