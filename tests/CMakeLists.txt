@@ -65,6 +65,7 @@ add_executable(amrtwin_tests
   battery/test_battery.cpp
   report/test_diff_drive_yaml.cpp
   report/test_summary_json.cpp
+  report/test_run_answer.cpp
   replay/test_replay.cpp
   io/test_drive_log.cpp
   calibrate/test_fit.cpp

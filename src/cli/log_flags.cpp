@@ -31,7 +31,7 @@ std::map<std::string, std::string> pairs(const std::string& text, const char* fl
 void addLogInputs(CLI::App* r, const char* scenario_help, std::string& scenario,
                   std::vector<std::string>& logs, LogFlags& flags, LoadOptions& load) {
   r->add_option("scenario", scenario, scenario_help)->required();
-  r->add_option("logs", logs, "drive-log CSV files (README: Replaying a measured log)")->required();
+  r->add_option("logs", logs, "drive-log CSV files (docs/replay.md: the columns)")->required();
   r->add_option("--columns", flags.columns,
                 "NAME=HEADER,...: the log's headers for canonical names");
   r->add_option("--column-scale", flags.column_scale,

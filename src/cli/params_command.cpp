@@ -36,7 +36,7 @@ Command addParamsCommand(CLI::App& app) {
                    "the parameter registry: every scenario key, its unit, default and range");
   params->add_flag("--json", a.json, "with --list: the registry as JSON, for tools");
   params->add_flag("--markdown", a.markdown,
-                   "the registry as the README's scenario table (markdown)");
+                   "the registry as docs/scenarios.md's table (markdown)");
   return {params, runParams};
 }
 

@@ -1,5 +1,5 @@
 // `amrtwin params`: a scenario's resolved parameters as JSON, or (--list) the parameter registry:
-// every scenario key with its unit, default and range, as text, JSON or the README's table.
+// every scenario key with its unit, default and range, as text, JSON or docs/scenarios.md's table.
 #pragma once
 
 #include "cli/command.h"

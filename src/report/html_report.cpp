@@ -5,6 +5,7 @@
 
 #include "render/scene.h"
 #include "report/plot.h"
+#include "report/run_answer.h"
 #include "report/run_writer.h"
 #include "report/summary_json.h"
 
@@ -65,7 +66,7 @@ th{background:#f2f4f7}td:first-child,td:nth-child(2),th:first-child{text-align:l
 tr.best td{background:#eefaf0}.charts,.snaps{display:grid;gap:1em}.charts{grid-template-columns:repeat(auto-fill,minmax(560px,1fr))}
 .snaps{grid-template-columns:repeat(auto-fill,minmax(300px,1fr))}figure{margin:0}img,video{width:100%;border:1px solid #ddd}.video{max-width:960px;margin:1em 0}
 figcaption{font-size:.85em;color:#555}.note{color:#555;font-size:.9em}pre{background:#f6f8fa;padding:1em;overflow:auto;font-size:.8em}
-.sat{color:#b00;font-weight:bold}.key{margin-right:1em;white-space:nowrap}.key span{display:inline-block;width:1.6em;height:.4em;margin:0 .3em .15em 0;vertical-align:middle})";
+.headline{font-size:1.05em;margin:.4em 0}.sat{color:#b00;font-weight:bold}.key{margin-right:1em;white-space:nowrap}.key span{display:inline-block;width:1.6em;height:.4em;margin:0 .3em .15em 0;vertical-align:middle})";
 
 // A name that may wrap after its '_' and ':' (a table cell narrower than "square_rounded_corners").
 std::string breakable(const std::string& name) {
@@ -170,10 +171,11 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
                        const std::vector<Figure>& comparison) {
   std::ostringstream h;
   pageHead(h, title);
-  for (const ReportSection& s : sections) {
-    const std::string headline = shiftHeadline(*s.run);
-    if (!headline.empty()) h << "<p class=\"headline\"><b>" << esc(headline) << "</b></p>\n";
-  }
+  std::vector<const ScenarioRun*> runs;
+  for (const ReportSection& s : sections) runs.push_back(s.run);
+  h << "<h2>The answer</h2>\n";
+  for (const std::string& line : runAnswer(runs).lines)
+    h << "<p class=\"headline\">" << esc(line) << "</p>\n";
   h << "<p class=\"note\">Each experiment runs the same commanded profile through the same wheel "
        "controllers and "
        "motor models into three plants: the paper's equations as written "

@@ -4,6 +4,7 @@
 
 #include "io/timeseries_csv.h"
 #include "output/output_dir.h"
+#include "report/run_answer.h"
 #include "report/summary_json.h"
 
 namespace amr {
@@ -52,8 +53,11 @@ std::string shiftHeadline(const ScenarioRun& run) {
 }
 
 std::string comparisonTable(const std::vector<ScenarioRun>& runs) {
+  std::vector<const ScenarioRun*> all;
+  for (const auto& r : runs) all.push_back(&r);
   std::string s;
-  for (const auto& r : runs) s += shiftHeadline(r);
+  for (const std::string& line : runAnswer(all).lines) s += line + "\n";
+  s += "\n";
   char buf[256];
   std::snprintf(buf, sizeof buf, "%-24s %-18s %8s %8s %9s %9s %10s %9s\n", "scenario", "backend",
                 "time_s", "peak_A", "charge_Ah", "energy_Wh", "paper_Nms", "paper_As");

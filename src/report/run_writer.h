@@ -17,11 +17,12 @@ void writeRunData(const std::vector<ScenarioRun>& runs, const OutputDir& out);
 std::string scenarioFolder(size_t scenarios, const ScenarioRun& run);
 std::string scenarioFolder(const std::vector<ScenarioRun>& runs, const ScenarioRun& run);
 
-// A plain-text table of the headline figures, for the terminal.
+// The answer (report/run_answer.h), then a plain-text table of the headline figures, for the
+// terminal.
 std::string comparisonTable(const std::vector<ScenarioRun>& runs);
 // A shift's answer in one line (missions per charge, hours to empty, Wh per mission, a mission's
 // time) from the backend to trust (contact physics, else the extended model); "" without a
-// battery and missions. At the top of the terminal table and of the report.
+// battery and missions. One of the answer's lines (report/run_answer.h).
 std::string shiftHeadline(const ScenarioRun& run);
 
 }  // namespace amr

@@ -4,7 +4,7 @@
 // reference), its choices, and what may address it: a sweep's --param (by name or a listed alias),
 // a calibration fit, a command-line flag. The scenario loader reads every key through it
 // (scenario/param_read.h), a sweep case applies its values through it, `amrtwin params --list`
-// prints it and the README's scenario table is generated from it.
+// prints it and docs/scenarios.md's table is generated from it.
 #pragma once
 
 #include <string>
@@ -72,8 +72,8 @@ std::string paramDefault(const ParamEntry& e);
 // "[min, max]" or "(min, max]" in the entry's unit, "" for none.
 std::string paramRangeText(const ParamEntry& e);
 
-// The table for a terminal (`amrtwin params --list`), as JSON (`--json`), and as the README's
-// markdown table (`--markdown`, between the README's markers).
+// The table for a terminal (`amrtwin params --list`), as JSON (`--json`), and as
+// docs/scenarios.md's markdown table (`--markdown`, between the markers in docs/scenarios.md).
 std::string paramTableText();
 std::string paramTableJson();
 std::string paramTableMarkdown();
