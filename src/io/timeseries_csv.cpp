@@ -1,6 +1,7 @@
 #include "io/timeseries_csv.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "io/csv_format.h"
@@ -32,7 +33,10 @@ class LogReader {
 }  // namespace
 
 void writeTimeseriesCsv(std::ostream& out, const std::vector<BackendResult>& results) {
-  static const char* kWheel[kWheels] = {"fl", "rl", "fr", "rr"};
+  // The drive log's names (io/drive_log.h) and its wheel order, so that one backend's columns are
+  // a log `amrtwin replay` reads as they are.
+  static const char* kWheel[kWheels] = {"fl", "fr", "rl", "rr"};
+  static const int kLogOrder[kWheels] = {kFrontLeft, kFrontRight, kRearLeft, kRearRight};
   std::string s = "t_s,cmd_v_m_s,cmd_w_rad_s";
   std::vector<LogReader> logs(results.begin(), results.end());
   // A battery can end each backend's run at its own time (its cutoff): every row of the longest
@@ -43,11 +47,16 @@ void writeTimeseriesCsv(std::ostream& out, const std::vector<BackendResult>& res
     rows = battery ? std::max(rows, logs[b].size()) : std::min(rows, logs[b].size());
     std::string p = results[b].backend;
     std::replace(p.begin(), p.end(), ':', '_');
-    for (const char* c : {"x_m", "y_m", "theta_rad", "v_m_s", "w_rad_s"}) s += "," + p + "." + c;
-    for (const char* q : {"wheel_speed_rad_s", "torque_Nm", "current_A", "voltage_V"})
-      for (const char* w : kWheel) s += "," + p + "." + q + "_" + w;
-    s += "," + p + ".battery_current_A," + p + ".charge_drawn_Ah," + p + ".energy_drawn_Wh";
-    if (battery) s += "," + p + ".soc," + p + ".battery_voltage_V";
+    for (const char* c : {"x_m", "y_m", "yaw_rad", "vx_m_s", "yaw_rate_rad_s"})
+      s += "," + p + "." + c;
+    for (const char* q : {"wheel_%s_rad_s", "torque_%s_Nm", "current_%s_A", "voltage_%s_V"})
+      for (const char* w : kWheel) {
+        char name[32];
+        std::snprintf(name, sizeof name, q, w);
+        s += "," + p + "." + name;
+      }
+    s += "," + p + ".battery_A," + p + ".charge_drawn_Ah," + p + ".energy_drawn_Wh";
+    if (battery) s += "," + p + ".soc," + p + ".battery_V";
   }
   const size_t cells = 5 + 4 * kWheels + 3 + (battery ? 2 : 0);  // a backend's columns
   out << s << "\n";
@@ -70,7 +79,7 @@ void writeTimeseriesCsv(std::ostream& out, const std::vector<BackendResult>& res
       for (double x : {r->pose.x_m, r->pose.y_m, r->pose.theta_rad, r->v_m_s, r->w_rad_s})
         appendNumber(line, x);
       for (const auto* arr : {&r->wheel_speed_rad_s, &r->torque_Nm, &r->current_A, &r->voltage_V})
-        for (double x : *arr) appendNumber(line, x);
+        for (int w : kLogOrder) appendNumber(line, (*arr)[w]);
       for (double x : {r->battery_current_A, r->charge_drawn_Ah, r->energy_drawn_Wh})
         appendNumber(line, x);
       if (battery)

@@ -1,4 +1,5 @@
-// timeseries.csv: the decimated log of every backend, side by side on one time axis.
+// timeseries.csv: the decimated log of every backend, side by side on one time axis, each backend's
+// columns named "<backend>.<name>" with the drive log's names and wheel order (io/drive_log.h).
 #pragma once
 
 #include <ostream>
