@@ -53,8 +53,8 @@ std::string hex(std::uint64_t h) {
 // targets (m·dv_y/dt, skid_solution.h's lateral_dt_s): on this square's straights and in-place
 // turns it is zero but for rounding, the physics charge moving by 7e-18 (...088150840 →
 // ...088150766 Ah); the analytic backends' are unchanged.
-// Changed from 225527600aa38ced by timeseries.csv's column names and wheel order, now the drive
-// log's (yaw_rad, yaw_rate_rad_s, wheel_fl_rad_s, ... in fl, fr, rl, rr): the figures are unchanged.
+// Changed from 225527600aa38ced by timeseries.csv's column names and wheel order, now the
+// drive log's (yaw_rad, yaw_rate_rad_s, wheel_fl_rad_s, ... in fl, fr, rl, rr); figures unchanged.
 constexpr const char* kGoldenHash = "ed3bfd1daa969fe1";
 }  // namespace
 
