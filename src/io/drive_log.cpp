@@ -124,6 +124,38 @@ std::string canonicalList() {
   return s;
 }
 
+// A run's timeseries.csv (io/timeseries_csv.h) holds each backend's columns as
+// "<backend>.<canonical name>" beside t_s and the commands. With one backend it is a drive log:
+// the prefix is taken off the names (true), and the columns a log does not have (the motors'
+// torques, the charge and energy drawn, the state of charge) are ignored. Several backends are
+// refused: which one is the robot is the user's choice (`amrtwin run --backend`, or --columns).
+const std::array<const char*, 4> kRunOnlyColumns = {"torque_", "charge_drawn_Ah", "energy_drawn_Wh",
+                                                    "soc"};
+bool isRunOnlyColumn(const std::string& name) {
+  for (const char* c : kRunOnlyColumns)
+    if (name.rfind(c, 0) == 0) return true;
+  return false;
+}
+bool takeRunPrefix(std::vector<std::string>& names, const std::string& path) {
+  std::string prefix;
+  for (const std::string& n : names) {
+    const size_t dot = n.find('.');
+    if (dot == std::string::npos) continue;
+    const std::string p = n.substr(0, dot + 1);
+    if (prefix.empty()) prefix = p;
+    if (p != prefix)
+      throw InputError({path, 1, n},
+                       "one backend's columns (a run of one backend: `amrtwin run --backend "
+                       "physics --tracking off`; or --columns NAME=HEADER)",
+                       "columns of " + prefix.substr(0, prefix.size() - 1) + " and " +
+                           p.substr(0, p.size() - 1));
+  }
+  if (prefix.empty()) return false;
+  for (std::string& n : names)
+    if (n.rfind(prefix, 0) == 0) n.erase(0, prefix.size());
+  return true;
+}
+
 bool isWheelSpeed(int c) { return c >= kWheelL && c <= kCmdR; }
 bool isCurrent(int c) { return (c >= kCurL && c <= kCurRR) || c == kBattA; }
 
@@ -290,6 +322,7 @@ class Reader {
       if (e == std::string::npos) break;
       b = e + 1;
     }
+    const bool run_log = o_.columns.empty() && takeRunPrefix(names, path_);
     for (const std::string& h : names) {
       const InputLocation where{path_, 1, h};
       std::optional<int> c;
@@ -297,7 +330,7 @@ class Reader {
         c = canonical(m->second);
       else if (!o_.columns.count(h))  // a canonical name another header was mapped onto is not
         c = canonical(h);             // taken twice
-      if (!c && o_.columns.empty())
+      if (!c && o_.columns.empty() && !(run_log && isRunOnlyColumn(h)))
         throw InputError(where,
                          "a canonical column name (" + canonicalList() +
                              "), or --columns NAME=HEADER to map another log's headers",
