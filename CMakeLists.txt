@@ -259,6 +259,14 @@ target_link_libraries(amrtwin_bench_replay PRIVATE amrtwin_replay)
 target_compile_definitions(amrtwin_bench_replay PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_executable(amrtwin_bench_physics tests/bench/bench_physics.cpp)
 target_link_libraries(amrtwin_bench_physics PRIVATE amrtwin_io amrtwin_run PkgConfig::BULLET)
+# The benchmark against MuJoCo (Debian's libmujoco-dev): optional, never needed to build or test.
+option(AMRTWIN_BENCH_MUJOCO "build amrtwin_bench_mujoco (tools/bench_mujoco.sh)" OFF)
+if(AMRTWIN_BENCH_MUJOCO)
+  find_package(mujoco REQUIRED)
+  add_executable(amrtwin_bench_mujoco tests/bench/bench_mujoco.cpp tests/bench/mujoco_plant.cpp)
+  target_link_libraries(amrtwin_bench_mujoco PRIVATE amrtwin_io amrtwin_run PkgConfig::BULLET
+                                                     mujoco::mujoco)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)
