@@ -152,7 +152,8 @@ if(AMRTWIN_PICTURES)
     src/render/png_writer.cpp
     src/render/bitmap_text.cpp
     src/render/scale_bar.cpp
-    src/render/robot_triangles.cpp)
+    src/render/robot_triangles.cpp
+    src/render/mesh_decimation.cpp)
   target_link_libraries(amrtwin_render PUBLIC amrtwin_core amrtwin_mesh PRIVATE PkgConfig::OSMESA PNG::PNG)
   # Videos: FFmpeg's libraries encode the rendered frames (H.264 in MP4, else VP9 in WebM).
   pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)

@@ -80,6 +80,7 @@ if(AMRTWIN_PICTURES)
                                        render/test_camera_framing.cpp report/test_ledger_table.cpp
                                        render/test_bitmap_text.cpp render/test_scale_bar.cpp
                                        render/test_robot_triangles.cpp
+                                       render/test_mesh_decimation.cpp
                                        video/test_run_video.cpp)
   target_link_libraries(amrtwin_tests PRIVATE PkgConfig::LIBAV)  # video/decoded_video.h
   catch_discover_tests(amrtwin_tests EXTRA_ARGS --warn NoTests)
@@ -96,6 +97,14 @@ add_test(NAME cli.bad_input_ranges COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/c
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.init COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/init.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+# Issue 31 item 7: the Husky, Jackal and Pioneer 3-AT through init and run without a warning, model
+# and physics within 5 % in charge. Registered, DISABLED until items 2-5 (pivot planning, the slide
+# in the model's pose, the speed loops, the saturation verdicts) are merged; the lead enables it by
+# removing DISABLED TRUE. Until then by hand: bash tests/cli/third_party_robots.sh build/amrtwin .
+add_test(NAME cli.third_party_robots
+         COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/third_party_robots.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.third_party_robots PROPERTIES LABELS third_party TIMEOUT 300 DISABLED TRUE)
 add_test(NAME cli.work_bounds COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/work_bounds.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 if(AMRTWIN_PICTURES)  # these check the pictures too

@@ -1,6 +1,8 @@
 #include "cli/vehicle_command.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -9,6 +11,7 @@
 
 #include "common/input_error.h"
 #include "common/interrupt.h"
+#include "io/battery_loader.h"
 #include "scenario/scenario.h"
 #include "vehicle/mqtt_client.h"
 #include "vehicle/vehicle.h"
@@ -56,9 +59,46 @@ double wallSeconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// The scenario's `battery:` line, 0 when it has none.
+int batteryLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.rfind("battery:", 0) == 0) return n;
+  return 0;
+}
+
+// A vehicle reports batteryCharge and batteryVoltage: from a battery model, never from the ideal
+// bus (100 % for ever). Refused, naming the presets whose mid-charge voltage is nearest the
+// scenario's supply.
+void requireBattery(const Scenario& sc, const std::string& path) {
+  if (!sc.run.battery.model.ideal) return;
+  const double supply_V = sc.run.driver.supply_V;
+  std::vector<std::pair<double, std::string>> by_gap;
+  for (const std::string& n : batteryPresetNames()) {
+    const BatteryParams b = loadBatteryFile(batteryPresetPath(n));
+    char what[160];
+    std::snprintf(what, sizeof what, "%s (%.3g V at half charge, %.3g Ah)", n.c_str(), b.ocv(0.5),
+                  b.capacity_Ah);
+    by_gap.emplace_back(std::abs(b.ocv(0.5) - supply_V), what);
+  }
+  std::sort(by_gap.begin(), by_gap.end());
+  std::string presets;
+  for (const auto& [gap, what] : by_gap) presets += (presets.empty() ? "" : ", ") + what;
+  char supply[32];
+  std::snprintf(supply, sizeof supply, "%.3g V", supply_V);
+  throw InputError({path, batteryLine(path), "battery"},
+                   "a battery model: the vehicle's batteryCharge and batteryVoltage come from it. "
+                   "Add `battery: {preset: NAME}` (nearest the " +
+                       std::string(supply) + " supply first: " + presets +
+                       ") or battery.file (urdf/batteries/*.yaml document one)",
+                   "an ideal bus (batteryCharge 100 % for ever)");
+}
+
 int runVehicle(const std::string&) {
   const VehicleArgs& a = args;
   const Scenario sc = loadScenario(a.scenario);
+  requireBattery(sc, a.scenario);
   const BrokerAddress broker = parseBrokerUrl(a.broker);
   MqttOptions mqtt;
   if (const char* u = std::getenv(kUserEnv)) mqtt.username = u;
@@ -85,7 +125,7 @@ int runVehicle(const std::string&) {
     Vehicle& v = *u.vehicle;
     mqtt.client_id = "amrtwin-" + opt.manufacturer + "-" + opt.serial;
     mqtt.will_topic = v.topic("connection");
-    mqtt.will_payload = v.connectionMessage("CONNECTIONBROKEN").dump();
+    mqtt.will_payload = [&v](bool retry) { return v.connectionWill(retry).dump(); };
     const std::string prefix = v.topic("");
     u.client = std::make_unique<MqttClient>(
         broker, mqtt, std::vector<std::string>{v.topic("order"), v.topic("instantActions")},

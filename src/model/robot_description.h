@@ -65,12 +65,21 @@ struct JointDesc {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // in the child frame
 };
 
+// A URDF <transmission> (ROS's): the joints it drives and the actuators that drive them, as the
+// file names them. One actuator on two joints is a chain or belt; one each, a motor a joint.
+struct TransmissionDesc {
+  std::string name;
+  int line = 0;  // in the URDF
+  std::vector<std::string> joints, actuators;
+};
+
 struct RobotDescription {
   std::string name;
   std::string source;  // the file it came from
   std::string root_link;
   std::vector<LinkDesc> links;
   std::vector<JointDesc> joints;
+  std::vector<TransmissionDesc> transmissions;  // as the file gives them; not used by the runs
   // What loading changed or assumed, in words, for the terminal and the summary: `notes` what
   // was rewritten (xacro leftovers resolved, links merged, shapes replaced), `assumptions` the
   // defaults used for values the file does not give, `warnings` what looks wrong but was loaded.

@@ -133,13 +133,17 @@ RobotModel buildRobotModel(const RobotDescription& d) {
                      "four wheels at the corners of a rectangle, within " +
                          showNumber(kWheelLayoutTolerance_m) + " m (one track, one wheelbase)",
                      "corners " + showNumber(spread) + " m off");
-  // All four wheels on the floor: the centre of mass over the wheel footprint.
-  const Eigen::Vector3d c = m.com_B_m;
+  // All four wheels on the floor: the centre of mass over the wheel footprint, the rectangle of
+  // the wheel centres about their midpoint (a base frame need not sit there: at the rear axle,
+  // say).
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  for (const WheelInfo& w : W) mid += w.p_B_m / kWheels;
+  const Eigen::Vector3d c = m.com_B_m - mid;
   if (std::abs(c.x()) > m.halfWheelbase() || std::abs(c.y()) > m.halfTrack())
     throw InputError({src, 0, ""},
                      "the centre of mass inside the wheel footprint (+-" +
                          showNumber(m.halfWheelbase()) + ", +-" + showNumber(m.halfTrack()) +
-                         " m): outside it the robot tips over",
+                         " m about the wheel centres' midpoint): outside it the robot tips over",
                      "(" + showNumber(c.x()) + ", " + showNumber(c.y()) + ") m");
   m.warnings = robotWarnings(m);
   return m;

@@ -202,6 +202,7 @@ RobotDescription canonicalRobot(const RobotDescription& raw,
   out.notes = raw.notes;
   out.assumptions = raw.assumptions;
   out.warnings = raw.warnings;
+  out.transmissions = raw.transmissions;
 
   // Joints held fixed: movable ones that are not wheels, and prismatic/floating/planar ones.
   for (const auto& j : raw.joints)

@@ -193,13 +193,15 @@ void OffscreenRenderer::render(const Scene& scene, const Camera& cam, Image& img
     TriangleBatch& batch = impl_->batch;
     batch.clear();
     for (const RobotPose& r : scene.robots)
-      appendRobot(batch, *scene.robot, r, impl_->meshes, nullptr, scene.circle_segments);
+      appendRobot(batch, *scene.robot, r, impl_->meshes, nullptr, scene.circle_segments,
+                  scene.mesh_triangles);
     drawBatch(batch);
     // Ghosts after the solids, blended over them and the floor, hiding nothing behind them.
     batch.clear();
     for (const GhostRobot& g : scene.ghosts) {
       const Eigen::Vector4d tint(g.rgb[0], g.rgb[1], g.rgb[2], g.opacity);
-      appendRobot(batch, *scene.robot, g.pose, impl_->meshes, &tint, scene.circle_segments);
+      appendRobot(batch, *scene.robot, g.pose, impl_->meshes, &tint, scene.circle_segments,
+                  scene.mesh_triangles);
     }
     glEnable(GL_BLEND);
     // "Over" on premultiplied colours: a ghost of opacity a over the layer (c, A) gives

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/angles.h"
+#include "render/mesh_decimation.h"
 
 namespace amr {
 namespace {
@@ -163,9 +164,13 @@ void TriangleBatch::clear() {
   mesh_index.clear();
 }
 
-const TriangleMesh& MeshCache::get(const std::string& path) {
-  auto it = meshes_.find(path);
-  if (it == meshes_.end()) it = meshes_.emplace(path, loadMesh(path)).first;
+const TriangleMesh& MeshCache::get(const std::string& path, std::size_t triangle_budget) {
+  const auto key = std::make_pair(path, triangle_budget);
+  auto it = meshes_.find(key);
+  if (it == meshes_.end()) {
+    TriangleMesh m = triangle_budget ? decimatedMesh(get(path), triangle_budget) : loadMesh(path);
+    it = meshes_.emplace(key, std::move(m)).first;
+  }
   return it->second;
 }
 
@@ -182,7 +187,8 @@ const std::vector<Eigen::Vector2d>& unitCircle() {
 }
 
 void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose& pose,
-                 MeshCache& meshes, const Eigen::Vector4d* tint, int circle_segments) {
+                 MeshCache& meshes, const Eigen::Vector4d* tint, int circle_segments,
+                 std::size_t mesh_triangles) {
   if (circle_segments <= 0 || kCircleSegments % circle_segments)
     throw std::invalid_argument("a circle of " + std::to_string(circle_segments) +
                                 " segments: not a divisor of " + std::to_string(kCircleSegments));
@@ -214,7 +220,7 @@ void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose&
           sphere(s, shape.radius_m, circle);
           break;
         case ShapeType::Mesh:
-          mesh(s, meshes.get(shape.mesh_file), shape.mesh_scale);
+          mesh(s, meshes.get(shape.mesh_file, mesh_triangles), shape.mesh_scale);
           break;
       }
     }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/scene.h"
@@ -25,22 +26,24 @@ struct TriangleBatch {
   std::size_t vertices() const { return xyz.size() / 3; }
 };
 
-// Mesh files read once, on first use.
+// Mesh files read once, on first use, and each decimated copy made once (render/mesh_decimation.h).
 class MeshCache {
  public:
-  const TriangleMesh& get(const std::string& path);
+  // The file's mesh; with a budget > 0 its copy of at most that many triangles.
+  const TriangleMesh& get(const std::string& path, std::size_t triangle_budget = 0);
 
  private:
-  std::map<std::string, TriangleMesh> meshes_;
+  std::map<std::pair<std::string, std::size_t>, TriangleMesh> meshes_;
 };
 
 // cos and sin of 2π·i/kCircleSegments, i = 0 … kCircleSegments (the last is the first again).
 const std::vector<Eigen::Vector2d>& unitCircle();
 
 // Appends every visual of `robot` at `pose`: in its visuals' colours, or a ghost's with every
-// shape in `tint` (RGBA). Circles get `circle_segments` segments, a divisor of kCircleSegments.
+// shape in `tint` (RGBA). Circles get `circle_segments` segments, a divisor of kCircleSegments;
+// each mesh at most `mesh_triangles` triangles (0: as its file has them).
 void appendRobot(TriangleBatch& batch, const RobotModel& robot, const RobotPose& pose,
                  MeshCache& meshes, const Eigen::Vector4d* tint = nullptr,
-                 int circle_segments = kCircleSegments);
+                 int circle_segments = kCircleSegments, std::size_t mesh_triangles = 0);
 
 }  // namespace amr

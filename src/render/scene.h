@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,9 @@ struct Scene {
   // The robots' circles (wheels, spheres) in this many segments, a divisor of kCircleSegments:
   // fewer where a robot is small in the picture.
   int circle_segments = kCircleSegments;
+  // Each mesh visual drawn from a copy of at most this many triangles (render/mesh_decimation.h),
+  // 0: as its file has them. A robot a few dozen pixels across shows no more.
+  std::size_t mesh_triangles = 0;
 };
 
 }  // namespace amr

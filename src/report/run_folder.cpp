@@ -1,9 +1,12 @@
 #include "report/run_folder.h"
 
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -19,6 +22,10 @@
 #include "report/run_video.h"
 
 namespace amr {
+namespace {
+// The terminal's frame count is redrawn every this many frames (a second of video) and at the end.
+constexpr long kFramesShownEvery = kVideoFps;
+}  // namespace
 
 struct RunFolderWriter::Impl {
   OutputDir out;
@@ -37,6 +44,12 @@ struct RunFolderWriter::Impl {
   bool closing = false;
   std::exception_ptr failure;
   std::vector<std::thread> drawers;
+  // Frames encoded so far by every drawer, of frames_total once the last video is queued; shown
+  // on a terminal as they go once only the videos are left ("videos: 120 / 471 frames").
+  std::atomic<long> frames_done{0};
+  long frames_total = 0;
+  std::atomic<bool> show_frames{false};
+  std::mutex print_lock;
 
   Impl(const OutputTarget& t, const PictureOverrides& p, size_t n, std::FILE* f)
       : out(t), pic(p), scenarios(n), progress(f), videos(n) {
@@ -49,8 +62,16 @@ struct RunFolderWriter::Impl {
   void drawVideo(size_t i) {
     if constexpr (kPicturesBuilt) {  // else never queued; and writeRunVideo is not linked
       const std::string dir = scenarioFolder(scenarios, runs[i]);
-      videos[i] = writeRunVideo(runs[i], options[i], out.path(dir + "video"), dir + "video/");
+      videos[i] = writeRunVideo(runs[i], options[i], out.path(dir + "video"), dir + "video/",
+                                [this] { frameDone(); });
     }
+  }
+  void frameDone() {
+    const long done = ++frames_done;
+    if (!show_frames || (done % kFramesShownEvery != 0 && done != frames_total)) return;
+    const std::lock_guard<std::mutex> hold(print_lock);
+    std::fprintf(progress, "\rvideos: %ld / %ld frames", done, frames_total);
+    std::fflush(progress);
   }
   // Draws queued videos until none is left (`wait`: until closing).
   void drawQueued(bool wait) {
@@ -142,9 +163,21 @@ void RunFolderWriter::Impl::writePictures() {
       comparison = writeComparisonCharts(runs, out.path("charts"));
       for (auto& f : comparison) f.file = "charts/" + f.file;
     }
-    if (progress && drawsVideos()) std::fprintf(progress, "videos: finishing\n");
+    if (progress && drawsVideos()) {
+      for (size_t i = 0; i < runs.size(); ++i)
+        if (options[i].video) frames_total += videoPlan(runs[i], options[i]).frames;
+      if (::isatty(::fileno(progress))) {
+        const std::lock_guard<std::mutex> hold(print_lock);
+        std::fprintf(progress, "videos: %ld / %ld frames", frames_done.load(), frames_total);
+        std::fflush(progress);
+        show_frames = true;
+      } else {
+        std::fprintf(progress, "videos: finishing (%ld frames)\n", frames_total);
+      }
+    }
     drawQueued(false);
     stopDrawers();
+    if (show_frames) std::fprintf(progress, "\n");
     if (failure) std::rethrow_exception(failure);
     for (size_t i = 0; i < runs.size(); ++i) {
       ReportSection& s = sections[i];

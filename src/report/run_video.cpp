@@ -13,6 +13,7 @@
 #include "render/offscreen_renderer.h"
 #include "report/log_playback.h"
 #include "report/run_scene.h"
+#include "urdf/mesh_loader.h"
 #include "video/video_encoder.h"
 
 namespace amr {
@@ -131,6 +132,28 @@ void paste(const Image& part, Image& img, int x0, int y0) {
                 &img.rgb[(static_cast<size_t>(y0 + y) * img.width + x0) * 3]);
 }
 
+// What the caption says of the robot's meshes when the video drew lighter copies of them.
+std::string meshNote(const RobotModel& robot) {
+  std::size_t meshes = 0, lighter = 0, file_triangles = 0, drawn = 0;
+  for (const LinkDesc& l : robot.description.links)
+    for (const Shape& shape : l.visuals) {
+      if (shape.type != ShapeType::Mesh) continue;
+      const std::size_t n = loadMesh(shape.mesh_file).positions.size() / 3;
+      ++meshes;
+      file_triangles += n;
+      drawn += std::min(n, kVideoMeshTriangles);
+      lighter += n > kVideoMeshTriangles;
+    }
+  if (lighter == 0) return "";
+  char b[256];
+  std::snprintf(
+      b, sizeof b,
+      "; %zu of the robot's %zu meshes drawn from copies of at most %zu triangles (vertex "
+      "clustering): at most %zu triangles a robot for its files' %zu",
+      lighter, meshes, kVideoMeshTriangles, drawn, file_triangles);
+  return b;
+}
+
 }  // namespace
 
 VideoPlan videoPlan(const ScenarioRun& run, const PictureOptions& opt) {
@@ -145,11 +168,12 @@ VideoPlan videoPlan(const ScenarioRun& run, const PictureOptions& opt) {
 }
 
 VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, const std::string& dir,
-                          const std::string& rel) {
+                          const std::string& rel, const std::function<void()>& frame_done) {
   const VideoPlan plan = videoPlan(run, opt);
   RunScene rs = runScene(run);
   Scene& scene = rs.scene;
   scene.circle_segments = kVideoCircleSegments;
+  scene.mesh_triangles = kVideoMeshTriangles;
   scene.paths.resize(1);  // the commanded path: the driven ones would show where a robot goes
   scene.paths[0].points_m = decimated(scene.paths[0].points_m);
   const double chase_m =
@@ -215,6 +239,7 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, con
              strip(*solid.rowAt(t), battery, plan.speed), kStripTextScale, kTextRgb);
     video.add(frame);
     if (k == plan.frames / 2) writePng(frame, dir + "/poster.png");
+    if (frame_done) frame_done();
   }
   video.finish();
 
@@ -224,7 +249,7 @@ VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, con
                 "The run at %s: from above and following the robot; %s solid, the other backends "
                 "as ghosts in their colours, the commanded path in grey",
                 pace, shown.backend.c_str());
-  return {rel + name, rel + "poster.png", videoFormat().mime, caption};
+  return {rel + name, rel + "poster.png", videoFormat().mime, caption + meshNote(*scene.robot)};
 }
 
 }  // namespace amr

@@ -4,6 +4,8 @@
 // with the time, speed, battery current and state of charge of the solid robot.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 
 #include "render/camera.h"
@@ -37,8 +39,17 @@ struct VideoFigure {
   std::string caption;
 };
 
+// Each mesh visual of the robot is drawn in the video from a copy of at most this many triangles
+// (render/mesh_decimation.h): a robot is at most ~150 px across in the chase view, where a copy
+// this size keeps its outline to a pixel or two, and the frame costs about what the default
+// robot's does (a Husky's 36 000 file triangles a copy took 73 ms a frame, 50 times the default
+// robot's; docs/own_robot.md, "Videos of mesh robots", measures it).
+constexpr std::size_t kVideoMeshTriangles = 150;
+
 // Writes `dir`/run.<mp4|webm> and `dir`/poster.png; `rel` prefixes the returned paths.
+// `frame_done` (if set) is called after each frame is encoded, from the drawing thread.
 VideoFigure writeRunVideo(const ScenarioRun& run, const PictureOptions& opt, const std::string& dir,
-                          const std::string& rel);
+                          const std::string& rel,
+                          const std::function<void()>& frame_done = nullptr);
 
 }  // namespace amr

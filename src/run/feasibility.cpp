@@ -55,7 +55,13 @@ struct Checker {
   }
 };
 
-// The physics run at scale s: its first warning's kind, "" when it did what was asked.
+void setScale(const Scenario& sc, double s, Feasibility& f) {
+  f.max_scale = s;
+  f.limits_at_max = scaled(sc.limits, s);
+}
+
+}  // namespace
+
 std::string physicsFailure(const Scenario& sc, double s, bool& saturated) {
   RunConfig cfg;
   saturated = false;
@@ -65,14 +71,14 @@ std::string physicsFailure(const Scenario& sc, double s, bool& saturated) {
   return r.warnings.empty() ? "" : r.warnings.front().kind;
 }
 
-void setScale(const Scenario& sc, double s, Feasibility& f) {
-  f.max_scale = s;
-  f.limits_at_max = scaled(sc.limits, s);
+Feasibility findFeasibility(const Scenario& sc, double cap, const std::string& cap_reason) {
+  Feasibility f = modelFeasibility(sc, cap, cap_reason);
+  if (f.max_scale > 0)
+    f.physics_failure = physicsFailure(sc, f.max_scale, f.physics_saturates_at_max);
+  return f;
 }
 
-}  // namespace
-
-Feasibility findFeasibility(const Scenario& sc, double cap, const std::string& cap_reason) {
+Feasibility modelFeasibility(const Scenario& sc, double cap, const std::string& cap_reason) {
   const Checker check{sc, cap, cap_reason};
   Feasibility f;
   f.saturates_as_given = !check.failure(1.0).empty();
@@ -92,7 +98,6 @@ Feasibility findFeasibility(const Scenario& sc, double cap, const std::string& c
     f.bound_by = check.failure(hi);
   }
   setScale(sc, lo, f);
-  f.physics_failure = physicsFailure(sc, lo, f.physics_saturates_at_max);
   return f;
 }
 

@@ -39,6 +39,13 @@ constexpr int kBisections = 12;  // s to 0.1 % of the range
 // The scales at and above `cap` fail with `cap_reason` (a saturated skidpad circle).
 Feasibility findFeasibility(const Scenario& sc, double cap = kMaxScale * 2,
                             const std::string& cap_reason = "");
+// The same search on the model's checks alone, without the physics run at max_scale
+// (physics_failure stays ""): what `init` sizes a scenario by, a fraction of a second.
+Feasibility modelFeasibility(const Scenario& sc, double cap = kMaxScale * 2,
+                             const std::string& cap_reason = "");
+// The physics run of the route at scale s: its first warning's kind, "" when it did what was
+// asked; `saturated`: a motor reached a limit.
+std::string physicsFailure(const Scenario& sc, double s, bool& saturated);
 
 // Physics descent: each step down multiplies s by kPhysicsStep until a physics run of the route
 // has no warning, then kPhysicsBisections bisections between that and the last that failed; the

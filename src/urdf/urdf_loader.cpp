@@ -349,6 +349,22 @@ void readGazebo(const TiXmlElement* robot, const XmlChecker& check, RobotDescrip
                       "<contact> or the scenario");
 }
 
+// Every <transmission>'s <joint name> and <actuator name> (ROS's transmission_interface format).
+std::vector<TransmissionDesc> readTransmissions(const TiXmlElement* robot) {
+  std::vector<TransmissionDesc> out;
+  for (const TiXmlElement* t = robot->FirstChildElement("transmission"); t;
+       t = t->NextSiblingElement("transmission")) {
+    TransmissionDesc td;
+    td.name = t->Attribute("name") ? t->Attribute("name") : "";
+    td.line = t->Row();
+    for (const auto& [tag, names] : {std::pair{"joint", &td.joints}, {"actuator", &td.actuators}})
+      for (const TiXmlElement* e = t->FirstChildElement(tag); e; e = e->NextSiblingElement(tag))
+        if (const char* n = e->Attribute("name")) names->push_back(n);
+    out.push_back(td);
+  }
+  return out;
+}
+
 std::string issueText(const MeshIssue& m) {
   return "line " + std::to_string(m.line) + ": '" + m.file + "': " + m.why;
 }
@@ -507,6 +523,7 @@ RobotDescription loadUrdf(const std::string& raw_xml, const std::string& source,
     }
     d.joints.push_back(jd);
   }
+  d.transmissions = readTransmissions(robot);
   try {
     return canonicalRobot(d, options.wheel_joints);
   } catch (const InputError& e) {

@@ -32,7 +32,8 @@ struct MqttClient::Impl {
   MessageHandler on_message;
   ConnectHandler on_connect;
   mosquitto* m = nullptr;
-  bool connected = false, connecting = false, closing = false;
+  bool connected = false, connecting = false, closing = false, lost = false;
+  bool will_pending = false;  // a will set for an attempt the broker has not accepted yet
   double backoff_s = 0;
   Clock::time_point next_try;
 
@@ -42,6 +43,15 @@ struct MqttClient::Impl {
     next_try = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                   std::chrono::duration<double>(backoff_s));
     backoff_s = std::min(2 * backoff_s, opt.max_backoff_s);
+  }
+  // The will for the connection about to be made.
+  void setWill() {
+    if (opt.will_topic.empty()) return;
+    const std::string payload = opt.will_payload ? opt.will_payload(will_pending) : "";
+    will_pending = true;
+    if (mosquitto_will_set(m, opt.will_topic.c_str(), static_cast<int>(payload.size()),
+                           payload.data(), 1, true) != MOSQ_ERR_SUCCESS)
+      throw MqttError("libmosquitto refused the last will");
   }
 };
 
@@ -85,10 +95,7 @@ MqttClient::MqttClient(const BrokerAddress& broker, const MqttOptions& opt,
   s.on_connect = std::move(on_connect);
   s.m = mosquitto_new(opt.client_id.c_str(), true, &s);
   if (!s.m) throw MqttError("libmosquitto could not make a client");
-  if (!opt.will_topic.empty() &&
-      mosquitto_will_set(s.m, opt.will_topic.c_str(), static_cast<int>(opt.will_payload.size()),
-                         opt.will_payload.data(), 1, true) != MOSQ_ERR_SUCCESS)
-    throw MqttError("libmosquitto refused the last will");
+  s.setWill();
   if (!opt.username.empty() &&
       mosquitto_username_pw_set(s.m, opt.username.c_str(),
                                 opt.password.empty() ? nullptr : opt.password.c_str()) !=
@@ -109,14 +116,22 @@ MqttClient::MqttClient(const BrokerAddress& broker, const MqttOptions& opt,
       return;
     }
     c.connected = true;
+    c.will_pending = false;
     c.backoff_s = c.opt.first_backoff_s;
+    if (c.lost)
+      std::fprintf(stderr, "amrtwin vehicle %s: broker %s:%d: reconnected\n",
+                   c.opt.client_id.c_str(), c.broker.host.c_str(), c.broker.port);
+    c.lost = false;
     for (const std::string& t : c.subscriptions) mosquitto_subscribe(m, nullptr, t.c_str(), 1);
     if (c.on_connect) c.on_connect();
   });
   mosquitto_disconnect_callback_set(s.m, [](mosquitto*, void* self, int rc) {
     Impl& c = *static_cast<Impl*>(self);
     c.connected = false;
-    if (!c.closing && rc != 0) c.failed("connection lost");
+    if (!c.closing && rc != 0) {
+      c.lost = true;
+      c.failed("connection lost");
+    }
   });
   mosquitto_message_callback_set(s.m, [](mosquitto*, void* self, const mosquitto_message* msg) {
     Impl& c = *static_cast<Impl*>(self);
@@ -160,6 +175,8 @@ void MqttClient::loop(int timeout_ms) {
       std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
       return;
     }
+    s.lost = true;
+    s.setWill();
     const int rc = mosquitto_reconnect(s.m);
     if (rc != MOSQ_ERR_SUCCESS) {
       s.failed(reason(rc));

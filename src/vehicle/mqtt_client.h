@@ -1,5 +1,6 @@
 // An MQTT client for the vehicle, over libmosquitto (the only file that includes it): connects with
-// bounded retries and exponential back-off, reconnects the same way when the broker goes away,
+// bounded retries and exponential back-off, reconnects the same way when the broker goes away
+// (saying "reconnected" on stderr when it is back), sets the last will afresh for each connection,
 // subscribes again and tells its owner (who then announces itself again), publishes at QoS 1.
 // Single-threaded: the owner calls loop() between its own work. No type of libmosquitto crosses
 // this header.
@@ -29,7 +30,12 @@ struct MqttOptions {
   std::string client_id;
   std::string username, password;  // empty: none
   std::string cafile;              // TLS: the CA certificate file; mqtts:// or a cafile turns it on
-  std::string will_topic, will_payload;
+  // The last will: its topic, and its payload made anew before each connection attempt (the
+  // first and every reconnection), so that it carries that connection's timestamp and headerId.
+  // `retry`: the attempt before this one was never accepted, so its will never reached a broker
+  // (the owner keeps that headerId and only stamps the time anew).
+  std::string will_topic;
+  std::function<std::string(bool retry)> will_payload;
   int keepalive_s = 10;      // the broker sends the will after 1.5 times this without a word
   int connect_attempts = 5;  // the first connection: this many tries, then MqttError
   double first_backoff_s = 0.25, max_backoff_s = 8;  // doubled from the first after each failure

@@ -415,7 +415,9 @@ bool Vehicle::standingForActions() const {
 }
 
 bool Vehicle::newBaseRequest() const {
-  if (cancelled_ || released() >= nodes_.size()) return false;  // no horizon to release
+  // No horizon to release; or paused: the robot stands where the pause stopped it, not at the
+  // base's end, and a new base would not move it.
+  if (cancelled_ || paused_ || released() >= nodes_.size()) return false;
   const double left_s = std::max(twin_.plan().duration() - twin_.planTime(), 0.0);
   return !braking_ && left_s / opt_.time_scale <= kNewBaseLead_s;
 }

@@ -19,7 +19,8 @@
 //    actionSchedule): the robot stands for the HARD and SOFT ones, NONE ones run on while it
 //    drives; an edge's actions run from leaving its start node until reaching its end node. A
 //    pause pauses the running ones (PAUSED) and a resume goes on with what is left of them.
-//  - newBaseRequest: the base ends within kNewBaseLead_s (wall) and the order has a horizon.
+//  - newBaseRequest: the base ends within kNewBaseLead_s (wall), the order has a horizon and the
+//    vehicle is not paused.
 //  - Instant actions: cancelOrder (the robot brakes at the limits; the order's unfinished actions
 //    FAILED; noOrderToCancel without one), startPause/stopPause (brake; drive on from where it
 //    stopped), startCharging/stopCharging (only at rest, with a battery model; the charger's
@@ -81,6 +82,9 @@ class Vehicle {
   // After (re)connecting: factsheet and state now (connection ONLINE is the client's).
   void announce();
   nlohmann::json connectionMessage(const std::string& state);  // ONLINE, OFFLINE, ...
+  // The last will (CONNECTIONBROKEN) for a connection about to be made: a headerId of its own,
+  // or, for a `retry` of an attempt that was never accepted, that attempt's; the time now.
+  nlohmann::json connectionWill(bool retry);
   std::vector<OutMessage> takeOutbox();
   // Notes for the terminal since the last call: a blocking action type the scenario gives no
   // time (once a type), as `amrtwin run` notes it.
@@ -138,6 +142,7 @@ class Vehicle {
   double wallTime() const { return twin_.time() / opt_.time_scale; }
   std::string stamp();  // header fields' timestamp now
   nlohmann::json header(const std::string& topic);
+  nlohmann::json header(long long id);
   void publish(const std::string& name, const nlohmann::json& body, bool retain = false);
   void publishState();
   nlohmann::json factsheet();
@@ -150,6 +155,7 @@ class Vehicle {
   VehicleTwin twin_;
   double epoch_unix_s_;
   std::map<std::string, long long> header_ids_;
+  long long will_header_id_ = -1;  // the last will's, kept for retries
   std::vector<OutMessage> outbox_;
   std::vector<std::string> notes_;
   std::set<std::string> timeless_noted_;  // the action types noted given no time

@@ -38,8 +38,10 @@ json references(const std::vector<std::pair<std::string, std::string>>& refs) {
 
 std::string Vehicle::stamp() { return isoTime(epoch_unix_s_ + wallTime()); }
 
-json Vehicle::header(const std::string& name) {
-  return {{"headerId", header_ids_[name]++},
+json Vehicle::header(const std::string& name) { return header(header_ids_[name]++); }
+
+json Vehicle::header(long long id) {
+  return {{"headerId", id},
           {"timestamp", stamp()},
           {"version", kProtocolVersion},
           {"manufacturer", opt_.manufacturer},
@@ -55,6 +57,13 @@ void Vehicle::publish(const std::string& name, const json& body, bool retain) {
 json Vehicle::connectionMessage(const std::string& state) {
   json m = header("connection");
   m["connectionState"] = state;
+  return m;
+}
+
+json Vehicle::connectionWill(bool retry) {
+  if (!retry || will_header_id_ < 0) will_header_id_ = header_ids_["connection"]++;
+  json m = header(will_header_id_);
+  m["connectionState"] = "CONNECTIONBROKEN";
   return m;
 }
 

@@ -55,3 +55,38 @@ rc=0
 rc=0
 "$amrtwin" run "$src/urdf/amr_skid4.urdf" --out run3 >/dev/null 2>err || rc=$?
 [[ $rc == 2 ]] && grep -q "amrtwin init --urdf" err || { echo "URDF to run: exit $rc, $(cat err)"; exit 1; }
+# Issue 31 item 1: the scenario fits the robot. The Husky as bullet3 ships it: a square of three
+# body lengths (2a + 2R = 0.8675 m: 2.7 m) a side, the drive from its <transmission> tags (an
+# actuator a wheel), the limits from the model's feasibility search said in a comment, and `run`
+# accepts it as written.
+h=$src/tests/data/robots/husky
+"$amrtwin" init --urdf "$h/husky.urdf" --out bullet_husky.yaml >out 2>err ||
+  { echo "init (bullet3 husky) failed: $(cat err)"; exit 1; }
+grep -q "^  waypoints_m: \[\[0, 0\], \[2.7, 0\], \[2.7, 2.7\], \[0, 2.7\], \[0, 0\]\]" bullet_husky.yaml ||
+  { echo "the square is not scaled to the Husky:"; cat bullet_husky.yaml; exit 1; }
+grep -q "^  drive: per_wheel   # an actuator of its own on each wheel: the URDF's <transmission> tags (lines " \
+  bullet_husky.yaml || { echo "drive not from <transmission>:"; cat bullet_husky.yaml; exit 1; }
+grep -q "^# limits: 0.8 x the fastest the model's feasibility search passes (.*rounded down to two digits" \
+  bullet_husky.yaml || { echo "no limits comment:"; cat bullet_husky.yaml; exit 1; }
+grep -q "^# contact physics at these limits (one run at init): " bullet_husky.yaml ||
+  { echo "no physics note:"; cat bullet_husky.yaml; exit 1; }
+"$amrtwin" run bullet_husky.yaml --backend analytic --no-pictures --no-feasibility --out run6 >out 2>err ||
+  { echo "run of the bullet3 husky scenario failed: $(cat err)"; cat bullet_husky.yaml; exit 1; }
+# One actuator a side on both of its wheels: per_side. No <transmission>: a stated choice.
+sed 's#</robot>#<transmission name="left"><joint name="wheel_fl_joint"/><joint name="wheel_rl_joint"/><actuator name="left_motor"/></transmission><transmission name="right"><joint name="wheel_fr_joint"/><joint name="wheel_rr_joint"/><actuator name="right_motor"/></transmission></robot>#' \
+  robot/amr_skid4.urdf >robot/chained.urdf
+"$amrtwin" init --urdf robot/chained.urdf --out chained.yaml >out 2>err ||
+  { echo "init (chained) failed: $(cat err)"; exit 1; }
+grep -q "^  drive: per_side   # one actuator a side on both its wheels: the URDF's <transmission>" chained.yaml ||
+  { echo "not per_side:"; cat chained.yaml; exit 1; }
+grep -q "^  drive: per_wheel   # the URDF has no <transmission> for the wheel joints; chosen: " mine/skid4.yaml ||
+  { echo "no stated drive choice:"; cat mine/skid4.yaml; exit 1; }
+# Bad input: the centre of mass behind the rear axle (the wheels moved 0.3 m forward of the base
+# frame, the chassis left where it was): refused naming the CoM, nothing written.
+sed -e 's#origin xyz="0.10 \(-\?0.14\) 0"#origin xyz="0.40 \1 0"#' \
+    -e 's#origin xyz="-0.10 \(-\?0.14\) 0"#origin xyz="0.20 \1 0"#' robot/amr_skid4.urdf >robot/tail_heavy.urdf
+grep -q 'origin xyz="0.20 -0.14 0"' robot/tail_heavy.urdf || { echo "the test's edit did not apply"; exit 1; }
+rc=0
+"$amrtwin" init --urdf robot/tail_heavy.urdf --out tail.yaml >out 2>err || rc=$?
+[[ $rc == 2 ]] && grep -q "centre of mass inside the wheel footprint" err && [[ ! -e tail.yaml ]] ||
+  { echo "CoM outside the wheels: exit $rc, $(cat err)"; exit 1; }

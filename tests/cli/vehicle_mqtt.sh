@@ -4,7 +4,9 @@
 # its horizon released by an update; a second order paused and resumed, the broker killed and
 # restarted under it (the vehicle reconnects, says ONLINE again and the order goes on); a broken
 # order (an error in the state, nothing else changes); a third order cancelled; charging; SIGTERM
-# (OFFLINE, exit 143); a broker that is not there (a clear error, exit 2). Every message the vehicle
+# (OFFLINE, exit 143); "reconnected" said on stderr; a second vehicle's will after a reconnection
+# (that connection's headerId and timestamp); a scenario with an ideal battery refused (exit 2);
+# a broker that is not there (a clear error, exit 2). Every message the vehicle
 # published validates against the VDA 5050 2.0.0 schemas (tests/data/vda5050_schemas/); the charge
 # after the shipped order equals `amrtwin run`'s SoC for it; each node is reached within its
 # allowedDeviationXY. Waits are bounded (generous, never a pass criterion). Exit 77 (skipped)
@@ -140,6 +142,7 @@ start_sub "$log2"
 wait_for "$log2" "$base/state &&\"orderId\":\"back\"" 20
 wait_for "$log2" "$base/state &&\"lastNodeId\":\"aisle4_west\"&&\"driving\":false&&\"nodeStates\":[]" 30
 grep -q "connection lost" "$work/vehicle.err" || { echo "no reconnect reported"; exit 1; }
+wait_for "$work/vehicle.err" "broker 127.0.0.1:$port: reconnected" 5
 
 # A broken order: an error in the state, the order unchanged.
 printf '{"headerId": 9, "orderId": "broken", "nodes": [' >"$work/broken.json"
@@ -226,6 +229,49 @@ assert not any(e["errorType"] == "nodeMissed" for s in states for e in s["errors
 conn = [m["connectionState"] for f, t, m in msgs if t == base + "/connection"]
 assert conn[-1] == "OFFLINE" and conn.count("ONLINE") >= 2, conn
 PY
+
+# Each connection's own last will: a vehicle T3 reconnected once and then killed (no clean
+# disconnect) leaves the will of its second connection, a later headerId and timestamp than its
+# first ONLINE's.
+log3=$work/will.log
+mosquitto_sub -h 127.0.0.1 -p "$port" -v -t "uagv/v2/amrtwin/T3/connection" >>"$log3" 2>/dev/null &
+pids+=("$!")
+sleep 0.2
+"$amrtwin" vehicle "$src/worlds/vehicle_serpentine.yaml" --broker "mqtt://127.0.0.1:$port" \
+  --manufacturer amrtwin --serial T3 >/dev/null 2>"$work/t3.err" &
+t3=$!
+pids+=("$t3")
+wait_for "$log3" "T3/connection &&\"ONLINE\"" 10
+kill "$broker"
+wait "$broker" 2>/dev/null || true
+sleep 0.5
+start_broker
+mosquitto_sub -h 127.0.0.1 -p "$port" -v -t "uagv/v2/amrtwin/T3/connection" >>"$log3" 2>/dev/null &
+pids+=("$!")
+wait_for "$work/t3.err" "reconnected" 20
+wait_for "$log3" "T3/connection &&\"ONLINE\"&&\"headerId\":3" 10
+kill -KILL "$t3"
+wait "$t3" 2>/dev/null || true
+wait_for "$log3" "T3/connection &&\"CONNECTIONBROKEN\"" 10
+"$py" - "$log3" <<'PY'
+import json, sys
+msgs = [json.loads(l.split(" ", 1)[1]) for l in open(sys.argv[1])]
+online = next(m for m in msgs if m["connectionState"] == "ONLINE")
+will = [m for m in msgs if m["connectionState"] == "CONNECTIONBROKEN"][-1]
+# headerIds of the connection topic: will 0, ONLINE 1, (reconnected) will 2, ONLINE 3.
+assert will["headerId"] == 2, will
+assert will["timestamp"] > online["timestamp"], (will, online)
+print("the second connection's will:", will["headerId"], will["timestamp"])
+PY
+
+# A scenario without a battery model (an ideal bus: batteryCharge 100 % for ever): refused with
+# what to add, exit 2, before any connection.
+status=0
+"$amrtwin" vehicle "$src/worlds/route_sharp_turns.yaml" --broker "mqtt://127.0.0.1:$port" \
+  --manufacturer amrtwin --serial T4 --duration 5 >/dev/null 2>"$work/ideal.err" || status=$?
+[ "$status" = 2 ] && grep -q "route_sharp_turns.yaml:[0-9]*.*battery" "$work/ideal.err" &&
+  grep -q "battery: {preset: NAME}" "$work/ideal.err" ||
+  { echo "ideal battery: exit $status, $(cat "$work/ideal.err")"; exit 1; }
 
 # A broker that is not there: a clear error after the bounded retries, exit 2.
 kill "$broker"

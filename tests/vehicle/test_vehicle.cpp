@@ -242,6 +242,48 @@ TEST_CASE("an order update is stitched at the last released node", "[vehicle]") 
   CHECK(v.state()["orderUpdateId"] == 2);
 }
 
+TEST_CASE("each connection's last will has a headerId of its own, a retry's the same",
+          "[vehicle]") {
+  Vehicle v = makeVehicle();
+  const json first = v.connectionWill(false);
+  CHECK(first["connectionState"] == "CONNECTIONBROKEN");
+  CHECK(first["headerId"] == 0);
+  v.advanceTo(2.0);
+  const json retry = v.connectionWill(true);  // the first attempt never accepted
+  CHECK(retry["headerId"] == 0);
+  CHECK(retry["timestamp"].get<std::string>() > first["timestamp"].get<std::string>());
+  CHECK(v.connectionMessage("ONLINE")["headerId"] == 1);
+  v.advanceTo(4.0);
+  const json again = v.connectionWill(false);  // a reconnection after a connected spell
+  CHECK(again["headerId"] == 2);
+  CHECK(again["timestamp"].get<std::string>() > retry["timestamp"].get<std::string>());
+}
+
+TEST_CASE("no newBaseRequest while paused, at the base's end or on the way", "[vehicle]") {
+  Vehicle v = makeVehicle();
+  v.receive("order", cutBase(shippedOrder(), 4).dump());
+  driveOut(v);
+  REQUIRE(v.state()["lastNodeId"] == "aisle2_west");  // standing at the base's end
+  REQUIRE(v.state()["newBaseRequest"] == true);
+  v.receive("instantActions", instant("p1", "startPause").dump());
+  v.advanceTo(v.time() + 2.0);
+  CHECK(v.state()["paused"] == true);
+  CHECK(v.state()["newBaseRequest"] == false);
+  v.receive("instantActions", instant("p2", "stopPause").dump());
+  v.advanceTo(v.time() + 0.1);
+  CHECK(v.state()["newBaseRequest"] == true);  // waiting at the base's end again
+
+  Vehicle w = makeVehicle();
+  w.receive("order", cutBase(shippedOrder(), 2).dump());  // the base's end a few seconds away
+  w.advanceTo(1.0);
+  w.receive("instantActions", instant("p3", "startPause").dump());
+  for (double t = 1.0; t < 20.0; t += 0.5) {
+    w.advanceTo(t);
+    INFO("t = " << t);
+    CHECK(w.state()["newBaseRequest"] == false);
+  }
+}
+
 TEST_CASE("pause and resume, cancel", "[vehicle]") {
   Vehicle v = makeVehicle();
   v.receive("order", shippedOrder().dump());
