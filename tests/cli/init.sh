@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # `amrtwin init`: a scenario for the default URDF and for the Husky-like package (its package
 # path resolved into the scenario) and for a motor that needs a shorter time step, that `amrtwin
-# run` accepts without further flags (analytic backend: seconds); a URDF given to `run` refused with a pointer to `init`. About 3 s.
+# run` accepts without further flags (analytic backend: seconds); a URDF given to `run` refused with a pointer to `init`.
+# Issue 31: the bullet3 Husky's square scaled to it, its drive from <transmission> tags, its
+# limits from the model's feasibility search; per_side from chained tags; a CoM behind the rear
+# axle and a motor too weak for either square refused. About 4 s of CPU (init runs the model's
+# search and one physics run).
 set -eu
 amrtwin=$(realpath "$1")
 src=$(realpath "$2")
@@ -90,3 +94,10 @@ rc=0
 "$amrtwin" init --urdf robot/tail_heavy.urdf --out tail.yaml >out 2>err || rc=$?
 [[ $rc == 2 ]] && grep -q "centre of mass inside the wheel footprint" err && [[ ! -e tail.yaml ]] ||
   { echo "CoM outside the wheels: exit $rc, $(cat err)"; exit 1; }
+# A motor that cannot move the Husky around either square (sharp or smooth) at 0.05 x: refused
+# with what stops it, nothing written.
+rc=0
+"$amrtwin" init --urdf "$h/husky.urdf" --motor "$src/urdf/motors/pololu_37d_12v_50to1.yaml" \
+  --out weak.yaml >out 2>err || rc=$?
+[[ $rc == 2 ]] && grep -q "around a square (sharp or smooth) at 0.05 x" err && [[ ! -e weak.yaml ]] ||
+  { echo "too weak a motor: exit $rc, $(cat err)"; exit 1; }
