@@ -317,7 +317,10 @@ int runInit(const std::string& command) {
   choice.scale = twoDigitsDown(kLimitMargin * f.max_scale);
   choice.limits_why =
       "limits: " + number(kLimitMargin) + " x the fastest the model's feasibility search passes (" +
-      number(f.max_scale) + " x the paper's square: 0.3 m/s, 0.5 m/s2, 2.7 rad/s, 6 rad/s2; " +
+      number(f.max_scale) + " x the paper's square: " + number(kReferenceLimits.v_max_m_s) +
+      " m/s, " + number(kReferenceLimits.a_max_m_s2) + " m/s2, " +
+      number(kReferenceLimits.w_max_rad_s) + " rad/s, " +
+      number(kReferenceLimits.alpha_max_rad_s2) + " rad/s2; " +
       (f.bounded ? "above it: " + f.bound_by : "the search's ceiling") +
       "), rounded down to two digits: " + number(choice.scale) + " x";
   if (choice.strategy == Strategy::Smooth)
