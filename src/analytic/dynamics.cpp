@@ -52,8 +52,10 @@ double tableRate(int j) {
   return s / (1 - s);
 }
 
+// The reference of the closed forms: the CoM on the midline, Coulomb's law (v_s = 0).
 AnalyticParams onMidline(AnalyticParams p) {
   p.com_x_m = p.com_y_m = 0;
+  p.slip_velocity_m_s = 0;
   return p;
 }
 
@@ -116,8 +118,10 @@ AnalyticCoeffs coefficients(const AnalyticParams& p) {
       b_eff = 0.5 * at1.L_m;
       M = at1.M_slide_Nm;
       icr_x = at1.icr_x_m;
-      // A motor a wheel with unequal loads: the figures by yaw rate.
-      table.varies = p.drive == DriveTopology::PerWheel && (p.com_x_m != 0 || p.com_y_m != 0);
+      // A motor a wheel with unequal loads, or a friction that grows with the slip speed: the
+      // figures by yaw rate.
+      table.varies = (p.drive == DriveTopology::PerWheel && (p.com_x_m != 0 || p.com_y_m != 0)) ||
+                     p.slip_velocity_m_s > 0;
       if (table.varies)
         for (int j = 0; j < kTurnNodes; ++j) table.node[j] = figures(inPlace(lumped, tableRate(j)));
     }

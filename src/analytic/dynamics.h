@@ -58,6 +58,9 @@ struct AnalyticParams {
   double wheel_inertia_kgm2 = 0;  // J per wheel: spin + reflected rotor (Extended only)
   ContactLaw contact_law = ContactLaw::Circle;  // the wheel friction law (Extended only)
   double longitudinal_friction_ratio = 1.0;     // μ_long/μ_lat, Ellipse only
+  // v_s [m/s]: the friction grows with the slip speed over it (analytic/slip_law.h; Circle and
+  // Ellipse, Extended only); 0: Coulomb's law.
+  double slip_velocity_m_s = 0;
   double grade_rad = 0,
          grade_heading_rad = 0;  // the floor's slope and uphill direction (Extended only)
   // The CoM [m] from the wheel-centre midpoint, forward and left, and its height above the floor:
@@ -86,7 +89,9 @@ struct InverseResult {
 };
 
 // A turn's lumped figures at one yaw rate. With chained sides or equal loads they do not depend
-// on it (Coulomb's friction does not depend on the slip's size). With a motor a wheel on one
+// on it (Coulomb's friction does not depend on the slip's size); with a slip velocity v_s > 0
+// the moment does (it grows as g(S/v_s), S the wheels' slip speed), and with unequal loads the
+// track and pivot as well (docs/contact_law.md). With a motor a wheel on one
 // voltage and unequal loads they do: the motors' torque difference k_m·Δω grows with the turn
 // against the friction's fixed size, so a slow turn runs the light wheels freely (a wider
 // track), a fast one holds them near the side's speed (measured in physics, CoM 0.4·a ahead:

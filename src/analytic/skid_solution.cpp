@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analytic/slip_law.h"
+
 namespace amr {
 namespace {
 // Wheel positions in units of (a, b), model/robot_model.h's order.
@@ -52,7 +54,9 @@ SkidSolver::SkidSolver(const AnalyticParams& p, double eps, bool quasi_static)
                                               : p.mu_s;
   mu_long2_ = mu_long * mu_long;
   mu_lat2_ = mu_lat * mu_lat;
-  eps2_ = mu_lat2_ * eps * eps;
+  // The law's scale in quadrature with the numerical ε (analytic/slip_law.h); + 0 exactly at v_s =
+  // 0.
+  eps2_ = mu_lat2_ * eps * eps + mu_lat2_ * p.slip_velocity_m_s * p.slip_velocity_m_s;
   const double k = mu_lat / mu_long, h = std::hypot(b_, k * a_);
   b_eff_ = law_ == ContactLaw::Pyramid ? b_ : h * h / b_;
   budget_ = 4 * N0_ * std::max(mu_lat, mu_long);
@@ -82,13 +86,11 @@ void SkidSolver::evaluate(const double* x, const Demand& d, Eval& e) const {
     // The contact's slip over the floor, and the friction on the robot normal to the friction
     // ellipse against it (the circle when μ_long = μ_lat).
     const double sx = v - w * yi - x[i], sy = vy + w * xi;
-    const double g0 = mu_long2_ * sx, g1 = mu_lat2_ * sy;
-    const double n2 = mu_long2_ * sx * sx + mu_lat2_ * sy * sy + d.eps2, n = std::sqrt(n2),
-                 n3 = n2 * n;
-    const double fx = -g0 / n, fy = -g1 / n;  // per unit load
-    // ∂f/∂s (symmetric); ∂s/∂u_i = (−1, 0), ∂s/∂v_y = (0, 1).
-    const double A00 = -(mu_long2_ / n - g0 * g0 / n3), A01 = g0 * g1 / n3,
-                 A11 = -(mu_lat2_ / n - g1 * g1 / n3);
+    // The slip law (analytic/slip_law.h): per unit load and ∂f/∂s (symmetric); ∂s/∂u_i =
+    // (−1, 0), ∂s/∂v_y = (0, 1).
+    const SlipLawForce law = slipLawForce(sx, sy, mu_long2_, mu_lat2_, d.eps2);
+    const double fx = law.fx, fy = law.fy;
+    const double A00 = law.df[0], A01 = law.df[1], A11 = law.df[2];
     const double Fx = N * fx, Fy = N * fy;
     const double dFx_du = -N * A00, dFy_du = -N * A01;
     const double dFx_dvy = N * A01 + fx * dN_dvy, dFy_dvy = N * A11 + fy * dN_dvy;

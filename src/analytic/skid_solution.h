@@ -83,8 +83,9 @@ constexpr double kSkidRoundingFloor = 1e-9;
 class SkidSolver {
  public:
   // eps_m_s: the slip speed over which Coulomb's force direction is regularised (0: exact, valid
-  // while every wheel slides). quasi_static: drop the inertial terms (the limit ω → 0 the lumped
-  // coefficients take), keeping the static loads.
+  // while every wheel slides), in quadrature with the law's own p.slip_velocity_m_s
+  // (analytic/slip_law.h: the same law, ε its v_s → 0 limit). quasi_static: drop the inertial terms
+  // (the limit ω → 0 the lumped coefficients take), keeping the static loads.
   SkidSolver(const AnalyticParams& p, double eps_m_s, bool quasi_static = false);
 
   // Newton's method from the better of `guess` (e.g. the previous step's answer) and the

@@ -25,6 +25,9 @@ const FitRow kRows[] = {
      "the friction magnitude: the torque a turn takes; the motion a replay of the wheel speeds "
      "gives does not depend on it"},
     {"floor.rolling_friction_m", 1e-3, kCurrents, "rolling resistance: torque at every speed"},
+    {"floor.slip_velocity_m_s", 0.05, kMotion,
+     "the slip law's scale: the turn's moment grows with the slip speed; with unequal loads the "
+     "effective track and pivot move with the turn rate (docs/contact_law.md)"},
     {"robot.com_offset_x_m", 0.05, kMotion,
      "the CoM ahead of the URDF's: the axle loads, so where the robot pivots and the effective "
      "track the wheel speeds turn it with (analytic/skid_solution.h)"},

@@ -64,6 +64,9 @@ constexpr Range kFloorFriction{0, 10, "", "a floor that gives some grip; 10 is g
 // Bullet's rolling/spinning friction is a length (the lever arm of the normal force): a tyre's
 // is a millimetre or two; 5 cm would stop a 6 cm wheel from rolling at all.
 constexpr Range kFrictionLength_m{0, 0.05, "m", "a tyre's rolling-resistance arm is ~1 mm"};
+// The slip law's characteristic slip velocity (analytic/slip_law.h): a turn's wheels slip at
+// ω·a, 0.01-0.5 m/s; a scale above 2 m/s makes every wheel a viscous damper, no friction bound.
+constexpr Range kSlipVelocity_m_s{0, 2, "m/s", "a turn's wheels slip at 0.01-0.5 m/s"};
 constexpr Range kViscous_N_s_per_m{0, 100, "N*s/m", "100 N at 1 m/s: more than the motors push"};
 // A ramp, not a wall: building ramps are 8-12 %, loading ramps about 20 %; 50 % (26.6°) already
 // asks a tyre for μ = 0.5 just to stand.

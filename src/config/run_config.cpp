@@ -24,6 +24,7 @@ AnalyticParams lumpedAnalytic(const TwinDescription& cfg, Variant variant) {
   a.grade_heading_rad = cfg.floor.grade_heading_rad;
   a.contact_law = cfg.physics.contact_law;
   a.longitudinal_friction_ratio = cfg.physics.longitudinal_friction_ratio;
+  a.slip_velocity_m_s = cfg.floor.slip_velocity_m_s;
   // The CoM from the wheel-centre midpoint (the wheels at (±a, ±b) about it) and above the floor
   // (the wheels' centres at R).
   Eigen::Vector3d mid = Eigen::Vector3d::Zero();

@@ -94,6 +94,10 @@ void validate(const RunConfig& cfg) {
   c.nonNegative("physics.settle_s", p.settle_s);
   c.nonNegative("floor.lateral_friction", cfg.floor.lateral_friction);
   c.nonNegative("floor.rolling_friction_m", cfg.floor.rolling_friction_m);
+  c.nonNegative("floor.slip_velocity_m_s", cfg.floor.slip_velocity_m_s);
+  if (cfg.floor.slip_velocity_m_s > 0 && p.contact_law == ContactLaw::Pyramid)
+    c.fail("floor.slip_velocity_m_s", cfg.floor.slip_velocity_m_s,
+           "0 with physics.contact_law pyramid (the slip law is the circle's or the ellipse's)");
 
   const BatteryParams& b = cfg.battery.model;
   if (!b.ideal) {

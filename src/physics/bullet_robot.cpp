@@ -72,7 +72,7 @@ BulletRobot::BulletRobot(const RobotModel& robot, const FloorParams& floor,
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<WheelAlignedSolver>();
-  solver_->setFrictionLaw(s.contact_law, s.longitudinal_friction_ratio);
+  solver_->setFrictionLaw(s.contact_law, s.longitudinal_friction_ratio, floor.slip_velocity_m_s);
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                       solver_.get(), config_.get());
   world_->setGravity(btVector3(0, 0, -g));

@@ -328,7 +328,7 @@ btScalar WheelAlignedSolver::solveWheelFriction(const Pending& p) {
   const double mu_long = law_ == ContactLaw::Ellipse ? longitudinal_ratio_ * mu : mu;
   const Eigen::Vector2d next = frictionImpulse(
       law_, lambda, slip, W, m_multiBodyNormalContactConstraints[p.normal_row].m_appliedImpulse,
-      mu_long, mu);
+      mu_long, mu, slip_velocity_m_s_);
   const Eigen::Vector2d delta = next - lambda;
   addImpulse(ia, delta[0]);
   addImpulse(ib, delta[1]);

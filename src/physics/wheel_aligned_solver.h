@@ -64,9 +64,12 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
   // colliders[k] is wheel k's collider. Wheels touch only static bodies (the floor).
   // The robot is finalised (its links and colliders set up).
   void setWheels(const std::vector<const btMultiBodyLinkCollider*>& colliders);
-  void setFrictionLaw(ContactLaw law, double longitudinal_friction_ratio) {
+  // slip_velocity_m_s: the slip law's v_s (analytic/slip_law.h; 0: Coulomb's law).
+  void setFrictionLaw(ContactLaw law, double longitudinal_friction_ratio,
+                      double slip_velocity_m_s) {
     law_ = law;
     longitudinal_ratio_ = longitudinal_friction_ratio;
+    slip_velocity_m_s_ = slip_velocity_m_s;
   }
   const std::vector<WheelContactRecord>& records() const { return records_; }
   void clearRecords() { records_.clear(); }
@@ -119,6 +122,7 @@ class WheelAlignedSolver : public btMultiBodyConstraintSolver {
 
   ContactLaw law_ = ContactLaw::Circle;
   double longitudinal_ratio_ = 1.0;
+  double slip_velocity_m_s_ = 0;  // [m/s]
   std::vector<const btMultiBodyLinkCollider*> wheels_;
   std::optional<MultiBodyMobility> mobility_;  // the robot's
   bool mobility_updated_ = false;              // for this step

@@ -210,6 +210,11 @@ std::vector<ParamEntry> build() {
           "rolling resistance as a length (μr·R), scaled by the link's μ")
           .fit([](ScenarioSpec& s, double x) { s.given_run.floor.rolling_friction_m = x; }),
       number(
+          "floor.slip_velocity_m_s", limits::kSlipVelocity_m_s,
+          [](const Scenario& s) { return s.run.floor.slip_velocity_m_s; },
+          "the slip speed over which the friction grows to the Coulomb bound (0: Coulomb)")
+          .fit([](ScenarioSpec& s, double x) { s.given_run.floor.slip_velocity_m_s = x; }),
+      number(
           "floor.grade_percent", limits::kGrade_percent,
           [](const Scenario& s) { return 100 * std::tan(s.run.floor.grade_rad); },
           "the floor's slope"),

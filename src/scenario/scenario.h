@@ -8,8 +8,9 @@
 //     their round collisions), package_paths {NAME: DIR} (package://NAME/..., DIR relative to the
 //     scenario), drive: per_wheel|per_side (default per_wheel: a motor a wheel; per_side: one motor
 //     a side drives both of its wheels through a chain, model/drive_topology.h)},
-//   floor {lateral_friction, rolling_friction_m, grade_percent (slope, 0-50 %), grade_heading_deg
-//     (the uphill direction about +z from +x)},
+//   floor {lateral_friction, rolling_friction_m, slip_velocity_m_s (the slip law's v_s, 0:
+//     Coulomb; analytic/slip_law.h), grade_percent (slope, 0-50 %), grade_heading_deg (the uphill
+//     direction about +z from +x)},
 //   route {strategy: sharp|smooth, one of waypoints_m | vda5050_order (a VDA 5050 2.x order, JSON)
 //     | waypoints_csv (x,y[,v_max]), corner_radius_m},
 //   limits {v_max_m_s, a_max_m_s2, w_max_rad_s, alpha_max_rad_s2},

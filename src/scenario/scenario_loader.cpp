@@ -125,6 +125,7 @@ void readFloor(const YamlMap& y, ScenarioSpec& spec) {
   FloorParams& f = spec.given_run.floor;
   f.lateral_friction = paramNumber(floor, "lateral_friction", f.lateral_friction);
   f.rolling_friction_m = paramNumber(floor, "rolling_friction_m", f.rolling_friction_m);
+  f.slip_velocity_m_s = paramNumber(floor, "slip_velocity_m_s", f.slip_velocity_m_s);
   if (floor.has("grade_percent"))  // in the file's units; absent, FloorParams' own
     f.grade_rad = std::atan(0.01 * paramNumber(floor, "grade_percent"));
   if (floor.has("grade_heading_deg"))

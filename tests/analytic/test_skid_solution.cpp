@@ -8,6 +8,7 @@
 
 #include "analytic/dynamics.h"
 #include "analytic/skid_solution.h"
+#include "analytic/slip_law.h"
 #include "easy_params.h"
 
 using namespace amr;
@@ -32,14 +33,17 @@ AnalyticParams huskySize(DriveTopology drive) {
 }
 
 // The friction dissipation Σ μN_i·|v_slip,i| [W] of the body twist (v, v_y, ω) at the rim speeds u
-// (circle law), written out on its own from the wheel positions and the static loads.
+// (circle law), written out on its own from the wheel positions and the static loads; with a slip
+// velocity v_s the slip law's potential Σ μN_i·√(|v_slip,i|² + v_s²) (analytic/slip_law.h), whose
+// minimum over the body twist is the quasi-static solution as the dissipation's is Coulomb's.
 double dissipation(const AnalyticParams& p, const SideSlip& u, double v, double vy, double w) {
   const double b = 0.5 * p.L_m, N0 = 0.25 * p.m_kg * p.g_m_s2;
   double d = 0;
   for (int k = 0; k < 4; ++k) {
     const double x = (k == 0 || k == 2) ? p.a_m : -p.a_m, y = k < 2 ? b : -b;
     const double N = N0 * (1 + p.com_x_m * x / (p.a_m * p.a_m) + p.com_y_m * y / (b * b));
-    d += p.mu_s * N * std::hypot(v - w * y - u.u_wheel_m_s[k], vy + w * x);
+    d += p.mu_s * N *
+         std::hypot(std::hypot(v - w * y - u.u_wheel_m_s[k], vy + w * x), p.slip_velocity_m_s);
   }
   return d;
 }
@@ -203,4 +207,80 @@ TEST_CASE("the lumped coefficients are smooth in the CoM and the friction ratio 
   }
   // Across the midline, where the closed form takes over: continuous to rounding.
   CHECK(track_x(1e-9) == Approx(track_x(0)).epsilon(1e-12));
+}
+
+// The slip law with a rate (analytic/slip_law.h, docs/contact_law.md): in place with equal loads
+// every wheel slips at S = ω·a·√(a² + b²)/b in the direction Coulomb's law gives, so the rim
+// speeds (and the effective track) do not depend on the rate while each wheel's force is
+// μN·g(S/v_s), g(σ) = σ/√(1 + σ²); the moment grows with the rate.
+TEST_CASE("slip law, equal loads in place: the track of Coulomb's law, the force μN·g(S/v_s)") {
+  AnalyticParams p = huskySize(DriveTopology::PerSide);
+  p.com_x_m = 0;
+  p.slip_velocity_m_s = 0.05;
+  const double a = p.a_m, b = 0.5 * p.L_m, h = std::hypot(a, b), N = 0.25 * p.m_kg * p.g_m_s2;
+  // [-] Newton's answer to kSkidTolerance; the rim speeds to rounding of their size.
+  constexpr double kSolved = 1e-9;
+  for (const double w : {0.25, 1.75}) {
+    const SkidSolution s = SkidSolver(p, 0.0, true).solve(0, w, 0, 0, 0, nullptr);
+    REQUIRE(s.converged);
+    const double S = w * a * h / b, share = S / std::sqrt(S * S + 0.05 * 0.05);
+    INFO("ω " << w << " rad/s, slip " << S << " m/s, share of μN " << share);
+    CHECK(s.slip.u_right_m_s == Approx(w * h * h / b).epsilon(kSolved));
+    CHECK(s.slip.u_left_m_s == Approx(-w * h * h / b).epsilon(kSolved));
+    for (int k = 0; k < 4; ++k)
+      CHECK(std::hypot(s.Fx_N[k], s.Fy_N[k]) == Approx(p.mu_s * N * share).epsilon(kSolved));
+    CHECK(slipLawShare(S, 0.05) == Approx(share).epsilon(1e-15));
+  }
+  // The lumped figures: the track constant, the moment μ·m·g·a·h/b·g(S/v_s) (at 1 rad/s exactly
+  // but for the lumped solve's regularisation, kLumpedSlipRegularisation, in quadrature with
+  // v_s: a bias of order its square; between the table's 17 nodes, linear interpolation in
+  // ω/(ω + 1), whose error on the curvature of g is largest where S ~ v_s: measured 2.2 % at
+  // 0.1 rad/s (S = 0.7·v_s), below 1 % at 0.3 and 3 rad/s).
+  constexpr double kRegularisationBias = 1e-5, kTableInterpolation = 0.03;
+  const AnalyticCoeffs c = coefficients(p);
+  REQUIRE(c.turn.varies);
+  auto closed = [&](double w) {
+    const double S = w * a * h / b;
+    return p.mu_s * p.m_kg * p.g_m_s2 * a * h / b * S / std::sqrt(S * S + 0.05 * 0.05);
+  };
+  CHECK(c.M_slide_Nm == Approx(closed(1.0)).epsilon(kRegularisationBias));
+  CHECK(c.L_m == Approx(2 * h * h / b).epsilon(kRegularisationBias));
+  for (const double w : {0.1, 0.3, 3.0}) {
+    INFO("ω " << w << " rad/s");
+    CHECK(turnFigures(c, w).M_slide_Nm == Approx(closed(w)).epsilon(kTableInterpolation));
+    CHECK(turnFigures(c, w).L_m == Approx(c.L_m).epsilon(kRegularisationBias));
+  }
+  // v_s = 0 is Coulomb's law, bit for bit (today's figures).
+  p.slip_velocity_m_s = 0;
+  CHECK(!coefficients(p).turn.varies);
+  CHECK(coefficients(p).M_slide_Nm == p.mu_s * p.m_kg * p.g_m_s2 * a * (h / b));
+}
+
+TEST_CASE(
+    "slip law, unequal loads in place: the body twist minimises Σ N·ψ(s), and the track narrows "
+    "with the rate from the viscous limit towards Coulomb's") {
+  AnalyticParams p = huskySize(DriveTopology::PerSide);
+  p.slip_velocity_m_s = 0.05;
+  double track[2];
+  int i = 0;
+  for (const double w : {0.25, 1.75}) {
+    const SkidSolution s = SkidSolver(p, 0.0, true).solve(0, w, 0, 0, 0, nullptr);
+    REQUIRE(s.converged);
+    const std::array<double, 3> m = compassMinimum(
+        [&](const std::array<double, 3>& t) { return dissipation(p, s.slip, t[0], t[1], t[2]); },
+        {0.0, 0.0, 0.5 * w});
+    INFO("ω " << w << " rad/s");
+    CHECK(m[0] == Approx(0).margin(kMinimumFound_m_s));
+    CHECK(m[1] == Approx(s.slip.v_lateral_m_s).margin(kMinimumFound_m_s));
+    CHECK(m[2] == Approx(w).margin(kMinimumFound_m_s));
+    track[i++] = (s.slip.u_right_m_s - s.slip.u_left_m_s) / w;
+  }
+  // docs/contact_law.md's figures, from nested bisections of the two balances (ΣF_y = 0, ΣM = 0)
+  // of their own: 1.6567 and 1.4867 × the geometric track at 0.25 and 1.75 rad/s; Coulomb's
+  // 1.4685 (0.838 m) at any rate.
+  constexpr double kQuoted = 1e-4;
+  CHECK(track[0] / p.L_m == Approx(1.6567).margin(kQuoted));
+  CHECK(track[1] / p.L_m == Approx(1.4867).margin(kQuoted));
+  p.slip_velocity_m_s = 0;
+  CHECK(coefficients(p).L_m / p.L_m == Approx(1.4685).margin(kQuoted));
 }

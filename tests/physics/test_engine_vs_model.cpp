@@ -313,6 +313,59 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "slip law (v_s = 0.1 m/s), in place at 0.5 and 2 rad/s, centred and CoM at -0.4 a: physics' "
+    "effective track and turning torque as the model's solution at each rate") {
+  // docs/contact_law.md: with equal loads the track is Coulomb's at every rate and the torque
+  // grows as g(S/v_s); with the CoM behind the midline the track narrows with the rate.
+  constexpr double kSlip_m_s = 0.1;
+  for (const double share : {0.0, -0.4}) {
+    double phys_track[2], model_track[2], phys_torque[2], model_torque[2];
+    for (int i = 0; i < 2; ++i) {
+      const double w = i == 0 ? 0.5 : 2.0;
+      RunConfig c =
+          withComAt(share * test::defaultRun().robot.halfWheelbase(), DriveTopology::PerSide);
+      c.floor.slip_velocity_m_s = kSlip_m_s;
+      c.profile = test::turnInPlace(w, 4.0, 2.0);  // steady over [0.5, 2.125] s at both rates
+      const BackendResult phys = runPhysics(c);
+      const AnalyticParams a = lumpedAnalytic(c, c.variant);
+      const SkidSolver solver(a, kSlipRegularisation_m_s);
+      const SkidSolution s = solver.solve(0, w, 0, 0, 0, nullptr);
+      REQUIRE(s.converged);
+      const double t0 = 1.0, t1 = 2.0;
+      phys_track[i] = effectiveTrack(phys, a.R_m, t0, t1);
+      model_track[i] = (s.slip.u_right_m_s - s.slip.u_left_m_s) / w;
+      phys_torque[i] = turningTorque(phys, t0, t1);
+      // The per-wheel solution's: a chained side logs its motor's torque at each of its wheels.
+      auto side = [&](int front, int rear) {
+        return a.R_m * (solver.axleForce(s, front) + solver.axleForce(s, rear));
+      };
+      model_torque[i] = 2 * (side(kFrontRight, kRearRight) - side(kFrontLeft, kRearLeft));
+      const double yaw = mean(phys, t0, t1, [](const LogRow& x) { return x.w_rad_s; });
+      std::ostringstream figures;
+      figures << "CoM share " << share << ", " << w << " rad/s (physics " << yaw << "): track "
+              << phys_track[i] << " m (model " << model_track[i] << "), turning torque "
+              << phys_torque[i] << " N·m (model " << model_torque[i] << ")";
+      INFO(figures.str());
+      WARN(figures.str());
+      CHECK(yaw == Approx(w).epsilon(kAxleLoads));
+      CHECK(phys_track[i] == Approx(model_track[i]).epsilon(kAxleLoads));
+      CHECK(phys_torque[i] == Approx(model_torque[i]).epsilon(kAxleLoads));
+    }
+    // The rate's effect, the same in both: the torque ratio (and with the CoM off, the track's).
+    INFO("CoM share " << share << ": track ratio 0.5/2 rad/s " << phys_track[0] / phys_track[1]
+                      << " (model " << model_track[0] / model_track[1] << "), torque ratio "
+                      << phys_torque[0] / phys_torque[1] << " (model "
+                      << model_torque[0] / model_torque[1] << ")");
+    CHECK(phys_torque[0] / phys_torque[1] ==
+          Approx(model_torque[0] / model_torque[1]).epsilon(kAxleLoads));
+    CHECK(model_torque[0] / model_torque[1] < 1 - 3 * kAxleLoads);
+    CHECK(phys_track[0] / phys_track[1] ==
+          Approx(model_track[0] / model_track[1]).epsilon(kAxleLoads));
+    if (share != 0) CHECK(model_track[0] / model_track[1] > 1 + 3 * kAxleLoads);
+  }
+}
+
+TEST_CASE(
     "CoM off the axle midline, on a 1 m arc, both drives: turning torque and yaw rate as the "
     "extended model says") {
   for (const DriveTopology drive : {DriveTopology::PerSide, DriveTopology::PerWheel})
