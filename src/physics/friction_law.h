@@ -35,8 +35,8 @@
 
 namespace amr {
 
-// The slip law's Newton: from the slip of the previous iteration it takes 1-3 steps; the slip
-// is found to 1e-12 m/s, ten decades below a turn's slips and the speed loop's resolution.
+// The slip law's Newton, from the slip of the previous iteration: the slip is found to 1e-12 m/s,
+// ten decades below a turn's slips; 30 steps bound a solve that does not get there.
 constexpr int kSlipLawNewtonSteps = 30;
 constexpr double kSlipLawSlipTolerance_m_s = 1e-12;
 
