@@ -217,7 +217,7 @@ target_link_libraries(amrtwin_vehicle PUBLIC amrtwin_io amrtwin_physics PRIVATE 
 # The report: charts through PLplot (its cairo driver writes anti-aliased PNG), pages, run folders.
 # Without pictures only the run folder's data (report/picture_support.h says which build this is).
 set(AMRTWIN_RUN_DATA src/report/summary_json.cpp src/report/params_json.cpp src/report/run_writer.cpp
-    src/report/diff_drive_yaml.cpp)
+    src/report/diff_drive_yaml.cpp src/report/calibration_table.cpp)
 if(AMRTWIN_PICTURES)
   pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
   add_library(amrtwin_report STATIC ${AMRTWIN_RUN_DATA}
@@ -228,6 +228,7 @@ if(AMRTWIN_PICTURES)
     src/report/sweep_chart.cpp
     src/report/skidpad_chart.cpp
     src/report/replay_chart.cpp
+    src/report/calibration_chart.cpp
     src/report/run_scene.cpp
     src/report/log_playback.cpp
     src/report/run_video.cpp)

@@ -114,6 +114,8 @@ else()  # what the build without pictures says and refuses (tools/check_no_pictu
 endif()
 add_test(NAME cli.replay COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.calibrate_ops COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_ops.sh
+         $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.vehicle_mqtt COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/vehicle_mqtt.sh
          $<TARGET_FILE:amrtwin> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.vehicle_mqtt PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

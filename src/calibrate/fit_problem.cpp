@@ -1,6 +1,7 @@
 #include "calibrate/fit_problem.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <Eigen/Eigenvalues>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <mutex>
 
 #include "calibrate/log_residuals.h"
+#include "common/interrupt.h"
 #include "loop/state_check.h"
 
 namespace amr {
@@ -71,6 +73,7 @@ class SegmentCost : public ceres::DynamicCostFunction {
     SetNumResiduals(count());
   }
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
+    if (pendingSignal() != 0) return false;  // the solve ends at the iteration's end (Progress)
     std::vector<double> at(s_.params.size());
     for (size_t i = 0; i < at.size(); ++i) at[i] = x[i][0];
     if (!residualsAt(at, residuals)) return false;
@@ -112,11 +115,13 @@ class SegmentCost : public ceres::DynamicCostFunction {
   std::vector<const LogQuantity*> q_;
 };
 
+// One line an iteration on stderr when `show`; ends the solve at a signal (SIGINT, SIGTERM).
 class Progress : public ceres::IterationCallback {
  public:
+  bool show = false;
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
-    std::fprintf(stderr, "\rcalibrate: iteration %d, cost %.6g  ", it.iteration, it.cost);
-    return ceres::SOLVER_CONTINUE;
+    if (show) std::fprintf(stderr, "\rcalibrate: iteration %d, cost %.6g  ", it.iteration, it.cost);
+    return pendingSignal() != 0 ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 };
 
@@ -241,15 +246,14 @@ ceres::Solver::Summary solve(Problem& p, const FitSettings& settings) {
   o.max_num_iterations = settings.max_iterations;
   o.logging_type = ceres::SILENT;
   Progress progress;
+  progress.show = settings.show_progress;
   NegligibleDrop negligible;
+  o.callbacks.push_back(&progress);
   o.callbacks.push_back(&negligible);
-  if (settings.show_progress) {
-    o.callbacks.push_back(&progress);
-    o.update_state_every_iteration = false;
-  }
   ceres::Solver::Summary summary;
   ceres::Solve(o, &p.problem, &summary);
   if (settings.show_progress) std::fprintf(stderr, "\n");
+  throwIfInterrupted();
   return summary;
 }
 
@@ -269,8 +273,23 @@ Scenario fitScenario(const Scenario& sc) {
   return coarse;
 }
 
+// Ceres logs through glog, which before InitGoogleLogging() writes "Logging before
+// InitGoogleLogging()" and its warnings to stderr: what they say the FitReport says (Ceres'
+// message, the covariance's failure), so glog is started once with only fatal messages kept,
+// which it writes nowhere but stderr.
+void quietCeresLogging() {
+  static const bool once = [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    FLAGS_logtostderr = true;
+    google::InitGoogleLogging("amrtwin");
+    return true;
+  }();
+  (void)once;
+}
+
 FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segments,
                       const FitSettings& settings, const SegmentReplay& replay) {
+  quietCeresLogging();
   const auto start = std::chrono::steady_clock::now();
   const std::vector<const FitParameter*>& params = settings.params;
   const int n = int(params.size());
@@ -289,6 +308,11 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
   std::vector<double*> blocks;
   for (double& xi : p.x) blocks.push_back(&xi);
   for (const LogSegment& seg : segments) {
+    throwIfInterrupted();
+    if (settings.show_progress &&
+        (p.costs.size() % 64 == 0 || p.costs.size() + 1 == segments.size()))
+      std::fprintf(stderr, "\rcalibrate: first replays, %zu of %zu segments", p.costs.size() + 1,
+                   segments.size());
     const ReplayTrace first = replay(initial_cfg, seg);
     rep.saturated_segments += first.saturated;
     auto* cost = new SegmentCost(setup, seg, comparedQuantities(seg, first));
@@ -296,6 +320,7 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
     p.costs.push_back(cost);
     p.blocks.push_back(p.problem.AddResidualBlock(cost, nullptr, blocks));
   }
+  if (settings.show_progress && !segments.empty()) std::fprintf(stderr, "\n");
   // The bounds, moved inside the range by the differencing step: a difference at a value on a
   // bound would ask for a trial outside it, which the registry refuses, and a Jacobian that
   // cannot be evaluated ends the solve (SegmentCost steps by kRelativeStep·|x|, kRelativeStep at
@@ -412,6 +437,15 @@ FitReport fitSegments(const Scenario& sc, const std::vector<LogSegment>& segment
     e.reason = why_not[i];
     rep.values.push_back(p.x[i] * params[i]->typical);
     if (e.identifiable) e.value = rep.values.back();
+    const double lo = p.problem.GetParameterLowerBound(&p.x[i], 0),
+                 hi = p.problem.GetParameterUpperBound(&p.x[i], 0);
+    if (e.identifiable && p.x[i] - lo <= inside(lo)) e.at_bound = "lower";
+    if (e.identifiable && hi - p.x[i] <= inside(hi)) e.at_bound = "upper";
+    // The range's own bound, or the one moved inside when the range excludes it.
+    const Range& range = params[i]->range();
+    const bool moved = params[i]->mirrored || range.min_excluded;
+    if (e.at_bound == "lower") e.bound = moved ? lo * params[i]->typical : range.min;
+    if (e.at_bound == "upper") e.bound = range.max;
     rep.params.push_back(e);
   }
   const int m = int(cov.rows());

@@ -80,6 +80,11 @@ struct ParameterEstimate {
   double value = 0;      // only when identifiable
   double std_error = 0;  // only when identifiable
   std::string reason;    // why not identifiable
+  // "lower" or "upper" when the fitted value ended on that bound of its range (within the
+  // differencing step that keeps trials inside it): the log pushes it past the range, so the
+  // value is the bound's, not a result. Empty otherwise.
+  std::string at_bound;
+  double bound = 0;  // [unit] that bound
 };
 
 struct QuantityResidual {

@@ -3,19 +3,24 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "calibrate/fit_problem.h"
 #include "calibrate/holdout.h"
 #include "cli/log_flags.h"
 #include "common/input_error.h"
 #include "common/input_limits.h"
+#include "common/interrupt.h"
 #include "io/csv_format.h"
 #include "io/scenario_rewrite.h"
 #include "output/output_dir.h"
 #include "replay/replay_score.h"
+#include "report/calibration_report.h"
+#include "report/picture_support.h"
 #include "scenario/scenario.h"
 
 namespace amr::cli {
@@ -76,45 +81,139 @@ Chosen chooseParameters(const Scenario& sc, const DriveLog& log, const std::stri
   return c;
 }
 
-std::vector<ReplayTrace> replayAll(const RunConfig& cfg, const std::vector<LogSegment>& segs,
-                                   const BackendId& id) {
-  std::vector<ReplayTrace> out;
-  for (const LogSegment& s : segs) out.push_back(replaySegment(cfg, s, id, ReplayInput::Wheels));
-  return out;
+// The physics check replays a seeded sample of at most this many segments (before and after):
+// a physics replay costs some hundred times the model's, and an hour of log holds thousands of
+// segments. The sample's RMS errors are the log's within about 1/sqrt(2·40), 11 %, of themselves
+// (the standard error of an RMS over 40 independent segments), enough to see whether the
+// calibration carries over to contact physics.
+constexpr size_t kPhysicsCheckSegments = 40;
+
+// Progress of a check phase on a terminal, at most every half second.
+class PhaseProgress {
+ public:
+  PhaseProgress(std::string what, size_t total) : what_(std::move(what)), total_(total) {}
+  void step(size_t done) {
+    if (!terminal_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done != total_ && now - shown_ < std::chrono::milliseconds(500)) return;
+    shown_ = now;
+    std::fprintf(stderr, "\rcalibrate: %s, %zu of %zu segments%s", what_.c_str(), done, total_,
+                 done == total_ ? "\n" : "");
+  }
+
+ private:
+  std::string what_;
+  size_t total_;
+  bool terminal_ = ::isatty(2);
+  std::chrono::steady_clock::time_point shown_{};
+};
+
+// The twin on `segs` scored against the log segment by segment (no trace kept: an hour of log's
+// traces would be tens of MB a twin).
+ReplayScore scoreTwin(const RunConfig& cfg, const std::vector<const LogSegment*>& segs,
+                      const BackendId& id, const std::string& what) {
+  ReplayScore score;
+  PhaseProgress progress(what, segs.size());
+  for (size_t i = 0; i < segs.size(); ++i) {
+    throwIfInterrupted();
+    score.add(*segs[i], replaySegment(cfg, *segs[i], id, ReplayInput::Wheels));
+    progress.step(i + 1);
+  }
+  return score;
 }
 
 // The held-out figures of the README's table (replay/replay_score.h): the RMS over segments of the
 // error of each segment's mean yaw rate and of its end position, and the yaw rate's over samples.
-nlohmann::json errorsJson(const std::vector<LogSegment>& segs,
-                          const std::vector<ReplayTrace>& traces) {
-  ReplayScore score;
-  for (size_t i = 0; i < segs.size(); ++i) score.add(segs[i], traces[i]);
-  nlohmann::json j{{"segments", segs.size()}};
+nlohmann::json errorsJson(const ReplayScore& score, size_t segments) {
+  nlohmann::json j{{"segments", segments}};
   for (const auto& [name, sum] : score.quantities())
     if (sum.n > 0) j[name + "_rms"] = sum.rms();
   return j;
 }
 
-// The twins on `segs`: ideal differential drive, the model and physics, before and after.
+double rmsOf(const ReplayScore& s, const char* q) {
+  const auto f = s.quantities().find(q);
+  return f == s.quantities().end() || f->second.n == 0 ? NAN : f->second.rms();
+}
+
+// A seeded sample of at most kPhysicsCheckSegments of `segs`, in the log's order.
+std::vector<const LogSegment*> physicsSample(const std::vector<const LogSegment*>& segs,
+                                             std::uint64_t seed) {
+  if (segs.size() <= kPhysicsCheckSegments) return segs;
+  std::vector<size_t> order(segs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(kPhysicsCheckSegments);
+  std::sort(order.begin(), order.end());
+  std::vector<const LogSegment*> out;
+  for (size_t i : order) out.push_back(segs[i]);
+  return out;
+}
+
+// The twins on `segs`: ideal differential drive, the model and physics (on a seeded sample),
+// before and after; the rows for the terminal's and the report's table too.
 nlohmann::json checkJson(const Scenario& sc, const RunConfig& calibrated,
-                         const std::vector<LogSegment>& segs, bool physics) {
+                         const std::vector<LogSegment>& all, bool physics, std::uint64_t seed,
+                         const std::string& label, std::vector<CalibrationCheckRow>& rows) {
+  std::vector<const LogSegment*> segs;
+  for (const LogSegment& s : all) segs.push_back(&s);
   nlohmann::json j;
-  std::vector<ReplayTrace> ideal;
-  for (const LogSegment& s : segs)
-    ideal.push_back(idealDiffDrive(s, sc.run.robot.wheel_radius_m, sc.run.robot.track_m));
-  j["ideal_diff_drive"] = errorsJson(segs, ideal);
-  j["uncalibrated_model"] = errorsJson(segs, replayAll(sc.run, segs, kModel));
-  j["calibrated_model"] = errorsJson(segs, replayAll(calibrated, segs, kModel));
+  ReplayScore ideal;
+  for (const LogSegment* s : segs)
+    ideal.add(*s, idealDiffDrive(*s, sc.run.robot.wheel_radius_m, sc.run.robot.track_m));
+  const auto row = [&](const char* key, const std::string& twin, const ReplayScore& score,
+                       size_t n) {
+    j[key] = errorsJson(score, n);
+    rows.push_back({label + (n < segs.size() ? " (sample of " + std::to_string(n) + ")" : ""), twin,
+                    rmsOf(score, "yaw_rate_rad_s"), rmsOf(score, "segment_mean_yaw_rate_rad_s"),
+                    rmsOf(score, "end_position_m")});
+  };
+  row("ideal_diff_drive", "ideal diff drive", ideal, segs.size());
+  row("uncalibrated_model", "model, scenario's values",
+      scoreTwin(sc.run, segs, kModel, label + ": model at the scenario's values"), segs.size());
+  row("calibrated_model", "model, fitted values",
+      scoreTwin(calibrated, segs, kModel, label + ": model at the fitted values"), segs.size());
   if (physics) {
-    std::fprintf(stderr, "calibrate: physics replays of %zu segments\n", segs.size());
-    j["uncalibrated_physics"] = errorsJson(segs, replayAll(sc.run, segs, kPhysics));
-    j["calibrated_physics"] = errorsJson(segs, replayAll(calibrated, segs, kPhysics));
+    const std::vector<const LogSegment*> sample = physicsSample(segs, seed);
+    row("uncalibrated_physics", "physics, scenario's values",
+        scoreTwin(sc.run, sample, kPhysics, label + ": physics at the scenario's values"),
+        sample.size());
+    row("calibrated_physics", "physics, fitted values",
+        scoreTwin(calibrated, sample, kPhysics, label + ": physics at the fitted values"),
+        sample.size());
+    j["physics_sample"] = {{"segments", sample.size()},
+                           {"of", segs.size()},
+                           {"seed", seed},
+                           {"max_segments", kPhysicsCheckSegments}};
   }
   return j;
 }
 
-const char* verdict(const FitReport& r, bool any_identifiable) {
+// The report's charted segment: of those with a pose, the one at the 90th percentile of the
+// mean yaw rates (a fast turn, not the fastest: that is often a pose glitch), or nullptr.
+const LogSegment* fastTurn(const std::vector<LogSegment>& segs) {
+  std::vector<std::pair<double, const LogSegment*>> rated;
+  for (const LogSegment& s : segs)
+    if (s.size() >= 2 && s.yaw_rad.size() == s.size())
+      rated.push_back(
+          {std::abs((s.yaw_rad.back() - s.yaw_rad.front()) / (s.t_s.back() - s.t_s[0])), &s});
+  if (rated.empty()) return nullptr;
+  std::sort(rated.begin(), rated.end());
+  return rated[rated.size() * 9 / 10].second;
+}
+
+// How a parameter without a value says why: "at its lower bound 0.01: ...", or the fit's reason.
+std::string noValueReason(const ParameterEstimate& p) {
+  if (!p.at_bound.empty())
+    return "at its " + p.at_bound + " bound " + showNumber(p.bound) + " " + p.unit +
+           ": the log pushes it past its range, so no value";
+  return "not identifiable: " + p.reason;
+}
+
+const char* verdict(const FitReport& r, bool any_identifiable, bool any_at_bound) {
   if (!r.converged) return "not_converged";
+  if (any_at_bound) return "at_bound";
   if (r.misfit) return "misfit";
   return any_identifiable ? "calibrated" : "nothing_identifiable";
 }
@@ -127,7 +226,12 @@ int runCalibrate(const std::string& command) {
   requireIntegerInRange(a.max_iterations, {"command line", 0, "--max-iterations"},
                         {1, 10000, "", "Ceres' iterations"});
   const Scenario sc = loadScenario(a.scenario, a.load);
-  const DriveLog log = readDriveLog(a.logs, logReadOptions(a.log, sc.run));
+  const LogReadOptions read = logReadOptions(a.log, sc.run);
+  const DriveLog log = readDriveLog(a.logs, read);
+  std::vector<std::string> warnings;
+  if (const std::string w = wheelUnitWarning(log, read); !w.empty()) warnings.push_back(w);
+  const std::vector<std::string> sensor_notes = sensorRateNotes(log, read);
+  for (const std::string& n : sensor_notes) std::fprintf(stderr, "calibrate: %s\n", n.c_str());
   if (a.holdout > 0 && log.segments.size() < 2)
     throw InputError(holdout_at, "a log of at least 2 segments to hold some out",
                      std::to_string(log.segments.size()) + " segment(s)");
@@ -138,6 +242,15 @@ int runCalibrate(const std::string& command) {
   checkFolderTarget(target);  // before the work: a refusal costs nothing
 
   const SegmentSplit split = splitSegments(log.segments, a.holdout, a.seed);
+  size_t fit_samples = 0;
+  for (const LogSegment& seg : split.fit) fit_samples += seg.size();
+  if (fit_samples <= chosen.fit.size())
+    throw InputError({a.logs.front(), 0, "t_s"},
+                     "more samples in the fitted segments than the " +
+                         std::to_string(chosen.fit.size()) +
+                         " parameter(s) to fit: each sample is one equation a quantity, and n "
+                         "unknowns need more than n of them (and a noise estimate one more)",
+                     std::to_string(fit_samples) + " sample(s)");
   FitSettings fs;
   fs.params = chosen.fit;
   fs.max_iterations = a.max_iterations;
@@ -154,8 +267,10 @@ int runCalibrate(const std::string& command) {
   std::vector<const FitParameter*> fitted;
   std::vector<double> values;
   std::vector<ScenarioEdit> edits;
-  for (size_t i = 0; i < r.params.size(); ++i)
-    if (r.params[i].identifiable) {
+  bool any_at_bound = false;
+  for (size_t i = 0; i < r.params.size(); ++i) {
+    any_at_bound = any_at_bound || !r.params[i].at_bound.empty();
+    if (r.params[i].identifiable && r.params[i].at_bound.empty()) {
       fitted.push_back(fs.params[i]);
       values.push_back(r.params[i].value);
       char buf[40];
@@ -164,11 +279,13 @@ int runCalibrate(const std::string& command) {
       if (r.params[i].name == "physics.longitudinal_friction_ratio")
         edits.push_back({"physics.contact_law", "ellipse"});
     }
+  }
   const RunConfig calibrated = trialConfig(sc, fitted, values);
-  const char* v = verdict(r, !fitted.empty());
+  const char* v = verdict(r, !fitted.empty(), any_at_bound);
   // A fit that converged with something determined is written, a misfit saying so in its head;
-  // one that did not converge, or determined nothing, is not.
-  const bool written = r.converged && !fitted.empty();
+  // one that did not converge, determined nothing, or left a value on its bound (the others'
+  // values are then those of a robot held there), is not.
+  const bool written = r.converged && !fitted.empty() && !any_at_bound;
   char misfit_note[200];
   std::snprintf(misfit_note, sizeof misfit_note,
                 "\nMISFIT: the residuals are %.3g times their stated noise (chi-square %.3g): the "
@@ -191,26 +308,45 @@ int runCalibrate(const std::string& command) {
   j["cost_after"] = r.cost_after;
   j["residuals"] = r.residuals;
   j["saturated_segments"] = r.saturated_segments;
+  if (const std::string w = saturationWarning(r.saturated_segments, long(split.fit.size()));
+      !w.empty())
+    warnings.push_back(w);
+  j["warnings"] = warnings;
+  addSensorRates(j, log);
   j["reduced_chi_square"] = r.reduced_chi_square;
   j["misfit_chi_square"] = kMisfitChiSquare;
   j["residual_autocorrelation"] = r.autocorrelation;
   j["variance_inflation"] = r.variance_inflation;
   j["fit_seconds"] = r.seconds;
+  CalibrationReport report;
+  report.title = "amrtwin calibrate: " + sc.run.name;
+  report.verdict = v;
   nlohmann::json params = nlohmann::json::array();
   for (const ParameterEstimate& p : r.params) {
     nlohmann::json e{{"name", p.name},
                      {"unit", p.unit},
                      {"scenario_value", p.initial},
                      {"identifiable", p.identifiable}};
-    if (p.identifiable) {
+    if (p.identifiable && p.at_bound.empty()) {
       e["value"] = p.value;
       e["std_error"] = p.std_error;
     } else {
-      e["reason"] = "not identifiable: " + p.reason;
+      e["reason"] = noValueReason(p);
+    }
+    if (!p.at_bound.empty()) {
+      e["at_bound"] = p.at_bound;
+      e["bound"] = p.bound;
     }
     params.push_back(e);
+    report.params.push_back({p.name, p.unit, p.initial, p.identifiable && p.at_bound.empty(),
+                             p.value, p.std_error,
+                             p.identifiable && p.at_bound.empty() ? "fitted" : noValueReason(p)});
   }
-  for (const auto& nf : chosen.not_fitted) params.push_back(nf);
+  for (const auto& nf : chosen.not_fitted) {
+    params.push_back(nf);
+    report.params.push_back(
+        {nf["name"].get<std::string>(), "", 0, false, 0, 0, nf["reason"].get<std::string>()});
+  }
   j["parameters"] = params;
   nlohmann::json corr = nlohmann::json::array();
   for (int i = 0; i < r.correlation.rows(); ++i) {
@@ -226,10 +362,24 @@ int runCalibrate(const std::string& command) {
                                  {"samples", q.samples},
                                  {"before", q.rms_before},
                                  {"after", q.rms_after}});
-  // The check: the fitted segments on the model and in physics, or the held-out ones.
-  j["check"]["fitted_segments"] = checkJson(sc, calibrated, split.fit, split.held_out.empty());
+  for (const QuantityResidual& q : r.quantities)
+    report.residuals.push_back({q.name, q.unit, q.sigma, q.rms_before, q.rms_after, q.samples});
+  // The check: the fitted segments on the model and in physics (a seeded sample), or the
+  // held-out ones.
+  std::vector<CalibrationCheckRow> fitted_rows, held_rows;
+  j["check"]["fitted_segments"] =
+      checkJson(sc, calibrated, split.fit, split.held_out.empty(), a.seed, "fitted", fitted_rows);
   if (!split.held_out.empty())
-    j["check"]["held_out_segments"] = checkJson(sc, calibrated, split.held_out, true);
+    j["check"]["held_out_segments"] =
+        checkJson(sc, calibrated, split.held_out, true, a.seed, "held out", held_rows);
+  report.checks = fitted_rows;
+  report.checks.insert(report.checks.end(), held_rows.begin(), held_rows.end());
+  char summary[300];
+  std::snprintf(summary, sizeof summary, "%s: %s, cost %.6g -> %.6g, reduced chi-square %.3g", v,
+                r.termination.c_str(), r.cost_before, r.cost_after, r.reduced_chi_square);
+  report.summary = summary;
+  report.warnings = warnings;
+  report.warnings.insert(report.warnings.end(), sensor_notes.begin(), sensor_notes.end());
 
   j["calibrated_yaml_written"] = written;
   OutputDir out(target);
@@ -241,18 +391,32 @@ int runCalibrate(const std::string& command) {
                                         " with the values fitted to the log (calibration.json: "
                                         "their standard errors)" +
                                         (r.misfit ? misfit_note : "")));
+  if constexpr (kPicturesBuilt) {
+    std::vector<Figure> charts;
+    ReplayTrace before, after;
+    const LogSegment* shown = fastTurn(split.fit);
+    if (shown) {
+      before = replaySegment(sc.run, *shown, kModel, ReplayInput::Wheels);
+      after = replaySegment(calibrated, *shown, kModel, ReplayInput::Wheels);
+    }
+    charts = writeCalibrationCharts(report, shown ? *shown : LogSegment{}, before, after, out);
+    writeTextFile(out.path("report.html"), calibrationReportHtml(report, charts));
+  } else {
+    std::fprintf(stderr, "amrtwin: note: %s: no charts, no report.html\n", kPicturesNotBuilt);
+  }
   out.commit();
 
   for (const ParameterEstimate& p : r.params)
-    if (p.identifiable)
+    if (p.identifiable && p.at_bound.empty())
       std::printf("%-44s %.6g +- %.2g %s\n", p.name.c_str(), p.value, p.std_error, p.unit.c_str());
     else
-      std::printf("%-44s not identifiable: %s\n", p.name.c_str(), p.reason.c_str());
+      std::printf("%-44s %s\n", p.name.c_str(), noValueReason(p).c_str());
   for (const auto& nf : chosen.not_fitted)
     std::printf("%-44s %s\n", nf["name"].get<std::string>().c_str(),
                 nf["reason"].get<std::string>().c_str());
-  std::printf("%s: %s, cost %.6g -> %.6g, reduced chi-square %.3g, %.1f s\n", v,
-              r.termination.c_str(), r.cost_before, r.cost_after, r.reduced_chi_square, r.seconds);
+  std::printf("%s, %.1f s\n", summary, r.seconds);
+  std::printf("%s", checkTableText(held_rows.empty() ? fitted_rows : held_rows).c_str());
+  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (r.saturated_segments > 0)
     std::fprintf(stderr,
                  "warning: %ld of %zu fitted segments saturate a motor at the scenario's values: "
@@ -264,11 +428,12 @@ int runCalibrate(const std::string& command) {
                  "(calibrated.yaml says so)\n",
                  std::sqrt(r.reduced_chi_square));
   if (!written)
-    std::fprintf(
-        stderr, "warning: %s: no calibrated.yaml written\n",
-        !r.converged ? "the fit did not converge" : "the log determines none of the parameters");
+    std::fprintf(stderr, "warning: %s: no calibrated.yaml written\n",
+                 !r.converged   ? "the fit did not converge"
+                 : any_at_bound ? "a fitted value is at its bound"
+                                : "the log determines none of the parameters");
   std::printf("wrote %s/\n", a.out.c_str());
-  return a.strict && (!r.converged || r.misfit) ? 3 : 0;
+  return a.strict && (!r.converged || r.misfit || any_at_bound || !warnings.empty()) ? 3 : 0;
 }
 
 }  // namespace
@@ -286,7 +451,9 @@ Command addCalibrateCommand(CLI::App& app) {
   c->add_option("--seed", args.seed, "the held-out segments' shuffle");
   c->add_option("--max-iterations", args.max_iterations, "Ceres' iteration limit");
   c->add_option("--out", args.out, "output folder");
-  c->add_flag("--strict", args.strict, "exit 3 when the fit does not converge or misses the log");
+  c->add_flag("--strict", args.strict,
+              "exit 3 when the fit does not converge, misses the log, leaves a value at its "
+              "bound, or the log's wheel speeds are beyond the motor");
   return {c, runCalibrate};
 }
 

@@ -27,6 +27,7 @@ struct ReplayArgs {
   std::string out = "replay";
   std::string backend = "both";
   std::string input = "wheels";
+  bool strict = false;
   LogFlags log;
   LoadOptions load;
 };
@@ -165,6 +166,14 @@ int runReplay(const std::string& command) {
     progress(terminal, ++done, too_short);
   });
   if (terminal) std::fputc('\n', stderr);
+  // What the user must hear: wheel speeds in another unit, a motor saturated in most segments.
+  std::vector<std::string> warnings;
+  if (const std::string w = wheelUnitWarning(log, o); !w.empty()) warnings.push_back(w);
+  for (size_t b = 0; b < ids.size(); ++b)
+    if (const std::string w = saturationWarning(saturated[b], long(done)); !w.empty()) {
+      warnings.push_back(ids[b].name() + ": " + w);
+    }
+  const std::vector<std::string> notes = sensorRateNotes(log, o);
   csv.close();
   if (!csv) throw std::runtime_error(cannotWrite(out.path("replay.csv")));
   if (done == 0)
@@ -184,6 +193,10 @@ int runReplay(const std::string& command) {
   j["rows_skipped"] = log.rows_skipped;
   j["columns_used"] = log.columns_used;
   j["columns_ignored"] = log.columns_ignored;
+  j["warnings"] = warnings;
+  addSensorRates(j, log);
+  j["segments_cut"] = {
+      {"max_rows", o.max_segment_rows}, {"segments", log.segments_cut}, {"pieces", log.pieces}};
   j["quantities_compared"] = measured_any;
   j["quantities_not_compared"] = not_compared;
   j["yaw_rate_from"] = std::find(log.columns_used.begin(), log.columns_used.end(),
@@ -202,7 +215,7 @@ int runReplay(const std::string& command) {
   if constexpr (kPicturesBuilt)
     writeTextFile(out.path("report.html"),
                   replayReportHtml("amrtwin replay: " + cfg.name, table, measured_any, not_compared,
-                                   writeReplayCharts(chart, out)));
+                                   writeReplayCharts(chart, out), warnings));
   else
     std::fprintf(stderr, "amrtwin: note: %s: no charts, no report.html\n", kPicturesNotBuilt);
   out.commit();
@@ -219,7 +232,12 @@ int runReplay(const std::string& command) {
   }
   std::printf("wrote %s/ (replay.csv, replay.json%s)\n", a.out.c_str(),
               kPicturesBuilt ? ", report.html, mean_yaw_rate.png, yaw_rate.png, path.png" : "");
-  return 0;
+  for (const std::string& n : notes) std::fprintf(stderr, "replay: %s\n", n.c_str());
+  if (log.segments_cut > 0)
+    std::fprintf(stderr, "replay: %ld segment(s) longer than %zu rows replayed in %ld pieces\n",
+                 log.segments_cut, o.max_segment_rows, log.pieces);
+  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  return a.strict && !warnings.empty() ? 3 : 0;
 }
 
 }  // namespace
@@ -235,6 +253,9 @@ Command addReplayCommand(CLI::App& app) {
   r->add_option("--input", args.input,
                 "wheels: the wheels follow the measured speeds; commands: the log's commands")
       ->check(CLI::IsMember({"wheels", "commands"}));
+  r->add_flag("--strict", args.strict,
+              "exit 3 when the log's wheel speeds are beyond the motor or most segments "
+              "saturate a motor");
   return {r, runReplay};
 }
 

@@ -204,6 +204,86 @@ std::vector<std::vector<double>*> allSeries(LogSegment& s) {
   return v;
 }
 
+// The sensors whose rows can repeat (DriveLog::repeats), each by the series it writes. The wheel
+// speeds are the replay's input; the others are what a twin is compared with. Commands are not a
+// sensor: a command holds its value by nature.
+struct Sensor {
+  const char* name;
+  std::vector<std::vector<double> LogSegment::*> series;
+  bool input;
+};
+const std::vector<Sensor> kSensors = {
+    {"wheel speeds",
+     {&LogSegment::wheel_left_rad_s, &LogSegment::wheel_right_rad_s, &LogSegment::wheel_fl_rad_s,
+      &LogSegment::wheel_fr_rad_s, &LogSegment::wheel_rl_rad_s, &LogSegment::wheel_rr_rad_s},
+     true},
+    {"pose", {&LogSegment::x_m, &LogSegment::y_m, &LogSegment::yaw_rad}, false},
+    {"body velocity", {&LogSegment::vx_m_s, &LogSegment::vy_m_s}, false},
+    {"yaw rate", {&LogSegment::yaw_rate_rad_s}, false},
+    {"motor currents", {&LogSegment::current_left_A, &LogSegment::current_right_A}, false},
+    {"motor voltages", {&LogSegment::voltage_left_V, &LogSegment::voltage_right_V}, false},
+    {"battery voltage", {&LogSegment::battery_V}, false},
+    {"battery current", {&LogSegment::battery_A}, false},
+};
+
+// Row i (i >= 1) of a sensor repeats when every series it has in s equals row i - 1 bit for bit,
+// and not all are zero (a wheel at rest reads 0 from any encoder, a current at rest 0 too).
+std::vector<bool> repeatedRows(const LogSegment& s, const Sensor& sensor) {
+  std::vector<const std::vector<double>*> v;
+  for (auto m : sensor.series)
+    if ((s.*m).size() == s.size()) v.push_back(&(s.*m));
+  std::vector<bool> rep(s.size(), false);
+  if (v.empty()) return rep;
+  for (size_t i = 1; i < s.size(); ++i) {
+    bool same = true, zero = true;
+    for (const std::vector<double>* x : v) {
+      same = same && (*x)[i] == (*x)[i - 1];
+      zero = zero && (*x)[i] == 0;
+    }
+    rep[i] = same && !zero;
+  }
+  return rep;
+}
+
+bool measures(const LogSegment& s, const Sensor& sensor) {
+  for (auto m : sensor.series)
+    if ((s.*m).size() == s.size() && s.size() > 0) return true;
+  return false;
+}
+
+// A sensor slower than the rows (kSlowSensorRepeatFraction, kMaxRepeatRun), by its repeats, with
+// two new values at least after the first (a value that never changes is no rate).
+bool slower(const std::vector<bool>& rep) {
+  long repeated = 0, run = 0, longest = 0;
+  for (bool r : rep) {
+    run = r ? run + 1 : 0;
+    longest = std::max(longest, run);
+    repeated += r;
+  }
+  const long fresh = long(rep.size()) - 1 - repeated;  // new values after the first
+  return fresh >= 2 && longest <= kMaxRepeatRun &&
+         double(repeated) >= kSlowSensorRepeatFraction * double(rep.size() - 1);
+}
+
+// The repeated values of x (rep[i]: a copy of the row before) replaced by the straight line in t
+// between the new samples on either side; those after the last new sample are left. Returns how
+// many were replaced.
+long interpolateRepeats(std::vector<double>& x, const std::vector<double>& t,
+                        const std::vector<bool>& rep) {
+  long n = 0;
+  size_t last = 0;  // the last new sample
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (rep[i]) continue;
+    for (size_t k = last + 1; k < i; ++k) {
+      const double f = (t[k] - t[last]) / (t[i] - t[last]);
+      x[k] = x[last] + f * (x[i] - x[last]);
+      ++n;
+    }
+    last = i;
+  }
+  return n;
+}
+
 class Reader {
  public:
   Reader(const LogReadOptions& o, DriveLog& log, const std::function<void(LogSegment&&)>& take)
@@ -272,6 +352,9 @@ class Reader {
   long next_id_ = 0;
   std::array<double, kCols> x_{};
   bool segment_column_ = false;
+  bool cut_ = false;  // the segment under way has been cut into pieces
+  double last_t_ = 0;
+  bool have_last_t_ = false;
 
   InputLocation at(const char* field) const { return {path_, static_cast<int>(line_), field}; }
 
@@ -361,14 +444,29 @@ class Reader {
     if (n != cells_)
       throw InputError(at(""), std::to_string(cells_) + " values, as the header has",
                        std::to_string(n));
-    if (segment_column_ && (!have_seg_ || x_[kSegment] != seg_value_)) finish();
-    if (!seg_.t_s.empty() && !(x_[kT] > seg_.t_s.back()))
+    if (segment_column_ && (!have_seg_ || x_[kSegment] != seg_value_)) {
+      finish();
+      cut_ = false;
+    }
+    if (have_seg_ && have_last_t_ && !(x_[kT] > last_t_))
       throw InputError(at("t_s"),
                        "time strictly increasing within a segment (previous t_s = " +
-                           showNumber(seg_.t_s.back()) + " s)",
+                           showNumber(last_t_) + " s)",
                        showNumber(x_[kT]));
-    if (!have_seg_) start();
+    if (have_seg_ && seg_.t_s.size() >= o_.max_segment_rows) {  // a piece is full
+      finish();
+      log_.pieces += cut_ ? 1 : 2;
+      if (!cut_) ++log_.segments_cut;
+      cut_ = true;
+      start();
+    }
+    if (!have_seg_) {
+      start();
+      have_last_t_ = false;
+    }
     append();
+    last_t_ = x_[kT];
+    have_last_t_ = true;
   }
 
   void check(int c, double x) const {
@@ -434,7 +532,15 @@ class Reader {
     seg_ = LogSegment{};
     if (s.t_s.empty()) return;
     unwrap(s.yaw_rad);
-    const std::vector<size_t> cuts = gaps(s.t_s);
+    // The gaps at the log's own times: dropping repeated rows changes the median step.
+    std::vector<size_t> cuts = gaps(s.t_s);
+    std::vector<bool> starts(s.size(), false);
+    for (size_t c : cuts) starts[c] = true;
+    sensorRate(s, starts);
+    motorRange(s);
+    cuts.clear();
+    for (size_t i = 0; i < starts.size(); ++i)
+      if (starts[i]) cuts.push_back(i);
     if (cuts.empty()) {
       take_(std::move(s));
       return;
@@ -452,6 +558,75 @@ class Reader {
       take_(std::move(piece));
       from = to;
     }
+  }
+
+  // Counts each sensor's repeated rows (DriveLog::repeats); unless they are to be kept, with a
+  // slower sensor among them: drops the rows where no compared sensor has a new value (a twin
+  // compared there would be compared with a copy, and the sample counted twice) and interpolates
+  // the wheel speeds (the replay's input) of the rows kept that only repeat them.
+  // `starts` marks the rows that start a piece (a gap before them): never dropped, and returned
+  // at the rows' new places.
+  void sensorRate(LogSegment& s, std::vector<bool>& starts) {
+    const size_t n = s.size();
+    std::vector<std::vector<bool>> rep;
+    bool slow = false, slow_compared = false, any_compared = false;
+    for (const Sensor& k : kSensors) {
+      rep.push_back(repeatedRows(s, k));
+      if (!measures(s, k)) continue;
+      auto f = std::find_if(log_.repeats.begin(), log_.repeats.end(),
+                            [&](const SensorRepeats& r) { return r.sensor == k.name; });
+      if (f == log_.repeats.end()) f = log_.repeats.insert(log_.repeats.end(), {k.name});
+      const long repeated = std::count(rep.back().begin(), rep.back().end(), true);
+      f->rows += long(n) - 1;
+      f->repeated += repeated;
+      const bool is_slow = slower(rep.back());
+      ++f->segments;
+      f->slow_segments += is_slow;
+      slow = slow || is_slow;
+      slow_compared = slow_compared || (is_slow && !k.input);
+      any_compared = any_compared || !k.input;
+    }
+    if (o_.keep_repeated_rows || !slow) return;
+    const Sensor& wheels = kSensors[0];
+    const std::vector<bool>& wheel_rep = rep[0];
+    if (measures(s, wheels) && slower(wheel_rep))
+      for (auto m : wheels.series)
+        if ((s.*m).size() == n) {
+          const long k = interpolateRepeats(s.*m, s.t_s, wheel_rep);
+          if (m == &LogSegment::wheel_left_rad_s) log_.wheel_samples_interpolated += k;
+        }
+    if (!slow_compared || !any_compared) return;
+    std::vector<bool> keep(n, true);
+    for (size_t i = 1; i < n; ++i) {
+      bool fresh = false;
+      for (size_t k = 0; k < kSensors.size(); ++k)
+        fresh = fresh || (!kSensors[k].input && measures(s, kSensors[k]) && !rep[k][i]);
+      keep[i] = fresh || starts[i] || (i + 1 < n && starts[i + 1]);
+    }
+    const long dropped = std::count(keep.begin(), keep.end(), false);
+    if (dropped == 0) return;
+    log_.rows_repeated_dropped += dropped;
+    for (std::vector<double>* v : allSeries(s)) {
+      if (v->size() != n) continue;
+      size_t w = 0;
+      for (size_t i = 0; i < n; ++i)
+        if (keep[i]) (*v)[w++] = (*v)[i];
+      v->resize(w);
+    }
+    size_t w = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (keep[i]) starts[w++] = starts[i];
+    starts.resize(w);
+  }
+
+  void motorRange(const LogSegment& s) {
+    for (const std::vector<double>* v : {&s.wheel_left_rad_s, &s.wheel_right_rad_s})
+      for (double w : *v) {
+        ++log_.wheel_samples;
+        log_.max_wheel_speed_rad_s = std::max(log_.max_wheel_speed_rad_s, std::abs(w));
+        if (o_.no_load_wheel_speed_rad_s > 0 && std::abs(w) > o_.no_load_wheel_speed_rad_s)
+          ++log_.wheel_samples_beyond_motor;
+      }
   }
 
   static void unwrap(std::vector<double>& yaw) {

@@ -32,13 +32,50 @@ struct LogSegment {
   size_t size() const { return t_s.size(); }
 };
 
+// A sensor whose rows repeat the previous row's values exactly: one slower than the log's rows,
+// its last value written again until the next arrives (a 10 Hz lidar pose in a 20 Hz log).
+struct SensorRepeats {
+  std::string sensor;  // "pose", "wheel speeds", "motor currents", ...
+  long rows = 0;       // rows after a segment's first
+  long repeated = 0;   // of them, those equal to the row before in every column of the sensor
+  long segments = 0, slow_segments = 0;  // segments it is measured in, and slower than the rows
+  double fraction() const { return rows > 0 ? double(repeated) / double(rows) : 0.0; }
+};
+
 struct DriveLog {
   std::vector<std::string> sources;
   std::vector<LogSegment> segments;
   std::vector<std::string> columns_used;     // canonical names found
   std::vector<std::string> columns_ignored;  // headers not mapped to a canonical name
   long rows_skipped = 0;                     // bad rows skipped under skip_bad_rows
+  // Every sensor the log measures, how often its rows repeat (drive_log.cpp: what a repeat is),
+  // and what the reader did about it: rows where no measured quantity is new dropped, and the
+  // wheel speeds of the rows kept that only repeat interpolated between their new samples.
+  std::vector<SensorRepeats> repeats;
+  long rows_repeated_dropped = 0;
+  long wheel_samples_interpolated = 0;
+  // Segments longer than LogReadOptions::max_segment_rows, and the pieces they were cut into.
+  long segments_cut = 0, pieces = 0;
+  // The wheel speeds against the motor's no-load speed (LogReadOptions::no_load_wheel_speed_rad_s):
+  // samples (side speeds, both sides), those beyond it, and the largest |speed| [rad/s].
+  long wheel_samples = 0, wheel_samples_beyond_motor = 0;
+  double max_wheel_speed_rad_s = 0;
 };
+
+// A sensor counts as slower than the log's rows when at least this fraction of its rows repeat
+// the previous one exactly. A real sensor's noise makes two of its own samples equal bit for bit
+// only by rare chance (a quantised encoder at constant speed aside, which repeats in runs, not in
+// every other row), so a third of the rows is far above chance and below the half a sensor at
+// half the log's rate gives.
+constexpr double kSlowSensorRepeatFraction = 1.0 / 3.0;
+// ... and when no run of repeats in the segment is longer than this: a sensor at a tenth of the
+// log's rate repeats 9 times; a longer run is a value that held still (a quantised encoder in a
+// steady window), not a slower sensor.
+constexpr long kMaxRepeatRun = 9;
+// A segment is cut into pieces of at most this many rows: a replay holds the segment and a
+// trace of it per backend (13 series), and 10^5 rows (1000 s at 100 Hz) of both are about
+// 40 MB; a continuous 10^7-row log in one piece would take gigabytes.
+constexpr size_t kMaxSegmentRows = 100000;
 
 struct LogReadOptions {
   // canonical name -> header in the file. With a mapping, headers neither mapped nor canonical
@@ -54,6 +91,12 @@ struct LogReadOptions {
   // [A] the motor's stall current (supply / winding resistance): a current over 10x it cannot
   // have been measured; 0: not checked.
   double stall_current_A = 0;
+  // [rad/s] the motor's no-load speed at the wheel (supply / Ke): the wheel speeds beyond it are
+  // counted (DriveLog); 0: not counted.
+  double no_load_wheel_speed_rad_s = 0;
+  // Rows repeating a slower sensor's values are kept as they are (no drop, no interpolation).
+  bool keep_repeated_rows = false;
+  size_t max_segment_rows = kMaxSegmentRows;
 };
 
 // Throws InputError (file:line, the column, what was expected) on bad input.

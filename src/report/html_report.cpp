@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "render/scene.h"
+#include "report/calibration_report.h"
 #include "report/plot.h"
 #include "report/run_writer.h"
 #include "report/summary_json.h"
@@ -283,10 +284,14 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
 std::string replayReportHtml(const std::string& title, const std::vector<ReplayRow>& rows,
                              const std::vector<std::string>& compared,
                              const std::vector<std::string>& not_compared,
-                             const std::vector<Figure>& charts) {
+                             const std::vector<Figure>& charts,
+                             const std::vector<std::string>& warnings) {
   std::ostringstream h;
   pageHead(h, title);
-  h << "<h2>Replay of a measured log</h2>\n<p class=\"note\">Each segment starts from the log's "
+  h << "<h2>Replay of a measured log</h2>\n";
+  for (const std::string& w : warnings)
+    h << "<p class=\"warning\"><b>Warning:</b> " << esc(w) << "</p>\n";
+  h << "<p class=\"note\">Each segment starts from the log's "
        "first pose and wheel speeds; the twin's wheels follow the log through the wheel-speed "
        "controllers and motors. Ideal differential drive is R&middot;(&omega;<sub>r</sub>&minus;"
        "&omega;<sub>l</sub>)/B on the measured wheel speeds. RMS errors, twin minus measured "
@@ -306,6 +311,46 @@ std::string replayReportHtml(const std::string& title, const std::vector<ReplayR
   for (size_t i = 0; i < not_compared.size(); ++i)
     h << (i ? ", " : "") << "<code>" << esc(not_compared[i]) << "</code>";
   h << ".</p>\n";
+  figureGrid(h, charts, "charts");
+  h << "</body></html>\n";
+  return h.str();
+}
+
+std::string calibrationReportHtml(const CalibrationReport& r, const std::vector<Figure>& charts) {
+  std::ostringstream h;
+  pageHead(h, r.title);
+  h << "<h2>Calibration: <code>" << esc(r.verdict) << "</code></h2>\n<p>" << esc(r.summary)
+    << "</p>\n";
+  for (const std::string& w : r.warnings)
+    h << "<p class=\"warning\"><b>Warning:</b> " << esc(w) << "</p>\n";
+  h << "<h3>Parameters</h3>\n<table><tr><th>parameter</th><th>unit</th><th>scenario</th>"
+       "<th>fitted</th><th>standard error</th><th>status</th></tr>\n";
+  for (const CalibrationParamRow& p : r.params) {
+    h << "<tr><td><code>" << esc(p.name) << "</code></td><td>" << esc(p.unit) << "</td><td>"
+      << num(p.scenario_value, "%.6g") << "</td>";
+    if (p.has_value)
+      h << "<td>" << num(p.value, "%.6g") << "</td><td>" << num(p.std_error, "%.2g") << "</td>";
+    else
+      h << "<td>&ndash;</td><td>&ndash;</td>";
+    h << "<td>" << esc(p.status) << "</td></tr>\n";
+  }
+  h << "</table>\n<h3>Residuals per quantity (fitted segments)</h3>\n<table><tr><th>quantity"
+       "</th><th>unit</th><th>noise scale</th><th>samples</th><th>RMS before</th><th>RMS after"
+       "</th></tr>\n";
+  for (const CalibrationResidualRow& q : r.residuals)
+    h << "<tr><td><code>" << esc(q.quantity) << "</code></td><td>" << esc(q.unit) << "</td><td>"
+      << num(q.noise, "%.3g") << "</td><td>" << q.samples << "</td><td>" << num(q.before, "%.4g")
+      << "</td><td>" << num(q.after, "%.4g") << "</td></tr>\n";
+  h << "</table>\n<h3>The twins against the log</h3>\n<p class=\"note\">RMS over segments of "
+       "each segment's mean yaw rate error and end position error, and the yaw rate's over "
+       "samples; the physics rows on a seeded sample of the segments (calibration.json says "
+       "which).</p>\n<table><tr><th>segments</th><th>twin</th><th>yaw rate RMS [rad/s]</th>"
+       "<th>mean yaw rate RMS [rad/s]</th><th>end position RMS [m]</th></tr>\n";
+  for (const CalibrationCheckRow& c : r.checks)
+    h << "<tr><td>" << esc(c.segments) << "</td><td>" << esc(c.twin) << "</td><td>"
+      << num(c.yaw_rate_rad_s, "%.4g") << "</td><td>" << num(c.mean_yaw_rate_rad_s, "%.4g")
+      << "</td><td>" << num(c.end_position_m, "%.4g") << "</td></tr>\n";
+  h << "</table>\n";
   figureGrid(h, charts, "charts");
   h << "</body></html>\n";
   return h.str();

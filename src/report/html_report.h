@@ -32,6 +32,7 @@ std::string htmlReport(const std::string& title, const std::vector<ReportSection
 std::string replayReportHtml(const std::string& title, const std::vector<ReplayRow>& rows,
                              const std::vector<std::string>& compared,
                              const std::vector<std::string>& not_compared,
-                             const std::vector<Figure>& charts);
+                             const std::vector<Figure>& charts,
+                             const std::vector<std::string>& warnings = {});
 
 }  // namespace amr

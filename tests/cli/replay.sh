@@ -29,8 +29,11 @@ assert "yaw_rate_rad_s" in j["quantities_compared"]
 assert "current_left_A" in j["quantities_not_compared"]
 assert j["ideal_diff_drive"]["rms_error"]["end_position_m"]["samples"] == 2
 PY
-# rows: header + 2 segments x 40 samples x (measured, ideal, 3 backends)
-test "$(wc -l <"$work/r/replay.csv")" = $((1 + 2 * 40 * 5)) || { echo "replay.csv rows"; exit 1; }
+# rows: header + the 2 segments' 80 samples, less the rows that only repeat the 10 Hz pose
+# (docs/calibration.md: Sensors slower than the log), x (measured, ideal, 3 backends)
+dropped=$(python3 -c "import json; print(json.load(open('$work/r/replay.json'))['rows_repeated_dropped'])")
+test "$dropped" -gt 0 || { echo "no repeated rows dropped"; exit 1; }
+test "$(wc -l <"$work/r/replay.csv")" = $((1 + (2 * 40 - dropped) * 5)) || { echo "replay.csv rows"; exit 1; }
 
 fail=0
 refuse() {  # name, expected message part, log text, flags...
