@@ -110,16 +110,29 @@ class PhaseProgress {
 
 // The twin on `segs` scored against the log segment by segment (no trace kept: an hour of log's
 // traces would be tens of MB a twin).
-ReplayScore scoreTwin(const RunConfig& cfg, const std::vector<const LogSegment*>& segs,
-                      const BackendId& id, const std::string& what) {
+// A segment the twin has no solution for (the model's Coulomb solution failing at the fitted
+// values) is counted and left out of the score, not the end of the command.
+struct TwinScore {
   ReplayScore score;
+  size_t no_solution = 0;
+  std::string first_error;
+};
+TwinScore scoreTwin(const RunConfig& cfg, const std::vector<const LogSegment*>& segs,
+                    const BackendId& id, const std::string& what) {
+  TwinScore t;
   PhaseProgress progress(what, segs.size());
   for (size_t i = 0; i < segs.size(); ++i) {
     throwIfInterrupted();
-    score.add(*segs[i], replaySegment(cfg, *segs[i], id, ReplayInput::Wheels));
+    try {
+      t.score.add(*segs[i], replaySegment(cfg, *segs[i], id, ReplayInput::Wheels));
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      if (t.no_solution++ == 0) t.first_error = e.what();
+    }
     progress.step(i + 1);
   }
-  return score;
+  return t;
 }
 
 // The held-out figures of the README's table (replay/replay_score.h): the RMS over segments of the
@@ -162,14 +175,18 @@ nlohmann::json checkJson(const Scenario& sc, const RunConfig& calibrated,
   ReplayScore ideal;
   for (const LogSegment* s : segs)
     ideal.add(*s, idealDiffDrive(*s, sc.run.robot.wheel_radius_m, sc.run.robot.track_m));
-  const auto row = [&](const char* key, const std::string& twin, const ReplayScore& score,
-                       size_t n) {
-    j[key] = errorsJson(score, n);
+  const auto row = [&](const char* key, const std::string& twin, const TwinScore& t, size_t n) {
+    const ReplayScore& score = t.score;
+    j[key] = errorsJson(score, n - t.no_solution);
+    if (t.no_solution > 0) {
+      j[key]["segments_without_solution"] = t.no_solution;
+      j[key]["first_failure"] = t.first_error;
+    }
     rows.push_back({label + (n < segs.size() ? " (sample of " + std::to_string(n) + ")" : ""), twin,
                     rmsOf(score, "yaw_rate_rad_s"), rmsOf(score, "segment_mean_yaw_rate_rad_s"),
                     rmsOf(score, "end_position_m")});
   };
-  row("ideal_diff_drive", "ideal diff drive", ideal, segs.size());
+  row("ideal_diff_drive", "ideal diff drive", TwinScore{ideal, 0, ""}, segs.size());
   row("uncalibrated_model", "model, scenario's values",
       scoreTwin(sc.run, segs, kModel, label + ": model at the scenario's values"), segs.size());
   row("calibrated_model", "model, fitted values",
@@ -395,9 +412,15 @@ int runCalibrate(const std::string& command) {
     std::vector<Figure> charts;
     ReplayTrace before, after;
     const LogSegment* shown = fastTurn(split.fit);
-    if (shown) {
-      before = replaySegment(sc.run, *shown, kModel, ReplayInput::Wheels);
-      after = replaySegment(calibrated, *shown, kModel, ReplayInput::Wheels);
+    try {
+      if (shown) {
+        before = replaySegment(sc.run, *shown, kModel, ReplayInput::Wheels);
+        after = replaySegment(calibrated, *shown, kModel, ReplayInput::Wheels);
+      }
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception&) {  // no solution there: the residual chart alone
+      before = after = ReplayTrace{};
     }
     charts = writeCalibrationCharts(report, shown ? *shown : LogSegment{}, before, after, out);
     writeTextFile(out.path("report.html"), calibrationReportHtml(report, charts));

@@ -251,18 +251,11 @@ bool measures(const LogSegment& s, const Sensor& sensor) {
   return false;
 }
 
-// A sensor slower than the rows (kSlowSensorRepeatFraction, kMaxRepeatRun), by its repeats, with
-// two new values at least after the first (a value that never changes is no rate).
+// A sensor slower than the rows (kSlowSensorRepeatFraction), by its repeats.
 bool slower(const std::vector<bool>& rep) {
-  long repeated = 0, run = 0, longest = 0;
-  for (bool r : rep) {
-    run = r ? run + 1 : 0;
-    longest = std::max(longest, run);
-    repeated += r;
-  }
+  const long repeated = std::count(rep.begin(), rep.end(), true);
   const long fresh = long(rep.size()) - 1 - repeated;  // new values after the first
-  return fresh >= 2 && longest <= kMaxRepeatRun &&
-         double(repeated) >= kSlowSensorRepeatFraction * double(rep.size() - 1);
+  return fresh >= 2 && double(repeated) >= kSlowSensorRepeatFraction * double(rep.size() - 1);
 }
 
 // The repeated values of x (rep[i]: a copy of the row before) replaced by the straight line in t

@@ -63,15 +63,12 @@ struct DriveLog {
 };
 
 // A sensor counts as slower than the log's rows when at least this fraction of its rows repeat
-// the previous one exactly. A real sensor's noise makes two of its own samples equal bit for bit
-// only by rare chance (a quantised encoder at constant speed aside, which repeats in runs, not in
-// every other row), so a third of the rows is far above chance and below the half a sensor at
-// half the log's rate gives.
+// the previous one exactly, and it has new values (two at least after the first: a value that
+// never changes in a segment, a steady synthetic wheel speed, is no rate). A real sensor's noise
+// makes two of its own samples equal bit for bit only by rare chance (a quantised encoder at
+// constant speed aside, which repeats in runs, not in every other row), so a third of the rows is
+// far above chance and below the half a sensor at half the log's rate gives.
 constexpr double kSlowSensorRepeatFraction = 1.0 / 3.0;
-// ... and when no run of repeats in the segment is longer than this: a sensor at a tenth of the
-// log's rate repeats 9 times; a longer run is a value that held still (a quantised encoder in a
-// steady window), not a slower sensor.
-constexpr long kMaxRepeatRun = 9;
 // A segment is cut into pieces of at most this many rows: a replay holds the segment and a
 // trace of it per backend (13 series), and 10^5 rows (1000 s at 100 Hz) of both are about
 // 40 MB; a continuous 10^7-row log in one piece would take gigabytes.
