@@ -115,7 +115,8 @@ target_link_libraries(amrtwin_physics PUBLIC amrtwin_core PRIVATE PkgConfig::BUL
 add_library(amrtwin_run STATIC src/run/run_scenario.cpp src/run/scenario_run.cpp src/run/feasibility.cpp)
 target_link_libraries(amrtwin_run PUBLIC amrtwin_physics)
 # Replaying measured drive logs (io/drive_log.h) on the analytic model and in physics.
-add_library(amrtwin_replay STATIC src/replay/replay.cpp src/replay/replay_score.cpp)
+add_library(amrtwin_replay STATIC src/replay/replay.cpp src/replay/replay_score.cpp
+            src/replay/wheel_smoothing.cpp)
 target_link_libraries(amrtwin_replay PUBLIC amrtwin_physics amrtwin_io)
 # The skidpad: steady circles in physics beside the extended model.
 add_library(amrtwin_skidpad STATIC src/run/skidpad.cpp)
@@ -200,7 +201,8 @@ add_library(amrtwin_calibrate STATIC
   src/calibrate/fit_parameters.cpp
   src/calibrate/fit_problem.cpp
   src/calibrate/log_residuals.cpp
-  src/calibrate/holdout.cpp)
+  src/calibrate/holdout.cpp
+  src/calibrate/log_windows.cpp)
 target_link_libraries(amrtwin_calibrate PUBLIC amrtwin_replay PRIVATE Ceres::ceres)
 
 # The VDA 5050 vehicle: orders over MQTT driven on the twin. libmosquitto (Eclipse Mosquitto's

@@ -66,11 +66,13 @@ add_executable(amrtwin_tests
   report/test_diff_drive_yaml.cpp
   report/test_summary_json.cpp
   replay/test_replay.cpp
+  replay/test_replay_currents.cpp
   io/test_drive_log.cpp
   calibrate/test_fit.cpp
   calibrate/test_calibrated_yaml.cpp
   vehicle/test_vehicle.cpp
-  calibrate/test_physics_truth.cpp)
+  calibrate/test_physics_truth.cpp
+  calibrate/test_independent_truth.cpp)
 target_link_libraries(amrtwin_tests PRIVATE amrtwin_report amrtwin_replay amrtwin_calibrate amrtwin_vehicle
                       Catch2::Catch2WithMain PkgConfig::BULLET yaml-cpp)
 target_compile_definitions(amrtwin_tests PRIVATE AMRTWIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

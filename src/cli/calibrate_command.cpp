@@ -9,6 +9,7 @@
 
 #include "calibrate/fit_problem.h"
 #include "calibrate/holdout.h"
+#include "calibrate/log_windows.h"
 #include "cli/log_flags.h"
 #include "common/input_error.h"
 #include "common/input_limits.h"
@@ -25,6 +26,7 @@ struct CalibrateArgs {
   std::vector<std::string> logs;
   std::string fit;  // NAME,... ; empty: what the log's columns determine
   double holdout = 0;
+  double window_s = kDefaultWindow_s;  // [s] the log cut into windows of this (0: its segments)
   std::uint64_t seed = 1;
   int max_iterations = 50;
   std::string out = "calibrate";
@@ -127,17 +129,21 @@ int runCalibrate(const std::string& command) {
   requireIntegerInRange(a.max_iterations, {"command line", 0, "--max-iterations"},
                         {1, 10000, "", "Ceres' iterations"});
   const Scenario sc = loadScenario(a.scenario, a.load);
+  if (!(a.window_s >= 0))
+    throw InputError({"command line", 0, "--window-s"}, "a window length in seconds, 0 or more",
+                     showNumber(a.window_s));
   const DriveLog log = readDriveLog(a.logs, logReadOptions(a.log, sc.run));
-  if (a.holdout > 0 && log.segments.size() < 2)
-    throw InputError(holdout_at, "a log of at least 2 segments to hold some out",
-                     std::to_string(log.segments.size()) + " segment(s)");
+  const std::vector<LogSegment> windows = cutWindows(log.segments, a.window_s);
+  if (a.holdout > 0 && windows.size() < 2)
+    throw InputError(holdout_at, "a log of at least 2 windows to hold some out",
+                     std::to_string(windows.size()) + " window(s)");
   const Chosen chosen = chooseParameters(sc, log, a.fit);
   std::vector<std::string> inputs = inputFiles(sc);
   inputs.insert(inputs.end(), a.logs.begin(), a.logs.end());
   const OutputTarget target{a.out, inputs, command};
   checkFolderTarget(target);  // before the work: a refusal costs nothing
 
-  const SegmentSplit split = splitSegments(log.segments, a.holdout, a.seed);
+  const SegmentSplit split = splitSegments(windows, a.holdout, a.seed);
   FitSettings fs;
   fs.params = chosen.fit;
   fs.max_iterations = a.max_iterations;
@@ -283,6 +289,9 @@ Command addCalibrateCommand(CLI::App& app) {
                 "the log's columns determine");
   c->add_option("--holdout", args.holdout,
                 "fraction of the segments held out of the fit to test it on, in [0, 1)");
+  c->add_option("--window-s", args.window_s,
+                "[s] each log segment cut into windows of this, each replayed from its own "
+                "measured start (0: the segments as they are)");
   c->add_option("--seed", args.seed, "the held-out segments' shuffle");
   c->add_option("--max-iterations", args.max_iterations, "Ceres' iteration limit");
   c->add_option("--out", args.out, "output folder");

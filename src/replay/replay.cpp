@@ -1,5 +1,7 @@
 #include "replay/replay.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -10,6 +12,7 @@
 #include "loop/analytic_plant.h"
 #include "loop/wheel_drive.h"
 #include "physics/physics_backend.h"
+#include "replay/wheel_smoothing.h"
 
 namespace amr {
 namespace {
@@ -29,16 +32,19 @@ AnalyticParams feedforwardFor(const RunConfig& cfg, const BackendId& backend) {
   return lumpedAnalytic(cfg, backend.physics() ? cfg.feedforward : backend.variant);
 }
 
-// The two series the wheels follow, checked to be there.
+// The two series the wheels follow, checked to be there: the commands as they are, the measured
+// speeds smoothed (replay/wheel_smoothing.h) unless the options say not to.
 struct Targets {
-  const std::vector<double>* left;
-  const std::vector<double>* right;
+  std::vector<double> left, right;
+  bool smoothed = false;
+  double quantum_rad_s = 0;  // the measured speeds' quantum (replay/wheel_smoothing.h)
 };
-Targets targetsOf(const LogSegment& seg, ReplayInput input) {
+Targets targetsOf(const LogSegment& seg, ReplayInput input, const ReplayOptions& options,
+                  double wheel_radius_m) {
   const bool wheels = input == ReplayInput::Wheels;
-  const Targets t = wheels ? Targets{&seg.wheel_left_rad_s, &seg.wheel_right_rad_s}
-                           : Targets{&seg.cmd_left_rad_s, &seg.cmd_right_rad_s};
-  if (t.left->size() != seg.size() || t.right->size() != seg.size() || seg.size() < 2)
+  const std::vector<double>& left = wheels ? seg.wheel_left_rad_s : seg.cmd_left_rad_s;
+  const std::vector<double>& right = wheels ? seg.wheel_right_rad_s : seg.cmd_right_rad_s;
+  if (left.size() != seg.size() || right.size() != seg.size() || seg.size() < 2)
     throw InputError({seg.source, static_cast<int>(seg.first_line),
                       wheels ? "wheel_left_rad_s" : "cmd_left_rad_s"},
                      std::string("a segment of two or more samples with ") +
@@ -46,7 +52,45 @@ Targets targetsOf(const LogSegment& seg, ReplayInput input) {
                                  : "wheel-speed commands (--input commands)"),
                      "segment " + std::to_string(seg.id) + " of " + std::to_string(seg.size()) +
                          " samples without them");
-  return t;
+  const double h =
+      wheels && options.smooth_wheel_speeds ? smoothingHalfWidth_s(seg, wheel_radius_m) : 0.0;
+  const bool smooth = wheels && options.smooth_wheel_speeds;
+  return {smoothedSeries(seg.t_s, left, h), smoothedSeries(seg.t_s, right, h), smooth,
+          smooth ? std::max(speedQuantum(left), speedQuantum(right)) : 0.0};
+}
+
+// The yaw rates over which the skid moment's sign is ramped, in quanta of the side speeds'
+// difference: the smoothed speeds keep about a twentieth of a quantum of noise (σ ≈ 0.1·q·Δt/h,
+// replay/wheel_smoothing.h), so over 4 quanta the ramp's moment in a straight run keeps ~1 % of
+// the skid moment (on the smooth route 15 mA a side) rather than ~5 % over one; a turn of the
+// routes (2.7 rad/s, against 4 quanta = 0.13 rad/s there) is past it within 50 ms of its start.
+constexpr double kYawSignBand = 4.0;
+
+// What the motors carry along the measured motion: the inverse model (16)-(21) at the body speeds
+// and accelerations the smoothed side speeds w, dw give by (4)-(5) with the model's track, each
+// side's torque shared by its motors and turned into current by the motor's law. Coulomb's skid
+// moment M·sgn(ω) of (17) is ramped over kYawSignBand times the yaw rate one quantum of the side
+// speeds' difference makes, R·q/L: a yaw rate the encoders barely resolve, and the exact sign would
+// turn their noise in a straight run into the full moment either way (a model that follows measured
+// wheels through its stiff Coulomb contact does that: ±1.5 A side currents flipping sample to
+// sample where the robot drew 0.5 A). Side currents [A], left and right.
+std::array<double, 2> inverseSideCurrents(const AnalyticCoeffs& c, const RunConfig& cfg,
+                                          const SideSpeeds& w, const SideSpeeds& dw, double heading,
+                                          double quantum_rad_s) {
+  double v, om, dv, dom;
+  bodySpeedsFrom(w, c.R_m, c.L_m, v, om);
+  bodySpeedsFrom(dw, c.R_m, c.L_m, dv, dom);
+  InverseResult inv = inverseDynamics(c, v, om, dv, dom, heading);
+  const TurnFigures t = turnFigures(c, om);
+  const double band = kYawSignBand * c.R_m * quantum_rad_s / c.L_m;
+  if (band > 0 && std::abs(om) < band) {
+    const double moment = t.M_slide_Nm * (om / band - sgn(om));  // the ramp in place of sgn
+    inv.F_right_N += moment / t.L_m;
+    inv.F_left_N -= moment / t.L_m;
+  }
+  const double per_side = motorsPerSide(cfg.drive);
+  return {per_side * currentForTorque(cfg.motor, inv.F_left_N * c.R_m / per_side, w.left_rad_s),
+          per_side * currentForTorque(cfg.motor, inv.F_right_N * c.R_m / per_side, w.right_rad_s)};
 }
 
 // a ∘ b for planar poses.
@@ -136,7 +180,7 @@ ReplayTrace replaySegment(const RunConfig& cfg, const LogSegment& seg, const Bac
 ReplayTrace replaySegment(const RunConfig& cfg, const LogSegment& seg, const BackendId& backend,
                           ReplayInput input, const ReplayOptions& options) {
   validate(cfg);
-  const Targets target = targetsOf(seg, input);
+  const Targets target = targetsOf(seg, input, options, cfg.robot.wheel_radius_m);
   const double dt = cfg.dt_s;
   const std::unique_ptr<Plant> plant = makePlant(cfg, backend);
   const AnalyticCoeffs ff = coefficients(feedforwardFor(cfg, backend));
@@ -171,7 +215,7 @@ ReplayTrace replaySegment(const RunConfig& cfg, const LogSegment& seg, const Bac
   const long settle = backend.physics() ? std::lround(cfg.physics.settle_s / dt) : 0;
   const InverseResult at_rest = feedforward(SideSpeeds{}, SideSpeeds{});
   for (long s = 0; s < settle; ++s) step(SideSpeeds{}, at_rest);
-  const SideSpeeds first{(*target.left)[0], (*target.right)[0]};
+  const SideSpeeds first{target.left[0], target.right[0]};
   const InverseResult held = feedforward(first, SideSpeeds{});
   const long spin_up = std::lround(options.spin_up_s / dt);
   double battery_A = 0;
@@ -185,14 +229,15 @@ ReplayTrace replaySegment(const RunConfig& cfg, const LogSegment& seg, const Bac
   tr.backend = backend;
   TraceWriter out(tr, n, log_start, plant->pose(), cfg);
   out.record(seg.t_s[0], *plant, drive.wheels(), driver.supply_V, battery_A);
+  std::vector<double> heading{plant->pose().theta_rad};  // the plant's, at the samples
+  heading.reserve(n);
   // The steps up to sample i: from the segment's start, so rounding does not add up.
   long done = 0;
   for (size_t i = 1; i < n; ++i) {
     if ((i & 255) == 0) throwIfInterrupted();
     const long until = std::lround((seg.t_s[i] - seg.t_s[0]) / dt);
     const long steps = until - done;
-    const SideSpeeds a{(*target.left)[i - 1], (*target.right)[i - 1]},
-        b{(*target.left)[i], (*target.right)[i]};
+    const SideSpeeds a{target.left[i - 1], target.right[i - 1]}, b{target.left[i], target.right[i]};
     const double span_s = seg.t_s[i] - seg.t_s[i - 1];
     const SideSpeeds slope{(b.left_rad_s - a.left_rad_s) / span_s,
                            (b.right_rad_s - a.right_rad_s) / span_s};
@@ -206,8 +251,32 @@ ReplayTrace replaySegment(const RunConfig& cfg, const LogSegment& seg, const Bac
     }
     done = until;
     out.record(seg.t_s[i], *plant, drive.wheels(), driver.supply_V, battery_A);
+    heading.push_back(plant->pose().theta_rad);
   }
   tr.saturated = limited;
+  // Along measured wheels, the model's motor currents are its inverse along them (the plant's
+  // own, through its stiff contact, answer the encoders' noise: inverseSideCurrents), and the
+  // bus current their power at (13)'s steady voltage Ra·i + Ke·ω (the inductance's La·di/dt is
+  // under 1 % of it at the routes' current changes) over the supply.
+  const double per_side = motorsPerSide(cfg.drive);
+  const auto busCurrent = [&](double i_side, double w_side, double supply_V) {
+    const double i = i_side / per_side;
+    return per_side * (cfg.motor.Ra_ohm * i + cfg.motor.Ke_V_s_per_rad * w_side) * i / supply_V;
+  };
+  if (target.smoothed && !backend.physics())  // physics' own contact gives its own currents
+    for (size_t i = 0; i < n; ++i) {
+      const size_t lo = i > 0 ? i - 1 : 0, hi = i + 1 < n ? i + 1 : n - 1;
+      const double span_s = seg.t_s[hi] - seg.t_s[lo];
+      const SideSpeeds w{target.left[i], target.right[i]},
+          dw{(target.left[hi] - target.left[lo]) / span_s,
+             (target.right[hi] - target.right[lo]) / span_s};
+      const std::array<double, 2> i_side =
+          inverseSideCurrents(ff, cfg, w, dw, heading[i], target.quantum_rad_s);
+      tr.current_left_A[i] = i_side[0];
+      tr.current_right_A[i] = i_side[1];
+      tr.battery_A[i] = busCurrent(i_side[0], w.left_rad_s, tr.battery_V[i]) +
+                        busCurrent(i_side[1], w.right_rad_s, tr.battery_V[i]);
+    }
   return tr;
 }
 

@@ -1,7 +1,8 @@
 // Replaying a measured log on a backend: each segment starts from the log's first pose and wheel
-// speeds; the wheels follow the measured speeds through the wheel-speed loop (or the log's commands
-// go through the controllers and motors). CONTRACT between the replay and the calibration work:
-// the names below are fixed; the implementation is the replay branch's.
+// speeds; the wheels follow the measured speeds, smoothed (replay/wheel_smoothing.h), through the
+// wheel-speed loop (or the log's commands go through the controllers and motors). CONTRACT between
+// the replay and the calibration work: the names below are fixed; the implementation is the replay
+// branch's.
 #pragma once
 
 #include <vector>
@@ -25,7 +26,8 @@ struct ReplayTrace {
 };
 
 // cfg is the scenario's run configuration (its profile and start pose are ignored). The replay
-// steps at cfg.dt_s; the log's samples are the targets' points, linear between them. The plant
+// steps at cfg.dt_s; the log's samples (the measured speeds smoothed) are the targets' points,
+// linear between them. The plant
 // starts at cfg.start (its heading is the log frame's x axis on a sloped floor) and the trace is
 // moved into the log's frame at the first sample. Throws InputError when the log lacks what
 // `input` drives with (wheel speeds or commands).
@@ -39,6 +41,10 @@ struct ReplayOptions {
   // robot under its PI loop reaches them within 0.2 s (replay tests), so 0.5 s leaves the
   // controllers' integrators and the motors' currents settled as well.
   double spin_up_s = 0.5;
+  // The measured wheel speeds (ReplayInput::Wheels) are followed smoothed, at the half-width
+  // their quantisation calls for (replay/wheel_smoothing.h); false: as logged, linear between
+  // samples.
+  bool smooth_wheel_speeds = true;
 };
 ReplayTrace replaySegment(const RunConfig& cfg, const LogSegment& seg, const BackendId& backend,
                           ReplayInput input, const ReplayOptions& options);
