@@ -81,6 +81,7 @@ add_library(amrtwin_core STATIC
   src/trajectory/profile.cpp
   src/trajectory/trapezoid.cpp
   src/trajectory/route.cpp
+  src/trajectory/route_plan.cpp
   src/trajectory/mission_profile.cpp
   src/trajectory/commanded_path.cpp
   src/control/wheel_controller.cpp

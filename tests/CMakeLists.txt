@@ -15,6 +15,7 @@ add_executable(amrtwin_core_tests
   battery/test_battery_cell.cpp
   trajectory/test_trapezoid.cpp
   trajectory/test_route.cpp
+  trajectory/test_route_plan.cpp
   sizing/test_inverse_run.cpp
   results/test_run_accumulator.cpp
   loop/test_closed_loop.cpp)
@@ -51,6 +52,7 @@ add_executable(amrtwin_tests
   urdf/test_urdf_trees.cpp
   loop/test_run_watchdog.cpp
   physics/test_engine_vs_model.cpp
+  physics/test_sideways_motion.cpp
   physics/test_sensitivity.cpp
   physics/test_bullet_traps.cpp
   physics/test_contact_law.cpp

@@ -14,6 +14,10 @@ floor:
 route:
   strategy: smooth
   corner_radius_m: 0.111    # = v/w = 0.3/2.7
+  # The chassis slides ~80 mm out of each of these tight corners (0.8 m/s^2 sideways): the plan
+  # moves the waypoints inward by the slide the model predicts, so that the open-loop robot ends
+  # on the goal (docs/routes.md).
+  allow_for_slide: true
   waypoints_m: [[0, 0], [3.5, 0], [3.5, 1.2], [0.8, 1.2], [0.8, 2.4], [3.5, 2.4], [3.5, 3.6],
                 [0.8, 3.6], [0.8, 4.8], [4.5, 4.8]]
 limits:

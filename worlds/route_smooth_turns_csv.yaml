@@ -11,6 +11,7 @@ floor:
 route:
   strategy: smooth
   corner_radius_m: 0.111    # = v/w = 0.3/2.7
+  allow_for_slide: true     # as route_smooth_turns.yaml
   waypoints_csv: routes/route_serpentine.csv
 limits:
   v_max_m_s: 0.3

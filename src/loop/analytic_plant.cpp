@@ -15,8 +15,11 @@ Eigen::Vector3d baseCom_m(const RobotDescription& d) {
 }  // namespace
 
 AnalyticPlant::AnalyticPlant(const RunConfig& cfg)
-    : c_(coefficients(lumpedAnalytic(cfg, cfg.variant))),
+    : p_(lumpedAnalytic(cfg, cfg.variant)),
+      c_(coefficients(p_)),
       stepper_(c_, cfg.dt_s),
+      slides_(p_.variant == Variant::Extended && p_.contact_law != ContactLaw::Pyramid),
+      slide_solver_(p_, kSlipRegularisation_m_s),
       dt_(cfg.dt_s),
       pose_(cfg.start),
       origin_height_m_(cfg.robot.wheel_radius_m - cfg.robot.wheels[0].p_B_m.z()),
@@ -32,10 +35,17 @@ void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   const double v_mid = 0.5 * (body_.v_m_s + next.v_m_s),
                w_mid = 0.5 * (body_.w_rad_s + next.w_rad_s);
   const TurnFigures turn = c_.turn.varies ? turnFigures(c_, w_mid) : fixed_turn_;
-  if (on_midline_)
+  if (slides_) {
+    const double inv_dt = 1.0 / dt_;
+    slip_ = slide_solver_
+                .solve(next.v_m_s, next.w_rad_s, (next.v_m_s - body_.v_m_s) * inv_dt,
+                       (next.w_rad_s - body_.w_rad_s) * inv_dt, heading, &slip_, dt_)
+                .slip;
+    pose_.step(v_mid, w_mid, dt_, 0.5 * (lateral_m_s_ + slip_.v_lateral_m_s));
+    lateral_m_s_ = slip_.v_lateral_m_s;
+  } else {
     pose_.step(v_mid, w_mid, dt_);
-  else
-    pose_.step(v_mid, w_mid, dt_, -turn.icr_x_m * w_mid);  // the origin circles the pivot
+  }
 
   // Where the wheel work went, at the step's mid speeds.
   EnergyLedger& L = ledger_;
@@ -53,7 +63,6 @@ void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
     wheel_rad_s_ = {w.left_rad_s, w.left_rad_s, w.right_rad_s, w.right_rad_s};
     return;
   }
-  lateral_m_s_ = -turn.icr_x_m * body_.w_rad_s;
   const TurnFigures now = c_.turn.varies ? turnFigures(c_, body_.w_rad_s) : turn;
   const SideSpeeds w = wheelSpeedsFor(body_.v_m_s, body_.w_rad_s, c_.R_m, now.L_m);
   // A motor a wheel with unequal loads: the side's front and rear wheels apart by the spread.

@@ -40,7 +40,7 @@ BackendResult runClosedLoop(const RunConfig& cfg, Plant& plant, const LoopSetup&
     ref_heading = cmd_pose.pose().theta_rad;
     control(cfg.pose_tracking ? trackPose(cmd, cmd_pose.pose(), plant.pose(), cfg.tracking) : cmd,
             cmd);
-    cmd_pose.step(clock.mid().v_m_s, clock.mid().w_rad_s, dt);
+    cmd_pose.step(clock.mid().v_m_s, clock.mid().w_rad_s, dt, clock.mid().vy_m_s);
     const std::array<WheelStep, kWheels>& wheels = loop.drive().wheels();
     const Pose2 pose = plant.pose();
     const Twist tw = plant.twist();

@@ -233,6 +233,19 @@ std::vector<ParamEntry> build() {
           [](const Scenario& s) { return radToDeg(*s.route.start_heading_rad); },
           "the robot's heading before the route; it turns in place from it")
           .unless("along the first leg (or the first waypoint's heading)"),
+      choice(
+          "route.reference_point", namesOf(referencePointName, 2),
+          [](const Scenario& s) -> std::string {
+            return referencePointName(s.route.reference_point);
+          },
+          "the point that follows the route: the base link's origin, or the point the robot "
+          "pivots about turning in place (trajectory/route_plan.h)"),
+      flagValue(
+          "route.allow_for_slide",
+          [](const Scenario& s) -> std::string {
+            return s.route.allow_for_slide ? "true" : "false";
+          },
+          "plan the waypoints inward by the slide the model predicts out of each corner"),
       list("route.action_durations_s", "s", &limits::kActionDuration_s,
            "how long each VDA 5050 actionType takes at rest: {pick: 8, drop: 6}",
            "none: a blocking action takes no time (a note says which)"),

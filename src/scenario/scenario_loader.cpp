@@ -139,6 +139,12 @@ void readRoute(const YamlMap& y, ScenarioSpec& spec) {
   spec.route = file.route;
   spec.route.strategy = paramEnum(route, "strategy", spec.route.strategy, strategyName);
   spec.route.corner_radius_m = paramNumber(route, "corner_radius_m", spec.route.corner_radius_m);
+  spec.route.reference_point =
+      paramEnum(route, "reference_point", spec.route.reference_point, referencePointName);
+  spec.route.allow_for_slide = route.flag("allow_for_slide", spec.route.allow_for_slide);
+  if (route.has("reference_point") || route.has("allow_for_slide"))
+    spec.at.route_plan =
+        route.at(route.has("allow_for_slide") ? "allow_for_slide" : "reference_point");
   if (route.has("start_heading_deg"))
     spec.route.start_heading_rad = degToRad(paramNumber(route, "start_heading_deg"));
   applyActionDurations(route.map("action_durations_s"), spec);

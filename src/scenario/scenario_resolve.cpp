@@ -3,6 +3,7 @@
 #include "scenario/robot_inputs.h"
 #include "scenario/scenario.h"
 #include "trajectory/mission_profile.h"
+#include "trajectory/route_plan.h"
 
 namespace amr {
 
@@ -60,16 +61,32 @@ void deriveAbsentGains(const ScenarioSpec& spec, Scenario& sc) {
   }
 }
 
-// The profile the route and the limits give, and the start pose on its first waypoint.
+// The profile the route and the limits give, and the start pose on its first waypoint; planned
+// for the robot's sideways motion (trajectory/route_plan.h) where the robot pivots off its base
+// frame or the scenario asks, a single run only (a mission's way back is buildProfile's).
 void resolveMotion(const ScenarioSpec& spec, Scenario& sc) {
+  const Route& route = sc.route;
+  const bool asked = route.allow_for_slide || route.reference_point == ReferencePoint::Pivot;
+  if (asked && sc.run.mission.enabled)
+    throw InputError(spec.at.route_plan,
+                     "route.allow_for_slide false and route.reference_point base_frame with a "
+                     "mission (its way back is not planned for the robot's sideways motion)",
+                     "a mission section");
+  sc.run.start = {route.waypoints_m[0].x(), route.waypoints_m[0].y(), startHeading(route)};
   try {
-    sc.run.profile = drivenProfile(sc.route, sc.limits, sc.run.mission.enabled);
+    const AnalyticParams extended = lumpedAnalytic(sc.run, Variant::Extended);
+    if (!sc.run.mission.enabled && needsPlan(route, extended)) {
+      PlannedRoute plan = planRoute(route, sc.limits, extended, sc.run.dt_s);
+      sc.run.profile = std::move(plan.profile);
+      sc.run.start = plan.start;
+    } else {
+      sc.run.profile = drivenProfile(route, sc.limits, sc.run.mission.enabled);
+    }
   } catch (const RouteError& e) {
     const bool located = e.waypoint >= 0 && e.waypoint < int(spec.at.waypoint_at.size());
     throw InputError(located ? spec.at.waypoint_at[e.waypoint] : spec.at.route,
                      spec.at.route_expected, e.what());
   }
-  sc.run.start = {sc.route.waypoints_m[0].x(), sc.route.waypoints_m[0].y(), startHeading(sc.route)};
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ struct SpecSites {
   InputLocation route;                     // the route's waypoints key
   std::vector<InputLocation> waypoint_at;  // one per waypoint where the file gives them
   std::string route_expected = "a route the limits can drive";
+  InputLocation route_plan;  // route.allow_for_slide or reference_point, where given
 };
 
 struct ScenarioSpec {

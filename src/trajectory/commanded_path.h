@@ -1,5 +1,6 @@
-// The commanded pose trajectory: the profile's (v, ω) integrated by (1)-(3), as a robot that
-// followed it exactly would drive.
+// The commanded pose trajectory: the profile's (v, ω) integrated by (1)-(3), with the lateral
+// velocity the plan expects of the base frame (Profile::lateral), as a robot that followed it
+// exactly would drive.
 #pragma once
 
 #include <vector>

@@ -25,7 +25,23 @@ Command Profile::sample(double t) const {
   if (pieces_.empty() || t < 0 || t >= end_s_) return {};
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
                              [](double x, const ProfilePiece& p) { return x < p.t0_s; });
-  return evaluate(*(it - 1), t);
+  Command c = evaluate(*(it - 1), t);
+  c.vy_m_s = lateral(t);
+  return c;
+}
+
+void Profile::setLateral(double step_s, std::vector<double> vy_m_s) {
+  lateral_step_s_ = step_s;
+  lateral_m_s_ = std::move(vy_m_s);
+}
+
+double Profile::lateral(double t) const {
+  if (lateral_m_s_.empty() || t < 0) return 0.0;
+  const double u = t / lateral_step_s_;
+  const size_t k = static_cast<size_t>(u);
+  if (k + 1 >= lateral_m_s_.size()) return k + 1 == lateral_m_s_.size() ? lateral_m_s_[k] : 0.0;
+  const double f = u - static_cast<double>(k);
+  return lateral_m_s_[k] + f * (lateral_m_s_[k + 1] - lateral_m_s_[k]);
 }
 
 Command ProfileCursor::at(double t) {
@@ -33,7 +49,9 @@ Command ProfileCursor::at(double t) {
   if (ps.empty() || t < 0 || t >= p_->duration()) return {};
   while (k_ + 1 < ps.size() && t >= ps[k_ + 1].t0_s) ++k_;
   while (k_ > 0 && t < ps[k_].t0_s) --k_;
-  return evaluate(ps[k_], t);
+  Command c = evaluate(ps[k_], t);
+  c.vy_m_s = p_->lateral(t);
+  return c;
 }
 
 double commandedDistance_m(const Profile& profile) {

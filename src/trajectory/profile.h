@@ -18,6 +18,9 @@ struct ProfilePiece {
 
 struct Command {
   double v_m_s = 0, w_rad_s = 0, dv_m_s2 = 0, dw_rad_s2 = 0;
+  // The lateral velocity [m/s, +left] the plan expects of the base frame (Profile::lateral): not a
+  // command (a skid-steer cannot drive sideways) but where the plan expects the robot to be.
+  double vy_m_s = 0;
 };
 
 // An instant worth a picture or a report line: a corner begins, the route ends.
@@ -36,11 +39,18 @@ class Profile {
   const std::vector<ProfileEvent>& events() const { return events_; }
   // The command at time t; before 0 and after the end the robot is commanded to rest.
   Command sample(double t) const;
+  // The base frame's lateral velocity the plan expects (trajectory/route_plan.h: a pivot off the
+  // base frame, the model's predicted slide), sampled every step_s [s] from t = 0 and linear
+  // between samples; none (the unicycle (1)-(3)) until set.
+  void setLateral(double step_s, std::vector<double> vy_m_s);
+  double lateral(double t) const;  // [m/s]; 0 outside the samples
 
  private:
   std::vector<ProfilePiece> pieces_;
   std::vector<ProfileEvent> events_;
   double end_s_ = 0;
+  double lateral_step_s_ = 0;
+  std::vector<double> lateral_m_s_;
 };
 
 // [m] ∫|v| dt of the commanded profile, exact for its constant-acceleration pieces: the path

@@ -10,6 +10,9 @@
 namespace amr {
 
 const char* strategyName(Strategy s) { return s == Strategy::Sharp ? "sharp" : "smooth"; }
+const char* referencePointName(ReferencePoint r) {
+  return r == ReferencePoint::BaseFrame ? "base_frame" : "pivot";
+}
 
 namespace {
 

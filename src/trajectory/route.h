@@ -72,9 +72,17 @@ struct RouteAction {
   double duration_s = 0;  // at rest (None: while driving, not counted)
 };
 
+// Which point of the robot follows the route (trajectory/route_plan.h): the base link's origin, or
+// the point it pivots about turning in place (its loaded axle when the CoM is off the midline).
+enum class ReferencePoint { BaseFrame, Pivot };
+const char* referencePointName(ReferencePoint r);
+
 struct Route {
   std::vector<Eigen::Vector2d> waypoints_m;  // world frame
   Strategy strategy = Strategy::Sharp;
+  ReferencePoint reference_point = ReferencePoint::BaseFrame;
+  // The plan moves the waypoints inward by the slide the model predicts (route_plan.h).
+  bool allow_for_slide = false;
   double corner_radius_m = 0.1;  // Smooth only: radius of the circular middle of each corner
   std::vector<LegLimits> legs;   // empty, or one per leg
   std::vector<std::optional<WaypointHeading>> headings;  // empty, or one per waypoint

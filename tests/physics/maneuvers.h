@@ -23,6 +23,19 @@ inline Profile straight(double v, double a, double cruise_s) {
   return p;
 }
 
+// One smooth corner: accelerate at a to v, 0.5 s straight, the yaw rate up at alpha to w_peak and
+// straight down (a clothoid pair, w_peak²/alpha of turn), 0.5 s straight, stop.
+inline Profile smoothCorner(double v, double a, double alpha, double w_peak) {
+  Profile p;
+  p.append(v / a, 0, a, 0, 0);
+  p.append(0.5, v, 0, 0, 0);
+  p.append(w_peak / alpha, v, 0, 0, alpha);
+  p.append(w_peak / alpha, v, 0, w_peak, -alpha);
+  p.append(0.5, v, 0, 0, 0);
+  p.append(v / a, v, -a, 0, 0);
+  return p;
+}
+
 using amr::arc;
 using amr::turnInPlace;
 

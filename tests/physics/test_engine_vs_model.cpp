@@ -136,15 +136,8 @@ TEST_CASE(
   RunConfig c = loadScenario(AMRTWIN_SOURCE_DIR "/worlds/route_smooth_turns.yaml").run;
   REQUIRE(c.drive == DriveTopology::PerWheel);
   REQUIRE(c.use_feedforward);
-  constexpr double v = 0.3, a = 0.3, alpha = 4.0, w_peak = 2.5;
-  Profile p;
-  p.append(v / a, 0, a, 0, 0);
-  p.append(0.5, v, 0, 0, 0);
-  p.append(w_peak / alpha, v, 0, 0, alpha);
-  p.append(w_peak / alpha, v, 0, w_peak, -alpha);
-  p.append(0.5, v, 0, 0, 0);
-  p.append(v / a, v, -a, 0, 0);
-  c.profile = p;
+  constexpr double alpha = 4.0, w_peak = 2.5;
+  c.profile = test::smoothCorner(0.3, 0.3, alpha, w_peak);
   c.pose_tracking = false;
   const BackendResult phys = runPhysics(c);
   const double commanded = w_peak * w_peak / alpha;  // the triangle's area: 1.5625 rad, 89.5 deg

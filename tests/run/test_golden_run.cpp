@@ -52,8 +52,13 @@ std::string hex(std::uint64_t h) {
 // Changed from 546a6a865fd4e71f by the chassis' lateral velocity as a state in the wheel-speed
 // targets (m·dv_y/dt, skid_solution.h's lateral_dt_s): on this square's straights and in-place
 // turns it is zero but for rounding, the physics charge moving by 7e-18 (...088150840 →
-// ...088150766 Ah); the analytic backends' are unchanged.
-constexpr const char* kGoldenHash = "225527600aa38ced";
+// ...088150766 Ah); the analytic backends' are unchanged. Changed from 225527600aa38ced by the
+// extended analytic plant's pose moving by the lateral velocity of its Coulomb solution at each
+// step (loop/analytic_plant.h: the slide out of a tight corner, the pivot of a robot whose CoM is
+// off its midline): on this centred robot's straights and in-place turns it is zero but for
+// rounding, the extended backend ending 5.0e-6 m from the command's end; the physics figures are
+// unchanged (charge ...088150766 Ah).
+constexpr const char* kGoldenHash = "f24beea16ff26d23";
 }  // namespace
 
 TEST_CASE("golden run: the sharp-cornered square gives the same figures and log, bit for bit") {

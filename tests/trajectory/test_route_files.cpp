@@ -10,6 +10,7 @@
 #include "route_test_files.h"
 #include "scenario/scenario.h"
 #include "trajectory/commanded_path.h"
+#include "trajectory/route_plan.h"
 
 using namespace amr;
 using namespace amr::test;
@@ -75,7 +76,10 @@ TEST_CASE("the shipped VDA 5050 order drives the YAML route's profile, bit for b
   Route r = readVda5050Order(kOrder).route;
   r.strategy = smooth.route.strategy;
   r.corner_radius_m = smooth.route.corner_radius_m;
-  requireSameProfile(buildProfile(r, smooth.limits), smooth.run.profile);
+  r.allow_for_slide = smooth.route.allow_for_slide;
+  const AnalyticParams robot = lumpedAnalytic(smooth.run, Variant::Extended);
+  requireSameProfile(planRoute(r, smooth.limits, robot, smooth.run.dt_s).profile,
+                     smooth.run.profile);
   // What the order holds that the route does not use is listed, each with its reason.
   std::string notes;
   for (const auto& n : order.route.notes) notes += n + "\n";
