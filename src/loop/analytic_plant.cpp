@@ -5,6 +5,9 @@
 
 namespace amr {
 namespace {
+// [m/s] A lateral velocity below this has died out (1 µm over a 1000 s run): the step then skips
+// the solve while nothing asks for a slide (see at_rest_sideways).
+constexpr double kSlideDiedOut_m_s = 1e-9;
 // The base link's CoM in the base link's frame [m]. A RobotModel not built from a description
 // has no base link; the default one (a RunConfig's before it is resolved) is refused by validate
 // (config/run_config_check.h) when the loop starts, and zero stands in until then.
@@ -20,6 +23,8 @@ AnalyticPlant::AnalyticPlant(const RunConfig& cfg)
       stepper_(c_, cfg.dt_s),
       slides_(p_.variant == Variant::Extended && p_.contact_law != ContactLaw::Pyramid),
       slide_solver_(p_, kSlipRegularisation_m_s),
+      symmetric_(p_.com_y_m == 0 && p_.grade_rad == 0),
+      centred_(p_.com_x_m == 0),
       dt_(cfg.dt_s),
       pose_(cfg.start),
       origin_height_m_(cfg.robot.wheel_radius_m - cfg.robot.wheels[0].p_B_m.z()),
@@ -35,13 +40,17 @@ void AnalyticPlant::step(const std::array<double, kWheels>& tau) {
   const double v_mid = 0.5 * (body_.v_m_s + next.v_m_s),
                w_mid = 0.5 * (body_.w_rad_s + next.w_rad_s);
   const TurnFigures turn = c_.turn.varies ? turnFigures(c_, w_mid) : fixed_turn_;
-  if (slides_) {
+  const bool at_rest_sideways = lateral_m_s_ == 0 && symmetric_ &&
+                                ((next.w_rad_s == 0 && body_.w_rad_s == 0) ||
+                                 (centred_ && next.v_m_s == 0 && body_.v_m_s == 0));
+  if (slides_ && !at_rest_sideways) {
     const double inv_dt = 1.0 / dt_;
     slip_ = slide_solver_
                 .solve(next.v_m_s, next.w_rad_s, (next.v_m_s - body_.v_m_s) * inv_dt,
                        (next.w_rad_s - body_.w_rad_s) * inv_dt, heading, &slip_, dt_)
                 .slip;
     pose_.step(v_mid, w_mid, dt_, 0.5 * (lateral_m_s_ + slip_.v_lateral_m_s));
+    if (std::abs(slip_.v_lateral_m_s) < kSlideDiedOut_m_s) slip_.v_lateral_m_s = 0;
     lateral_m_s_ = slip_.v_lateral_m_s;
   } else {
     pose_.step(v_mid, w_mid, dt_);

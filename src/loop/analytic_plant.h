@@ -38,6 +38,10 @@ class AnalyticPlant final : public Plant {
   bool slides_;              // the extended variant on a circle or ellipse: a lateral velocity
   SkidSolver slide_solver_;  // its solution at each step
   SideSlip slip_;            // the last step's, warm start and lateral state
+  // Nothing asks a slide of a robot at rest sideways that drives straight, or of one with its CoM
+  // on the midline that turns in place, on a level floor with its CoM on the centre line: v_y = 0
+  // solves the balances by symmetry, and the step skips the solve (17x the step's cost).
+  bool symmetric_, centred_;
   double dt_;
   BodyVelocity body_;
   PoseIntegrator pose_;

@@ -56,9 +56,10 @@ std::string hex(std::uint64_t h) {
 // extended analytic plant's pose moving by the lateral velocity of its Coulomb solution at each
 // step (loop/analytic_plant.h: the slide out of a tight corner, the pivot of a robot whose CoM is
 // off its midline): on this centred robot's straights and in-place turns it is zero but for
-// rounding, the extended backend ending 5.0e-6 m from the command's end; the physics figures are
-// unchanged (charge ...088150766 Ah).
-constexpr const char* kGoldenHash = "f24beea16ff26d23";
+// rounding, the extended backend ending 5.0e-6 m from the command's end (exactly zero where
+// symmetry gives no slide and the step skips the solve); the physics figures are unchanged
+// (charge ...088150766 Ah).
+constexpr const char* kGoldenHash = "aff5cbd5e7525624";
 }  // namespace
 
 TEST_CASE("golden run: the sharp-cornered square gives the same figures and log, bit for bit") {
