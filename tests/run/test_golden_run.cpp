@@ -55,7 +55,13 @@ std::string hex(std::uint64_t h) {
 // ...088150766 Ah); the analytic backends' are unchanged.
 // Changed from 225527600aa38ced by timeseries.csv's column names and wheel order, now the
 // drive log's (yaw_rad, yaw_rate_rad_s, wheel_fl_rad_s, ... in fl, fr, rl, rr); figures unchanged.
-constexpr const char* kGoldenHash = "ed3bfd1daa969fe1";
+// Changed again by the extended analytic plant's pose moving by the lateral velocity of its
+// Coulomb solution at each step (loop/analytic_plant.h: the slide out of a tight corner, the
+// pivot of a robot whose CoM is off its midline): on this centred robot's straights and in-place
+// turns it is zero but for rounding, the extended backend ending 5.0e-6 m from the command's end
+// (exactly zero where symmetry gives no slide and the step skips the solve); the physics figures
+// are unchanged (charge ...088150766 Ah).
+constexpr const char* kGoldenHash = "PENDING";
 }  // namespace
 
 TEST_CASE("golden run: the sharp-cornered square gives the same figures and log, bit for bit") {
