@@ -9,6 +9,7 @@ add_executable(amrtwin_core_tests
   common/test_angles.cpp
   motor/test_dc_motor.cpp
   control/test_wheel_controller.cpp
+  control/test_derived_gains.cpp
   control/test_pose_tracker.cpp
   analytic/test_dynamics.cpp
   analytic/test_skid_solution.cpp
@@ -59,6 +60,7 @@ add_executable(amrtwin_tests
   physics/test_slope.cpp
   physics/test_physics_accuracy.cpp
   physics/test_multibody_mobility.cpp
+  physics/test_heavy_turn.cpp
   sweep/test_sweep.cpp
   scenario/test_resolve.cpp
   experiments/test_paper_experiments.cpp

@@ -49,7 +49,9 @@ class LoopControl {
   AnalyticCoeffs ff_;
   WheelDrive drive_;  // the side controllers, the motors (model/drive_topology.h)
   SkidSolver slip_solver_;
-  SideSlip slip_;  // warm-started step to step
+  SideSlip slip_;              // the last solved step's, warm-starting the next
+  SideSpeeds solved_rolling_;  // [rad/s] the rolling kinematics' wheel speeds at that step
+  int unsolved_steps_ = 0;     // steps since it
 };
 
 }  // namespace amr

@@ -61,12 +61,16 @@ RunAccumulator::RunAccumulator(const RunConfig& cfg, const BackendId& backend)
 }
 
 void RunAccumulator::track(int k, bool on, const char* kind, std::array<int, kWheels>& open,
-                           double t) {
+                           double t, double dev_m) {
   if (on && !open[k]) {
-    r_.saturation.push_back({k, kind, t, t + dt_});
+    r_.saturation.push_back({k, kind, t, t + dt_, std::max(0.0, dev_m - last_dev_m_)});
+    open_dev_m_[&open == &open_voltage_ ? 0 : 1][k] = last_dev_m_;
     open[k] = static_cast<int>(r_.saturation.size());
   } else if (on) {
-    r_.saturation[open[k] - 1].t_end_s = t + dt_;
+    SaturationInterval& s = r_.saturation[open[k] - 1];
+    s.t_end_s = t + dt_;
+    s.error_growth_m =
+        std::max(s.error_growth_m, dev_m - open_dev_m_[&open == &open_voltage_ ? 0 : 1][k]);
   } else {
     open[k] = 0;
   }
@@ -137,6 +141,8 @@ void RunAccumulator::step(double t, const MissionClock& clock, const Pose2& cmd_
   // The exponential is monotonic within a step: its extremes are at the ends, and each step's
   // start is the previous step's end (the first starts at rest).
   double peak_A = r_.peak_motor_current_A;
+  const double dx = pose.x_m - cmd_pose.x_m, dy = pose.y_m - cmd_pose.y_m;
+  const double dev_m = std::sqrt(dx * dx + dy * dy);
   for (int k = 0; k < kWheels; ++k) {
     if (!carriesMotor(cfg_.drive, k)) continue;  // the motors, each once
     const WheelStep& s = wheels[k];
@@ -154,9 +160,9 @@ void RunAccumulator::step(double t, const MissionClock& clock, const Pose2& cmd_
     peak_A = std::max(peak_A, std::abs(s.motor.i_end_A));
     (isLeft(k) ? tau_left : tau_right) += s.motor.torque_Nm;
     if (s.command.voltage_saturated || open_voltage_[k])
-      track(k, s.command.voltage_saturated, "voltage", open_voltage_, t);
+      track(k, s.command.voltage_saturated, "voltage", open_voltage_, t, dev_m);
     if (s.command.current_limited || open_current_[k])
-      track(k, s.command.current_limited, "current", open_current_, t);
+      track(k, s.command.current_limited, "current", open_current_, t, dev_m);
   }
   r_.peak_motor_current_A = peak_A;
   // The driver is an ideal PWM stage: battery current = bus power / supply voltage.
@@ -170,8 +176,8 @@ void RunAccumulator::step(double t, const MissionClock& clock, const Pose2& cmd_
   r_.peak_battery_current_A = std::max(r_.peak_battery_current_A, battery_A);
   r_.paper_integrated_torque_Nms += (std::abs(tau_left) + std::abs(tau_right)) * dt_;
   r_.distance_m += std::abs(v) * dt_;
-  const double dx = pose.x_m - cmd_pose.x_m, dy = pose.y_m - cmd_pose.y_m;
   sq_dev_sum_ += dx * dx + dy * dy;
+  last_dev_m_ = dev_m;
   const double gx = pose.x_m - goal_.x_m, gy = pose.y_m - goal_.y_m;
   if (gx * gx + gy * gy > goal_tol2_m2_ ||
       std::cos(pose.theta_rad - goal_.theta_rad) < goal_cos_tol_)  // only near the goal

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,6 +87,10 @@ struct SaturationInterval {
   int wheel = 0;
   std::string kind;  // "voltage" or "current"
   double t_start_s = 0, t_end_s = 0;
+  // [m] how much the distance to the commanded pose grew from the interval's start to its
+  // largest within it: what the limit cost the route (results/run_verdict.h). Infinite: not
+  // measured, judged as a limit that cost the route.
+  double error_growth_m = std::numeric_limits<double>::infinity();
 };
 
 // Contact statistics of one wheel over a physics run (absent for the analytic model, which rolls

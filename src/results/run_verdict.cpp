@@ -129,12 +129,49 @@ std::string unseenBySizing(const RunConfig& cfg, double t_s) {
                 "needed more than the model's steady torque");
 }
 
+namespace {
+
+// Under a control period: the loop's one step at a limit, which its next step already corrects
+// (1e-9: the interval's ends are sums of steps, a rounding above dt).
+bool momentary(const SaturationInterval& s, double dt_s) {
+  return s.t_end_s - s.t_start_s <= dt_s * (1 + 1e-9);
+}
+
+}  // namespace
+
+SaturationCost saturationCost(const RunConfig& cfg, const BackendResult& r) {
+  SaturationCost c;
+  c.limited_s = limitedTime_s(r.saturation);
+  for (const SaturationInterval& s : r.saturation)
+    if (!momentary(s, cfg.dt_s)) c.error_growth_m += s.error_growth_m;
+  c.visible_m = kSaturationVisibleShare * goalTolerance(cfg.robot).position_m;
+  return c;
+}
+
+namespace {
+
+// A limit the route did not see: a note with its duration and what it cost.
+void noteMomentarySaturation(const SaturationCost& c, BackendResult& r) {
+  r.notes.push_back(
+      {"motor_saturation",
+       std::to_string(r.saturation.size()) + " interval(s) at a " + r.saturation.front().kind +
+           " limit, first at t = " + format("%.3f s", r.saturation.front().t_start_s) + ", " +
+           format("%.3f s in all", c.limited_s) +
+           format("; the distance to the commanded pose grew by %.2g mm in them, below the "
+                  "%.3g mm the route's tolerance would see: momentary, not a failure",
+                  1e3 * c.error_growth_m, 1e3 * c.visible_m)});
+}
+
+}  // namespace
+
 void judgeRun(const RunConfig& cfg, BackendResult& r) {
   r.commanded_duration_s = cfg.profile.duration();
   r.commanded_distance_m = commandedDistance_m(cfg.profile);
   r.warnings.clear();
   r.notes.clear();
-  if (!r.saturation.empty()) {
+  const SaturationCost cost = saturationCost(cfg, r);
+  if (!r.saturation.empty() && !cost.seen()) noteMomentarySaturation(cost, r);
+  if (!r.saturation.empty() && cost.seen()) {
     std::string wheels;
     for (int k = 0; k < kWheels; ++k)
       if (std::any_of(r.saturation.begin(), r.saturation.end(),

@@ -2,7 +2,9 @@
 // summary (`verdict`), under the terminal table and in the report, and `--strict` makes them exit
 // status 3. The checks, each scaled to the robot:
 //  - motor saturation: a motor sat at its voltage or current limit (the controller could not
-//    give the torque the plan asked; the figures are those of another motion than commanded);
+//    give the torque the plan asked; the figures are those of another motion than commanded)
+//    long enough for the route to see it (kSaturationVisibleShare); a momentary touch is a note
+//    with its duration;
 //  - goal missed: the end pose is farther from the commanded end pose than half the robot's
 //    larger footprint side (max(wheelbase, track)/2) or kGoalHeadingTolerance_rad;
 //  - time-out: the run's time (the commanded duration) ran out with the robot still moving:
@@ -62,6 +64,22 @@ struct RunWarning {
   std::string kind;
   std::string message;
 };
+
+// A motor at a limit is a failure when the route would see it. An interval no longer than a
+// control period (the run's dt: the loop's next step already answers it) costs nothing; the
+// others cost what the distance to the commanded pose grew within them
+// (SaturationInterval::error_growth_m), summed over the run. Below this share of the goal's
+// position tolerance the saturation is a note with its duration, not a warning: a tenth, an error
+// the goal check would not tell from the slip and the loop's lag beside it.
+constexpr double kSaturationVisibleShare = 0.1;
+
+struct SaturationCost {
+  double limited_s = 0;       // [s] the time at least one motor was limited
+  double error_growth_m = 0;  // [m] summed over the intervals longer than a control period
+  double visible_m = 0;       // [m] kSaturationVisibleShare of the goal's position tolerance
+  bool seen() const { return error_growth_m >= visible_m; }
+};
+SaturationCost saturationCost(const RunConfig& cfg, const BackendResult& r);
 
 const char* wheelName(int wheel);  // "front_left", ... (robot_model.h's order)
 

@@ -6,6 +6,7 @@
 
 #include "loop/analytic_backend.h"
 #include "physics/physics_backend.h"
+#include "results/run_verdict.h"
 #include "results/traction_check.h"
 #include "sizing/motor_sizing.h"
 
@@ -50,7 +51,7 @@ struct Checker {
                     l.accel_m_s2, l.yaw_accel_rad_s2);
       return b;
     }
-    if (!runAnalytic(cfg).saturation.empty()) return "the motors (extended model)";
+    if (saturationCost(cfg, runAnalytic(cfg)).seen()) return "the motors (extended model)";
     return "";
   }
 };
@@ -61,7 +62,7 @@ std::string physicsFailure(const Scenario& sc, double s, bool& saturated) {
   saturated = false;
   if (!configAt(sc, s, cfg)) return "route";
   const BackendResult r = runPhysics(cfg);
-  saturated = !r.saturation.empty();
+  saturated = saturationCost(cfg, r).seen();  // a momentary touch is no failure (run_verdict.h)
   return r.warnings.empty() ? "" : r.warnings.front().kind;
 }
 

@@ -2,8 +2,9 @@
 // α) are scaled together by s, and the largest s is found by bisection at which the route still
 // builds, motor sizing passes (sizing/motor_sizing.h: what `run` refuses before it runs), the
 // floor's friction can carry what the route asks (results/traction_check.h) and the extended
-// analytic model's run keeps every motor inside its voltage and current limits; that scale is
-// then checked once with contact physics.
+// analytic model's run keeps every motor inside its voltage and current limits (bar a momentary
+// touch the route does not see, results/run_verdict.h); that scale is then checked once with
+// contact physics.
 //
 // characterize publishes limits (report/diff_drive_yaml.h), and only ones contact physics follows:
 // physicsFollowed lowers the scale until the physics run of the route has no warning (no

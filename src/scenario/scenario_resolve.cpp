@@ -45,12 +45,15 @@ void resolveSupply(const ScenarioSpec& spec, Scenario& sc) {
 void deriveAbsentGains(const ScenarioSpec& spec, Scenario& sc) {
   if (spec.given.Kp && spec.given.Ki) return;
   RunConfig& run = sc.run;
-  const double J = motorLoopInertia_kgm2(lumpedAnalytic(run, run.variant), run.drive);
+  const AnalyticParams a = lumpedAnalytic(run, run.variant);
+  const double J = motorLoopInertia_kgm2(a, run.drive);
   const InputLocation where{spec.motor_path, 0, "controller gains derived from this motor"};
   if (!spec.given.Kp) {
-    run.gains.Kp_V_per_rad_s = requireInRange(derivedGains(run.motor, J).Kp_V_per_rad_s, where,
-                                              limits::kSpeedGain_V_per_rad_s);
-    sc.derived_defaults.push_back("controller.Kp_V_per_rad_s = n*Ke");
+    run.gains.Kp_V_per_rad_s = requireInRange(
+        derivedGains(run.motor, J, slippingLoopInertia_kgm2(a, run.drive), run.dt_s).Kp_V_per_rad_s,
+        where, limits::kSpeedGain_V_per_rad_s);
+    sc.derived_defaults.push_back(
+        "controller.Kp_V_per_rad_s = n*Ke, within a 6 dB gain margin on a slipping wheel");
   }
   if (!spec.given.Ki) {
     run.gains.Ki_V_per_rad =

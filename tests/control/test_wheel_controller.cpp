@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "control/wheel_controller.h"
+#include "unit_motor.h"
 
 using namespace amr;
 
@@ -12,14 +13,7 @@ namespace {
 // with ==: any difference is a change of the control law, not rounding.
 constexpr double kDt_s = 0.5;
 
-MotorParams unitMotor() {
-  MotorParams m;
-  m.Ra_ohm = 1.0;
-  m.Ke_V_s_per_rad = 1.0;
-  m.efficiency = 1.0;
-  m.friction_torque_Nm = 0.0;
-  return m;
-}
+using amr::test::unitMotor;
 
 ControllerGains unitGains() {
   ControllerGains g;

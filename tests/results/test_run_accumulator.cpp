@@ -147,7 +147,11 @@ TEST_CASE("ledger: saturation intervals open, extend and close per wheel and kin
   CHECK(r.saturation[1].kind == "current");
   CHECK(r.saturation[1].t_start_s == Approx(0.2).epsilon(kSumRounding));
   CHECK(r.saturation[1].t_end_s == Approx(0.3).epsilon(kSumRounding));
-  REQUIRE_FALSE(r.warnings.empty());  // the verdict names it
+  // What each cost the route: the pose stands 0.05 m off the commanded one from the first step's
+  // end (at the start, on it): the first interval saw that growth, the second none.
+  CHECK(r.saturation[0].error_growth_m == Approx(0.05));
+  CHECK(r.saturation[1].error_growth_m == 0);
+  REQUIRE_FALSE(r.warnings.empty());  // 0.05 m is more than the route's tolerance would see
   CHECK(r.warnings[0].kind == "motor_saturation");
 }
 

@@ -217,3 +217,33 @@ TEST_CASE("verdict: a tiny pack on the shift, until empty against repeat 5", "[v
   CHECK(five.warnings[0].kind == "battery_empty");
   CHECK(five.notes.empty());
 }
+
+TEST_CASE("verdict: a momentary limit is a note with its duration, a sustained one a warning",
+          "[verdict]") {
+  const RunConfig cfg = loadScenario(kSharp).run;  // dt 1 ms
+  BackendResult r;
+  r.duration_s = cfg.profile.duration();
+  r.distance_m = commandedDistance_m(cfg.profile);
+  r.arrived = true;
+  // One control period at the voltage limit: the loop's next step answers it.
+  r.saturation.push_back({0, "voltage", 1.0, 1.001});
+  judgeRun(cfg, r);
+  CHECK_FALSE(has(r, "motor_saturation"));
+  REQUIRE(r.notes.size() == 1);
+  CHECK(r.notes[0].kind == "motor_saturation");
+  CHECK(r.notes[0].message.find("0.001 s in all") != std::string::npos);
+  // Two steps that cost the route 0.02 mm (a tenth of the 0.14 m tolerance is 14 mm): a note.
+  SaturationInterval two{1, "voltage", 2.0, 2.002};
+  two.error_growth_m = 2e-5;
+  r.saturation.push_back(two);
+  judgeRun(cfg, r);
+  CHECK_FALSE(has(r, "motor_saturation"));
+  CHECK(r.notes.size() == 1);
+  // Half a second that cost it 20 mm: the route sees it.
+  SaturationInterval held{2, "voltage", 3.0, 3.5};
+  held.error_growth_m = 2e-2;
+  r.saturation.push_back(held);
+  judgeRun(cfg, r);
+  CHECK(has(r, "motor_saturation"));
+  CHECK(r.notes.empty());
+}
