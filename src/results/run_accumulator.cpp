@@ -61,16 +61,19 @@ RunAccumulator::RunAccumulator(const RunConfig& cfg, const BackendId& backend)
 }
 
 void RunAccumulator::track(int k, bool on, const char* kind, std::array<int, kWheels>& open,
-                           double t, double dev_m) {
+                           double t, double dev_m, double dev_rad) {
+  const int which = &open == &open_voltage_ ? 0 : 1;
   if (on && !open[k]) {
-    r_.saturation.push_back({k, kind, t, t + dt_, std::max(0.0, dev_m - last_dev_m_)});
-    open_dev_m_[&open == &open_voltage_ ? 0 : 1][k] = last_dev_m_;
+    r_.saturation.push_back({k, kind, t, t + dt_, std::max(0.0, dev_m - last_dev_m_),
+                             std::max(0.0, dev_rad - last_dev_rad_)});
+    open_dev_m_[which][k] = last_dev_m_;
+    open_dev_rad_[which][k] = last_dev_rad_;
     open[k] = static_cast<int>(r_.saturation.size());
   } else if (on) {
     SaturationInterval& s = r_.saturation[open[k] - 1];
     s.t_end_s = t + dt_;
-    s.error_growth_m =
-        std::max(s.error_growth_m, dev_m - open_dev_m_[&open == &open_voltage_ ? 0 : 1][k]);
+    s.error_growth_m = std::max(s.error_growth_m, dev_m - open_dev_m_[which][k]);
+    s.heading_growth_rad = std::max(s.heading_growth_rad, dev_rad - open_dev_rad_[which][k]);
   } else {
     open[k] = 0;
   }
@@ -143,6 +146,7 @@ void RunAccumulator::step(double t, const MissionClock& clock, const Pose2& cmd_
   double peak_A = r_.peak_motor_current_A;
   const double dx = pose.x_m - cmd_pose.x_m, dy = pose.y_m - cmd_pose.y_m;
   const double dev_m = std::sqrt(dx * dx + dy * dy);
+  const double dev_rad = std::abs(wrapAngle(pose.theta_rad - cmd_pose.theta_rad));
   for (int k = 0; k < kWheels; ++k) {
     if (!carriesMotor(cfg_.drive, k)) continue;  // the motors, each once
     const WheelStep& s = wheels[k];
@@ -160,9 +164,9 @@ void RunAccumulator::step(double t, const MissionClock& clock, const Pose2& cmd_
     peak_A = std::max(peak_A, std::abs(s.motor.i_end_A));
     (isLeft(k) ? tau_left : tau_right) += s.motor.torque_Nm;
     if (s.command.voltage_saturated || open_voltage_[k])
-      track(k, s.command.voltage_saturated, "voltage", open_voltage_, t, dev_m);
+      track(k, s.command.voltage_saturated, "voltage", open_voltage_, t, dev_m, dev_rad);
     if (s.command.current_limited || open_current_[k])
-      track(k, s.command.current_limited, "current", open_current_, t, dev_m);
+      track(k, s.command.current_limited, "current", open_current_, t, dev_m, dev_rad);
   }
   r_.peak_motor_current_A = peak_A;
   // The driver is an ideal PWM stage: battery current = bus power / supply voltage.
@@ -178,6 +182,7 @@ void RunAccumulator::step(double t, const MissionClock& clock, const Pose2& cmd_
   r_.distance_m += std::abs(v) * dt_;
   sq_dev_sum_ += dx * dx + dy * dy;
   last_dev_m_ = dev_m;
+  last_dev_rad_ = dev_rad;
   const double gx = pose.x_m - goal_.x_m, gy = pose.y_m - goal_.y_m;
   if (gx * gx + gy * gy > goal_tol2_m2_ ||
       std::cos(pose.theta_rad - goal_.theta_rad) < goal_cos_tol_)  // only near the goal

@@ -78,13 +78,13 @@ class RunAccumulator {
   Pose2 goal_;
   double goal_tol2_m2_ = 0, goal_cos_tol_ = 1, outside_until_s_ = 0, last_v_ = 0, last_w_ = 0;
   std::array<int, kWheels> open_voltage_{}, open_current_{};  // index+1 of an open interval, or 0
-  // [m] the distance to the commanded pose at the last step's end, and at each open interval's
-  // start (voltage, current).
-  double last_dev_m_ = 0;
-  std::array<std::array<double, kWheels>, 2> open_dev_m_{};
-  // dev_m: the distance to the commanded pose at this step's end.
+  // [m], [rad] the distance and heading difference to the commanded pose at the last step's end,
+  // and at each open interval's start (voltage, current).
+  double last_dev_m_ = 0, last_dev_rad_ = 0;
+  std::array<std::array<double, kWheels>, 2> open_dev_m_{}, open_dev_rad_{};
+  // dev_m, dev_rad: those at this step's end.
   void track(int wheel, bool on, const char* kind, std::array<int, kWheels>& open, double t,
-             double dev_m);
+             double dev_m, double dev_rad);
 };
 
 }  // namespace amr

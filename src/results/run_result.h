@@ -91,6 +91,9 @@ struct SaturationInterval {
   // largest within it: what the limit cost the route (results/run_verdict.h). Infinite: not
   // measured, judged as a limit that cost the route.
   double error_growth_m = std::numeric_limits<double>::infinity();
+  // [rad] the same for the heading's difference (a turn in place that falls behind moves no
+  // position).
+  double heading_growth_rad = std::numeric_limits<double>::infinity();
 };
 
 // Contact statistics of one wheel over a physics run (absent for the analytic model, which rolls

@@ -143,8 +143,13 @@ SaturationCost saturationCost(const RunConfig& cfg, const BackendResult& r) {
   SaturationCost c;
   c.limited_s = limitedTime_s(r.saturation);
   for (const SaturationInterval& s : r.saturation)
-    if (!momentary(s, cfg.dt_s)) c.error_growth_m += s.error_growth_m;
-  c.visible_m = kSaturationVisibleShare * goalTolerance(cfg.robot).position_m;
+    if (!momentary(s, cfg.dt_s)) {
+      c.error_growth_m += s.error_growth_m;
+      c.heading_growth_rad += s.heading_growth_rad;
+    }
+  const GoalTolerance tol = goalTolerance(cfg.robot);
+  c.visible_m = kSaturationVisibleShare * tol.position_m;
+  c.visible_rad = kSaturationVisibleShare * tol.heading_rad;
   return c;
 }
 
@@ -157,9 +162,11 @@ void noteMomentarySaturation(const SaturationCost& c, BackendResult& r) {
        std::to_string(r.saturation.size()) + " interval(s) at a " + r.saturation.front().kind +
            " limit, first at t = " + format("%.3f s", r.saturation.front().t_start_s) + ", " +
            format("%.3f s in all", c.limited_s) +
-           format("; the distance to the commanded pose grew by %.2g mm in them, below the "
-                  "%.3g mm the route's tolerance would see: momentary, not a failure",
-                  1e3 * c.error_growth_m, 1e3 * c.visible_m)});
+           format("; the distance to the commanded pose grew by %.2g mm and its heading by "
+                  "%.2g deg in them, below the %.3g mm and %.2g deg the route's tolerance would "
+                  "see: momentary, not a failure",
+                  1e3 * c.error_growth_m, radToDeg(c.heading_growth_rad), 1e3 * c.visible_m,
+                  radToDeg(c.visible_rad))});
 }
 
 }  // namespace

@@ -67,17 +67,19 @@ struct RunWarning {
 
 // A motor at a limit is a failure when the route would see it. An interval no longer than a
 // control period (the run's dt: the loop's next step already answers it) costs nothing; the
-// others cost what the distance to the commanded pose grew within them
-// (SaturationInterval::error_growth_m), summed over the run. Below this share of the goal's
-// position tolerance the saturation is a note with its duration, not a warning: a tenth, an error
-// the goal check would not tell from the slip and the loop's lag beside it.
+// others cost what the distance and the heading difference to the commanded pose grew within
+// them (SaturationInterval::error_growth_m, heading_growth_rad), summed over the run. Below this
+// share of the goal's position tolerance the saturation is a note with its duration, not a warning:
+// a tenth, an error the goal check would not tell from the slip and the loop's lag beside it.
 constexpr double kSaturationVisibleShare = 0.1;
 
 struct SaturationCost {
-  double limited_s = 0;       // [s] the time at least one motor was limited
-  double error_growth_m = 0;  // [m] summed over the intervals longer than a control period
-  double visible_m = 0;       // [m] kSaturationVisibleShare of the goal's position tolerance
-  bool seen() const { return error_growth_m >= visible_m; }
+  double limited_s = 0;           // [s] the time at least one motor was limited
+  double error_growth_m = 0;      // [m] summed over the intervals longer than a control period
+  double heading_growth_rad = 0;  // [rad] the same for the heading
+  double visible_m = 0;           // [m] kSaturationVisibleShare of the goal's position tolerance
+  double visible_rad = 0;         // [rad] and of its heading tolerance
+  bool seen() const { return error_growth_m >= visible_m || heading_growth_rad >= visible_rad; }
 };
 SaturationCost saturationCost(const RunConfig& cfg, const BackendResult& r);
 

@@ -151,6 +151,7 @@ TEST_CASE("ledger: saturation intervals open, extend and close per wheel and kin
   // end (at the start, on it): the first interval saw that growth, the second none.
   CHECK(r.saturation[0].error_growth_m == Approx(0.05));
   CHECK(r.saturation[1].error_growth_m == 0);
+  CHECK(r.saturation[0].heading_growth_rad == 0);  // the heading stays on the commanded one
   REQUIRE_FALSE(r.warnings.empty());  // 0.05 m is more than the route's tolerance would see
   CHECK(r.warnings[0].kind == "motor_saturation");
 }

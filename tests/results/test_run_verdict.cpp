@@ -235,13 +235,15 @@ TEST_CASE("verdict: a momentary limit is a note with its duration, a sustained o
   // Two steps that cost the route 0.02 mm (a tenth of the 0.14 m tolerance is 14 mm): a note.
   SaturationInterval two{1, "voltage", 2.0, 2.002};
   two.error_growth_m = 2e-5;
+  two.heading_growth_rad = 1e-4;
   r.saturation.push_back(two);
   judgeRun(cfg, r);
   CHECK_FALSE(has(r, "motor_saturation"));
   CHECK(r.notes.size() == 1);
-  // Half a second that cost it 20 mm: the route sees it.
+  // Half a second that cost it 1° of heading (a tenth of 5° is 0.5°): the route sees it.
   SaturationInterval held{2, "voltage", 3.0, 3.5};
-  held.error_growth_m = 2e-2;
+  held.error_growth_m = 0;  // a turn in place that fell 1° behind: heading only
+  held.heading_growth_rad = degToRad(1.0);
   r.saturation.push_back(held);
   judgeRun(cfg, r);
   CHECK(has(r, "motor_saturation"));
