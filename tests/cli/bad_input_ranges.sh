@@ -76,7 +76,7 @@ urdf_case passwd-mesh "s=s.replace('<sphere radius=\"0.06\"/>', '<mesh filename=
 urdf_case wheel-off-rectangle "s=s.replace('<origin xyz=\"0.10 0.14 0\"', '<origin xyz=\"0.10 0.30 0\"', 1)" \
   "'joint 'wheel_fl_joint'.origin': expected four wheels at the corners of a rectangle, within 0.001 m"
 urdf_case com-outside "s=s.replace('<origin xyz=\"0 0 0.03\" rpy=\"0 0 0\"/>', '<origin xyz=\"0.5 0 0.03\" rpy=\"0 0 0\"/>', 1)" \
-  "expected the centre of mass inside the wheel footprint (+-0.1, +-0.14 m): outside it the robot tips over"
+  "expected the centre of mass inside the wheel footprint (+-0.1, +-0.14 m about the wheel centres' midpoint): outside it the robot tips over"
 urdf_case wheel-axis "s=s.replace('<axis xyz=\"0 1 0\"/>', '<axis xyz=\"1 0 0\"/>', 1)" "wheel-axis.urdf:{line:<axis xyz=\"1 0 0\"/>}: 'joint 'wheel_fl_joint'.axis'"
 # Each side of a friction pair within range, their product (what the contact gets) beyond it.
 python3 -c "import sys; s=open(sys.argv[1]).read().replace('<lateral_friction value=\"0.5\"/>', '<lateral_friction value=\"4\"/>'); open(sys.argv[2],'w').write(s)" "$work/robot.urdf" "$work/grippy.urdf"

@@ -306,8 +306,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "slip law (v_s = 0.1 m/s), in place at 0.5 and 2 rad/s, centred and CoM at -0.4 a: physics' "
-    "effective track and turning torque as the model's solution at each rate") {
+    "slip law (v_s = 0.1 m/s) in place at 0.5 and 2 rad/s, CoM centred and at -0.4 a, physics' "
+    "track and turning torque as the model's at each rate") {
   // docs/contact_law.md: with equal loads the track is Coulomb's at every rate and the torque
   // grows as g(S/v_s); with the CoM behind the midline the track narrows with the rate.
   constexpr double kSlip_m_s = 0.1;

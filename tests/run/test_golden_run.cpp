@@ -61,7 +61,7 @@ std::string hex(std::uint64_t h) {
 // turns it is zero but for rounding, the extended backend ending 5.0e-6 m from the command's end
 // (exactly zero where symmetry gives no slide and the step skips the solve); the physics figures
 // are unchanged (charge ...088150766 Ah).
-constexpr const char* kGoldenHash = "PENDING";
+constexpr const char* kGoldenHash = "5aefb9a5f0c736c0";
 }  // namespace
 
 TEST_CASE("golden run: the sharp-cornered square gives the same figures and log, bit for bit") {

@@ -137,8 +137,16 @@ TEST_CASE("sizing: wheel PI gains derived from the motor and the wheel's inertia
   const double J = std::min(h.m * h.R * h.R / 4, h.Iz * h.R * h.R / (4 * h.b * h.b)) + h.J_wheel +
                    100e-7 * 30 * 30;
   const double tau_m = J * Ra / (Kt * Ke);
-  CHECK(sc.run.gains.Kp_V_per_rad_s == Approx(4 * Ke).epsilon(kSameArithmetic));
-  CHECK(sc.run.gains.Ki_V_per_rad == Approx(4 * Ke / tau_m).epsilon(kUrdfDigitsGains));
+  // Kp = 4·Ke, lowered to keep a gain margin of 2 (6 dB) on the slipping wheel (its spin and
+  // rotor alone) at the run's step (control/derived_gains.h): at Nyquist the sampled loop's gain
+  // is (Kp + Ki·dt/2)·(1 − a)/(Ke·(1 + a)), a = exp(−dt/τm(J_slip)), with Ki = Kp/τm. For this
+  // motor on this light wheel the margin binds.
+  const double J_slip = h.J_wheel + 100e-7 * 30 * 30, dt = sc.run.dt_s;
+  const double a = std::exp(-dt / (J_slip * Ra / (Kt * Ke)));
+  const double Kp_margin = Ke * (1 + a) / ((1 - a) * (1 + dt / (2 * tau_m)) * 2.0);
+  REQUIRE(Kp_margin < 4 * Ke);
+  CHECK(sc.run.gains.Kp_V_per_rad_s == Approx(Kp_margin).epsilon(kUrdfDigitsGains));
+  CHECK(sc.run.gains.Ki_V_per_rad == Approx(Kp_margin / tau_m).epsilon(kUrdfDigitsGains));
   CHECK(sc.run.driver.supply_V == 24);
   CHECK(sc.derived_defaults.size() == 3);
   // A given Kp keeps the rule's Ki = Kp/τm.
