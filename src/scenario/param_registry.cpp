@@ -403,9 +403,8 @@ std::vector<ParamEntry> build() {
       // physics
       choice(
           "physics.contact_law", namesOf(contactLawName, 3),
-          [](const Scenario& s) -> std::string {
-            return contactLawName(s.run.physics.contact_law);
-          },
+          [](const Scenario& s)
+              -> std::string { return contactLawName(s.run.physics.contact_law); },
           "the friction law at each wheel (analytic/contact_law.h)")
           .except("the URDF's gazebo mu1/mu2 (not 1): ellipse"),
       number(
