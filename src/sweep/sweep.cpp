@@ -145,10 +145,12 @@ Scenario applyCase(const Scenario& base, const std::vector<SweepAxis>& axes, con
     p.assign(spec, p.kind == ParamKind::Choice ? requireIntegerInRange(c.values[i], swept, index)
                                                : requireInRange(c.values[i], swept, *p.range));
   }
+  // The route plan's keys are not swept: a refusal there names the file's line.
   spec.at = {{swept, swept, swept, swept, swept, swept, swept},
              swept,
              {},
-             "a route the swept limits can drive"};
+             "a route the swept limits can drive",
+             spec.at.route_plan};
   spec.given_run.name = base.run.name + "#" + std::to_string(c.index);
   return resolve(spec);
 }
