@@ -473,7 +473,7 @@ Command addCalibrateCommand(CLI::App& app) {
   addLogInputs(c, "scenario file (the robot to calibrate)", args.scenario, args.logs, args.log,
                args.load);
   c->add_option("--fit", args.fit,
-                "NAME,...: the parameters to fit (README: Calibrating the twin); default: what "
+                "NAME,...: the parameters to fit (docs/calibration.md); default: what "
                 "the log's columns determine");
   c->add_option("--holdout", args.holdout,
                 "fraction of the segments held out of the fit to test it on, in [0, 1)");

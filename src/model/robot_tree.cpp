@@ -303,7 +303,7 @@ RobotDescription canonicalRobot(const RobotDescription& raw,
   if (!cylinder_wheels.empty())
     out.notes.push_back("wheels " + joined(cylinder_wheels) +
                         ": cylinder collisions replaced by spheres of their radius (Bullet 3.24's "
-                        "cylinder contacts migrate and chatter: README, contact physics)");
+                        "cylinder contacts migrate and chatter: docs/physics.md)");
 
   // The body frame at the wheels' centre in x and y (the analytic models' reference point).
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
